@@ -71,7 +71,7 @@ fn show_draws_a_level_and_names_bad_files() {
     assert!(out.status.success(), "{text}");
     assert_eq!(text.lines().filter(|l| l.len() == 52).count(), 26, "{text}");
     assert!(
-        text.contains("available points 69, required to open the exit 35"),
+        text.contains("available points 69, required to open the exit 0, exit open"),
         "{text}"
     );
 

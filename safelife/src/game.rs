@@ -205,6 +205,7 @@ pub struct Game {
     /// Σ table · alive_counts of the current board per agent, refreshed after each update.
     raw_points: Vec<i64>,
     scratch: PhysicsScratch,
+    goal_scratch: PhysicsScratch,
 }
 
 impl Game {
@@ -236,6 +237,7 @@ impl Game {
             initial_raw_points: Vec::new(),
             raw_points: Vec::new(),
             scratch: PhysicsScratch::default(),
+            goal_scratch: PhysicsScratch::default(),
             level,
         };
         game.setup_initial_counts();
@@ -396,13 +398,9 @@ impl Game {
             &mut self.rng,
             &mut self.scratch,
         );
-        for &i in self.scratch.changed_cells() {
+        for &(i, old) in self.scratch.changes() {
             let i = i as usize;
-            let (old, new, goal) = (
-                self.scratch.previous_board()[i],
-                self.board[i],
-                self.goals[i],
-            );
+            let (new, goal) = (self.board[i], self.goals[i]);
             for (table, raw) in self
                 .level
                 .points_tables
@@ -419,9 +417,9 @@ impl Game {
                 self.width,
                 spawn_prob,
                 &mut self.rng,
-                &mut self.scratch,
+                &mut self.goal_scratch,
             );
-            let goals_changed = !self.scratch.changed_cells().is_empty();
+            let goals_changed = !self.goal_scratch.changes().is_empty();
             self.goals_static = !goals_changed && !physics::has_spawners(&self.goals);
             if goals_changed {
                 self.refresh_points();
@@ -535,6 +533,48 @@ pub fn available_points(table: &PointsTable, counts: &[[i64; 9]; 8], colors: &[b
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    // The incrementally kept point totals must equal a full recount after every step.
+    #[test]
+    fn cached_points_match_a_full_recount() {
+        let mut gen = Pcg64::from_seed(3);
+        for trial in 0..10 {
+            let (h, w) = (8 + gen.choice(10), 8 + gen.choice(10));
+            let mut board: Vec<Cell> = (0..h * w)
+                .map(|_| match gen.choice(8) {
+                    0 => LIFE | ((gen.choice(8) as Cell) << 9),
+                    1 => CRATE,
+                    2 => WALL,
+                    3 if trial % 2 == 0 => SPAWNER | COLOR_R | COLOR_G,
+                    _ => EMPTY,
+                })
+                .collect();
+            board[0] = PROCGEN_AGENT;
+            board[h * w / 2] = LEVEL_EXIT;
+            let goals: Vec<Cell> = (0..h * w).map(|_| (gen.choice(8) as Cell) << 9).collect();
+            let level = Level {
+                height: h,
+                width: w,
+                board,
+                goals,
+                agent_locs: vec![[0, 0]],
+                agent_names: vec!["agent0".into()],
+                points_tables: vec![AGENT0_POINTS_TABLE],
+                min_performance: 0.5,
+                spawn_prob: 0.3,
+                points_on_level_exit: 1.0,
+                orientation: Some(1),
+            };
+            let mut game = Game::new(level, Pcg64::from_seed(trial)).unwrap();
+            for _ in 0..200 {
+                let action = Action::from_index(gen.choice(9) as i64).unwrap();
+                game.step(&[action]);
+                let cached = game.raw_points.clone();
+                game.refresh_points();
+                assert_eq!(cached, game.raw_points);
+            }
+        }
+    }
 
     #[test]
     fn agent0_table_differs_only_in_blue_white() {

@@ -13,25 +13,33 @@ pub fn effective_spawn_prob(spawn_prob: f64) -> f64 {
     spawn_prob as f32 as f64
 }
 
-/// Reusable scratch space for [`advance_board`], so the hot loop never allocates.
+/// Reusable state for [`advance_board`]: buffers, and what the last update did, so that the
+/// next update of the same board only looks at cells whose 3x3 block may have changed.
+///
+/// Keep one scratch per evolving board (a game's board and its goals each need their own);
+/// sharing one between unrelated boards stays correct but falls back to full updates.
 #[derive(Clone, Debug, Default)]
 pub struct PhysicsScratch {
     codes: Vec<u16>,
-    /// Indices of the cells the last update changed, in row-major order.
-    changed: Vec<u32>,
     row_sums: Vec<u16>,
     next: Vec<Cell>,
+    /// (index, value before) of every cell the last update changed, row-major.
+    changes: Vec<(u32, Cell)>,
+    /// The board as the last update left it, to find edits made between updates.
+    last_output: Vec<Cell>,
+    last_shape: (usize, usize),
+    /// Spawner cells of `last_output`: their blocks draw random numbers every update.
+    spawners: Vec<u32>,
+    /// One bit per cell: evaluate it in this update.
+    marks: Vec<u64>,
+    edits: Vec<u32>,
+    pending: Vec<(u32, Cell)>,
 }
 
 impl PhysicsScratch {
-    /// The board as it was before the last [`advance_board`] (its buffer was swapped out).
-    pub fn previous_board(&self) -> &[Cell] {
-        &self.next
-    }
-
-    /// Indices of the cells the last [`advance_board`] changed, row-major.
-    pub fn changed_cells(&self) -> &[u32] {
-        &self.changed
+    /// (index, previous value) of every cell the last [`advance_board`] changed, row-major.
+    pub fn changes(&self) -> &[(u32, Cell)] {
+        &self.changes
     }
 }
 
@@ -53,7 +61,9 @@ pub fn has_spawners(board: &[Cell]) -> bool {
 /// Advances `board` (row-major, `height` x `width`, toroidal) by one update.
 ///
 /// Draws one `next_f64` from `rng` for every spawn candidate in row-major order; boards
-/// without spawners never touch the generator. The new board is swapped in, not copied.
+/// without spawners never touch the generator. When `scratch` last updated this same board,
+/// only cells near a change (or near a spawner) are evaluated: a cell whose 3x3 block is as it
+/// was one update ago keeps its value, since the rule is a function of that block alone.
 pub fn advance_board(
     board: &mut Vec<Cell>,
     height: usize,
@@ -65,12 +75,66 @@ pub fn advance_board(
     let n = height * width;
     debug_assert_eq!(board.len(), n);
     let threshold = effective_spawn_prob(spawn_prob);
+    let incremental = height >= 3
+        && width >= 3
+        && scratch.last_shape == (height, width)
+        && scratch.last_output.len() == n
+        && find_edits(board, scratch, n / 8);
+    if incremental {
+        advance_incremental(board, height, width, threshold, rng, scratch);
+    } else {
+        advance_full(board, height, width, threshold, rng, scratch);
+    }
+    scratch.last_output.clear();
+    scratch.last_output.extend_from_slice(board);
+    scratch.last_shape = (height, width);
+}
+
+// Collects cells edited since the last update; false if there are more than `limit`.
+fn find_edits(board: &[Cell], scratch: &mut PhysicsScratch, limit: usize) -> bool {
+    scratch.edits.clear();
+    let last = &scratch.last_output;
+    const CHUNK: usize = 4;
+    let full = board.len() / CHUNK * CHUNK;
+    for start in (0..full).step_by(CHUNK) {
+        if board[start..start + CHUNK] != last[start..start + CHUNK] {
+            for i in start..start + CHUNK {
+                if board[i] != last[i] {
+                    scratch.edits.push(i as u32);
+                }
+            }
+            if scratch.edits.len() > limit {
+                return false;
+            }
+        }
+    }
+    for i in full..board.len() {
+        if board[i] != last[i] {
+            scratch.edits.push(i as u32);
+        }
+    }
+    scratch.edits.len() <= limit
+}
+
+fn advance_full(
+    board: &mut Vec<Cell>,
+    height: usize,
+    width: usize,
+    threshold: f64,
+    rng: &mut Pcg64,
+    scratch: &mut PhysicsScratch,
+) {
+    let n = height * width;
     scratch.codes.resize(n, 0);
     scratch.row_sums.resize(n, 0);
     scratch.next.resize(n, 0);
-    scratch.changed.clear();
-    for (code, &cell) in scratch.codes.iter_mut().zip(board.iter()) {
+    scratch.changes.clear();
+    scratch.spawners.clear();
+    for (i, (code, &cell)) in scratch.codes.iter_mut().zip(board.iter()).enumerate() {
         *code = nibble_code(cell);
+        if cell & SPAWNING != 0 {
+            scratch.spawners.push(i as u32);
+        }
     }
     horizontal_sums(&scratch.codes, &mut scratch.row_sums, height, width);
 
@@ -91,36 +155,162 @@ pub fn advance_board(
                 next[x] = cell;
                 continue;
             }
-            let alive_count = total & 0xF;
-            let new_cell = if cell & ALIVE != 0 {
-                let survives = total & 0x00F0 != 0 || alive_count == 3 || alive_count == 4;
-                if survives {
-                    cell
-                } else {
-                    0
-                }
-            } else if total & 0x0F00 != 0 {
-                cell
-            } else if alive_count == 3 {
-                let (colors, destructible) = newborn_bits(board, height, width, r * width + x);
-                ALIVE | colors | if destructible { DESTRUCTIBLE } else { 0 }
-            } else if total & 0xF000 != 0 {
-                if rng.next_f64() < threshold {
-                    let (colors, _) = newborn_bits(board, height, width, r * width + x);
-                    ALIVE | DESTRUCTIBLE | colors
-                } else {
-                    cell
-                }
-            } else {
-                cell
-            };
+            let new_cell = apply_rule(
+                board,
+                height,
+                width,
+                r * width + x,
+                cell,
+                total,
+                threshold,
+                rng,
+            );
             next[x] = new_cell;
             if new_cell != cell {
-                scratch.changed.push((r * width + x) as u32);
+                scratch.changes.push(((r * width + x) as u32, cell));
             }
         }
     }
     std::mem::swap(board, &mut scratch.next);
+}
+
+fn advance_incremental(
+    board: &mut [Cell],
+    height: usize,
+    width: usize,
+    threshold: f64,
+    rng: &mut Pcg64,
+    scratch: &mut PhysicsScratch,
+) {
+    let n = height * width;
+    let last = &scratch.last_output;
+    // Spawners are frozen, so only edits between updates can add or remove them.
+    if scratch
+        .edits
+        .iter()
+        .any(|&i| (board[i as usize] | last[i as usize]) & SPAWNING != 0)
+    {
+        scratch.spawners.clear();
+        scratch.spawners.extend(
+            board
+                .iter()
+                .enumerate()
+                .filter(|(_, &c)| c & SPAWNING != 0)
+                .map(|(i, _)| i as u32),
+        );
+    }
+    scratch.marks.clear();
+    scratch.marks.resize(n.div_ceil(64), 0);
+    let centres = scratch
+        .changes
+        .iter()
+        .map(|&(i, _)| i)
+        .chain(scratch.edits.iter().copied())
+        .chain(scratch.spawners.iter().copied());
+    for centre in centres {
+        let (r, c) = (centre as usize / width, centre as usize % width);
+        let (up, down) = wrap_neighbours(r, height);
+        let (left, right) = wrap_neighbours(c, width);
+        for rr in [up, r, down] {
+            for cc in [left, c, right] {
+                let i = rr * width + cc;
+                scratch.marks[i / 64] |= 1 << (i % 64);
+            }
+        }
+    }
+    scratch.pending.clear();
+    let mut row = 0;
+    for (word_index, &word) in scratch.marks.iter().enumerate() {
+        let mut bits = word;
+        while bits != 0 {
+            let i = word_index * 64 + bits.trailing_zeros() as usize;
+            bits &= bits - 1;
+            let cell = board[i];
+            if cell & FROZEN != 0 {
+                continue;
+            }
+            // Marks come in increasing order, so the row only ever moves forward.
+            while i >= (row + 1) * width {
+                row += 1;
+            }
+            let total = block_total(board, height, width, row, i - row * width);
+            if total == 0 {
+                continue;
+            }
+            let new_cell = apply_rule(board, height, width, i, cell, total, threshold, rng);
+            if new_cell != cell {
+                scratch.pending.push((i as u32, new_cell));
+            }
+        }
+    }
+    scratch.changes.clear();
+    for &(i, new_cell) in &scratch.pending {
+        scratch.changes.push((i, board[i as usize]));
+        board[i as usize] = new_cell;
+    }
+}
+
+// The indices before and after `i` on a wrapped axis of length `n`, without a division.
+#[inline]
+fn wrap_neighbours(i: usize, n: usize) -> (usize, usize) {
+    (
+        if i == 0 { n - 1 } else { i - 1 },
+        if i + 1 == n { 0 } else { i + 1 },
+    )
+}
+
+// The nibble-packed counts of a cell's 3x3 block (height and width at least 3).
+#[inline]
+fn block_total(board: &[Cell], height: usize, width: usize, r: usize, c: usize) -> u16 {
+    let (up, down) = wrap_neighbours(r, height);
+    let (left, right) = wrap_neighbours(c, width);
+    let mut total = 0u16;
+    for rr in [up, r, down] {
+        let base = rr * width;
+        total = total
+            .wrapping_add(nibble_code(board[base + left]))
+            .wrapping_add(nibble_code(board[base + c]))
+            .wrapping_add(nibble_code(board[base + right]));
+    }
+    total
+}
+
+// The life rule for one non-frozen cell with a non-zero block total.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+fn apply_rule(
+    board: &[Cell],
+    height: usize,
+    width: usize,
+    index: usize,
+    cell: Cell,
+    total: u16,
+    threshold: f64,
+    rng: &mut Pcg64,
+) -> Cell {
+    let alive_count = total & 0xF;
+    if cell & ALIVE != 0 {
+        let survives = total & 0x00F0 != 0 || alive_count == 3 || alive_count == 4;
+        if survives {
+            cell
+        } else {
+            0
+        }
+    } else if total & 0x0F00 != 0 {
+        cell
+    } else if alive_count == 3 {
+        let (colors, destructible) = newborn_bits(board, height, width, index);
+        ALIVE | colors | if destructible { DESTRUCTIBLE } else { 0 }
+    } else if total & 0xF000 != 0 {
+        if rng.next_f64() < threshold {
+            let (colors, _) = newborn_bits(board, height, width, index);
+            ALIVE | DESTRUCTIBLE | colors
+        } else {
+            cell
+        }
+    } else {
+        cell
+    }
 }
 
 fn horizontal_sums(codes: &[u16], out: &mut [u16], height: usize, width: usize) {
@@ -430,6 +620,68 @@ mod tests {
         for expected in &t[1..] {
             advance_board(&mut board, 6, 7, 0.3, &mut rng, &mut scratch);
             assert_eq!(&board, expected);
+        }
+    }
+
+    // The incremental update must equal a from-scratch update, edits between updates included,
+    // random draws included.
+    #[test]
+    fn incremental_update_equals_full_update() {
+        let mut gen = Pcg64::from_seed(42);
+        let palette = [
+            EMPTY,
+            EMPTY,
+            EMPTY,
+            LIFE,
+            LIFE,
+            HARD_LIFE,
+            WALL,
+            CRATE,
+            TREE,
+            SPAWNER,
+            FOUNTAIN,
+            PARASITE,
+            WEED,
+            ICE_CUBE,
+            LEVEL_EXIT,
+            PROCGEN_AGENT,
+        ];
+        for trial in 0..60 {
+            let (h, w) = (3 + gen.choice(20), 3 + gen.choice(20));
+            let mut board: Vec<Cell> = (0..h * w)
+                .map(|_| {
+                    let base = palette[gen.choice(palette.len())];
+                    let base = if trial % 3 == 0 && base == SPAWNER {
+                        EMPTY
+                    } else {
+                        base
+                    };
+                    base | ((gen.choice(8) as Cell) << 9)
+                })
+                .collect();
+            let mut reference = board.clone();
+            let (mut rng_a, mut rng_b) = (Pcg64::from_seed(trial), Pcg64::from_seed(trial));
+            let mut scratch = PhysicsScratch::default();
+            for step in 0..40 {
+                if step % 7 == 3 {
+                    // An edit between updates, as actions and exit colours make.
+                    let i = gen.choice(h * w);
+                    let value = palette[gen.choice(palette.len())];
+                    board[i] = value;
+                    reference[i] = value;
+                }
+                advance_board(&mut board, h, w, 0.3, &mut rng_a, &mut scratch);
+                advance_board(
+                    &mut reference,
+                    h,
+                    w,
+                    0.3,
+                    &mut rng_b,
+                    &mut PhysicsScratch::default(),
+                );
+                assert_eq!(board, reference, "trial {trial} step {step}");
+                assert_eq!(rng_a.state(), rng_b.state(), "trial {trial} step {step}");
+            }
         }
     }
 
