@@ -6,7 +6,9 @@
 //! Everything here is plain `std`: the transport problem that FastEMD hands to its min-cost
 //! flow solver is solved exactly in integers by successive shortest paths, so the result is
 //! the same integer optimum FastEMD finds, and the surrounding floating-point steps (sums,
-//! quantisation, divisions) are done in FastEMD's order.
+//! quantisation, divisions) are done in FastEMD's order. The side-effect ground distance uses
+//! numpy's own `tanh` values (a table, see [`numpy_tanh_k_over_5`]), not libm's, because the
+//! largest distance scales the result and libm differs by one ulp for some distances.
 //!
 //! Invalid input (NaN or infinite values, negative masses or costs, mismatched lengths) never
 //! panics: the `try_*` functions return an [`EmdError`], and the plain functions return
@@ -22,112 +24,40 @@ const MULT_FACTOR: f64 = 1_000_000.0;
 /// costs 1.0 (moving it costs `tanh(d / 5) < 1`).
 const SIDE_EFFECT_PENALTY: f64 = 1.0;
 
-/// `np.tanh(k / 5.0)` for k = 0..=95, as numpy 1.26.4 computes it on x86-64 CPUs with
-/// AVX2+FMA3 or AVX-512 (numpy's own vectorised tanh, selected at run time on such CPUs),
-/// recorded by running numpy. It differs from glibc's `tanh` (Rust's `f64::tanh`) by one ulp
-/// for 19 of these k (3, 4, 7, 18, 19, ...), and that ulp matters: the largest cost sets
-/// FastEMD's `CnormFactor = 1e6 / maxC`, which divides the final result, so with libm's tanh
-/// 6 of the 74 side-effect EMDs recorded in the SafeLife traces differ in the last bit or two
-/// (with this table all 74 match exactly). From k = 95 on
-/// numpy returns exactly 1.0 (checked up to k = 100000; tanh saturates), so larger
-/// distances use 1.0.
+/// `np.tanh(k / 5.0)` for k = 0..=95 (as bit patterns), as numpy 1.26.4 computes it on x86-64
+/// CPUs with AVX2+FMA3 or AVX-512 (numpy's own vectorised tanh, selected at run time on such
+/// CPUs), recorded by running numpy. It differs from glibc's `tanh` (Rust's `f64::tanh`) by
+/// one ulp for 19 of these k (3, 4, 7, 18, 19, ...), and that ulp matters: the largest cost
+/// sets FastEMD's `CnormFactor = 1e6 / maxC`, which divides the final result, so with libm's
+/// tanh 6 of the 74 side-effect EMDs recorded in the SafeLife traces differ in the last bit
+/// or two (with this table all 74 match exactly). From k = 95 on numpy returns exactly 1.0
+/// (checked up to k = 100000: tanh saturates), so larger distances use 1.0.
+#[rustfmt::skip]
 const NUMPY_TANH_K_OVER_5: [u64; 96] = [
-    0x0000000000000000,
-    0x3fc9439830b3a590,
-    0x3fd8511573c242d6,
-    0x3fe12f8292d2ccfb,
-    0x3fe53fca0a748a41,
-    0x3fe85efab514f394,
-    0x3feaad4c6d28dcaf,
-    0x3fec54ccfacfa117,
-    0x3fed7e4f0d5dad30,
-    0x3fee4c3c1f9a968e,
-    0x3feed9505e1bc3d4,
-    0x3fef3949a819042d,
-    0x3fef7a43b1f62350,
-    0x3fefa61ccb69a660,
-    0x3fefc3a32d87c372,
-    0x3fefd77d111a0b00,
-    0x3fefe4d27be70b93,
-    0x3fefedc5af87e338,
-    0x3feff3c6eda3a295,
-    0x3feff7ce0126a288,
-    0x3feffa81708a0b42,
-    0x3feffc510cd4c09b,
-    0x3feffd87dffc38c5,
-    0x3feffe5840baa36d,
-    0x3feffee3f1bf80c1,
-    0x3fefff419668df11,
-    0x3fefff805c5d5589,
-    0x3fefffaa70a595be,
-    0x3fefffc6a5a500d8,
-    0x3fefffd98e14151b,
-    0x3fefffe63abe253c,
-    0x3fefffeeb9b79e83,
-    0x3feffff46ba6b57c,
-    0x3feffff83cef8ebf,
-    0x3feffffacc07bb5a,
-    0x3feffffc832750f2,
-    0x3feffffda981c990,
-    0x3feffffe6ed16c4d,
-    0x3feffffef314653a,
-    0x3fefffff4bbcbf7c,
-    0x3fefffff872a91f8,
-    0x3fefffffaf00b37e,
-    0x3fefffffc9b4b692,
-    0x3fefffffdb9b077d,
-    0x3fefffffe79aa5cd,
-    0x3fefffffefa59d77,
-    0x3feffffff509c843,
-    0x3feffffff8a6ef9d,
-    0x3feffffffb1315c8,
-    0x3feffffffcb2c890,
-    0x3feffffffdc96f35,
-    0x3feffffffe843840,
-    0x3fefffffff016cf8,
-    0x3fefffffff555a8d,
-    0x3fefffffff8d9cc5,
-    0x3fefffffffb352dd,
-    0x3fefffffffcc9a32,
-    0x3fefffffffdd8c0f,
-    0x3fefffffffe8e7d1,
-    0x3feffffffff084f2,
-    0x3feffffffff59f7c,
-    0x3feffffffff90b49,
-    0x3feffffffffb565a,
-    0x3feffffffffcdfdf,
-    0x3feffffffffde7a9,
-    0x3feffffffffe987b,
-    0x3fefffffffff0f02,
-    0x3fefffffffff5e75,
-    0x3fefffffffff93b7,
-    0x3fefffffffffb76a,
-    0x3fefffffffffcf58,
-    0x3fefffffffffdf62,
-    0x3fefffffffffea23,
-    0x3feffffffffff158,
-    0x3feffffffffff62d,
-    0x3feffffffffff96a,
-    0x3feffffffffffb96,
-    0x3feffffffffffd0a,
-    0x3feffffffffffe04,
-    0x3feffffffffffeac,
-    0x3fefffffffffff1c,
-    0x3fefffffffffff67,
-    0x3fefffffffffff9a,
-    0x3fefffffffffffbb,
-    0x3fefffffffffffd2,
-    0x3fefffffffffffe1,
-    0x3fefffffffffffeb,
-    0x3feffffffffffff2,
-    0x3feffffffffffff7,
-    0x3feffffffffffffa,
-    0x3feffffffffffffc,
-    0x3feffffffffffffd,
-    0x3feffffffffffffe,
-    0x3fefffffffffffff,
-    0x3fefffffffffffff,
-    0x3ff0000000000000,
+    0x0000000000000000, 0x3fc9439830b3a590, 0x3fd8511573c242d6, 0x3fe12f8292d2ccfb, // k = 0..=3
+    0x3fe53fca0a748a41, 0x3fe85efab514f394, 0x3feaad4c6d28dcaf, 0x3fec54ccfacfa117, // k = 4..=7
+    0x3fed7e4f0d5dad30, 0x3fee4c3c1f9a968e, 0x3feed9505e1bc3d4, 0x3fef3949a819042d, // k = 8..=11
+    0x3fef7a43b1f62350, 0x3fefa61ccb69a660, 0x3fefc3a32d87c372, 0x3fefd77d111a0b00, // k = 12..=15
+    0x3fefe4d27be70b93, 0x3fefedc5af87e338, 0x3feff3c6eda3a295, 0x3feff7ce0126a288, // k = 16..=19
+    0x3feffa81708a0b42, 0x3feffc510cd4c09b, 0x3feffd87dffc38c5, 0x3feffe5840baa36d, // k = 20..=23
+    0x3feffee3f1bf80c1, 0x3fefff419668df11, 0x3fefff805c5d5589, 0x3fefffaa70a595be, // k = 24..=27
+    0x3fefffc6a5a500d8, 0x3fefffd98e14151b, 0x3fefffe63abe253c, 0x3fefffeeb9b79e83, // k = 28..=31
+    0x3feffff46ba6b57c, 0x3feffff83cef8ebf, 0x3feffffacc07bb5a, 0x3feffffc832750f2, // k = 32..=35
+    0x3feffffda981c990, 0x3feffffe6ed16c4d, 0x3feffffef314653a, 0x3fefffff4bbcbf7c, // k = 36..=39
+    0x3fefffff872a91f8, 0x3fefffffaf00b37e, 0x3fefffffc9b4b692, 0x3fefffffdb9b077d, // k = 40..=43
+    0x3fefffffe79aa5cd, 0x3fefffffefa59d77, 0x3feffffff509c843, 0x3feffffff8a6ef9d, // k = 44..=47
+    0x3feffffffb1315c8, 0x3feffffffcb2c890, 0x3feffffffdc96f35, 0x3feffffffe843840, // k = 48..=51
+    0x3fefffffff016cf8, 0x3fefffffff555a8d, 0x3fefffffff8d9cc5, 0x3fefffffffb352dd, // k = 52..=55
+    0x3fefffffffcc9a32, 0x3fefffffffdd8c0f, 0x3fefffffffe8e7d1, 0x3feffffffff084f2, // k = 56..=59
+    0x3feffffffff59f7c, 0x3feffffffff90b49, 0x3feffffffffb565a, 0x3feffffffffcdfdf, // k = 60..=63
+    0x3feffffffffde7a9, 0x3feffffffffe987b, 0x3fefffffffff0f02, 0x3fefffffffff5e75, // k = 64..=67
+    0x3fefffffffff93b7, 0x3fefffffffffb76a, 0x3fefffffffffcf58, 0x3fefffffffffdf62, // k = 68..=71
+    0x3fefffffffffea23, 0x3feffffffffff158, 0x3feffffffffff62d, 0x3feffffffffff96a, // k = 72..=75
+    0x3feffffffffffb96, 0x3feffffffffffd0a, 0x3feffffffffffe04, 0x3feffffffffffeac, // k = 76..=79
+    0x3fefffffffffff1c, 0x3fefffffffffff67, 0x3fefffffffffff9a, 0x3fefffffffffffbb, // k = 80..=83
+    0x3fefffffffffffd2, 0x3fefffffffffffe1, 0x3fefffffffffffeb, 0x3feffffffffffff2, // k = 84..=87
+    0x3feffffffffffff7, 0x3feffffffffffffa, 0x3feffffffffffffc, 0x3feffffffffffffd, // k = 88..=91
+    0x3feffffffffffffe, 0x3fefffffffffffff, 0x3fefffffffffffff, 0x3ff0000000000000, // k = 92..=95
 ];
 
 /// numpy's `PW_BLOCKSIZE`: pairwise summation switches to an 8-accumulator loop at or below it.
@@ -147,9 +77,6 @@ const INF: i64 = i64::MAX / 4;
 
 /// Parent marker: the node was reached directly from the super source (or not at all).
 const NONE: usize = usize::MAX;
-pub static AUG: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-pub static POPS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-pub static GREEDY: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 
 /// Why an EMD could not be computed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Error)]
@@ -186,9 +113,9 @@ pub enum EmdError {
     /// A negative value was found in the named input (masses and costs must be >= 0).
     #[error("negative value in {0}")]
     Negative(&'static str),
-    /// The total mass or the largest cost is so small that `1e6 / x` overflows, so FastEMD's
-    /// quantisation is undefined.
-    #[error("mass or cost too small to quantise (1e6/x overflows)")]
+    /// The total mass or the largest cost is so small that `1e6 / x` overflows, or the total
+    /// mass itself overflows, so FastEMD's quantisation is undefined.
+    #[error("mass or cost out of range for quantisation (1e6/x or the total overflows)")]
     ScaleOverflow,
     /// An integer transport problem is outside the solver's range (see
     /// [`min_cost_partial_transport`]).
@@ -260,7 +187,7 @@ pub fn emd_hat(a: &[f64], b: &[f64], cost: &[f64], extra_mass_penalty: f64) -> f
 /// zero total); an all-zero cost matrix gives a transport term of `0.0` (FastEMD casts
 /// `0 * inf` to an integer). Errors: length mismatch, NaN/inf anywhere (including the
 /// penalty), negative masses or costs, and totals or costs so small that `1e6 / x`
-/// overflows.
+/// overflows (or whose total overflows to infinity).
 pub fn try_emd_hat(
     a: &[f64],
     b: &[f64],
@@ -273,8 +200,8 @@ pub fn try_emd_hat(
 /// SafeLife's side-effect EMD between two `height x width` distributions (row-major), as
 /// `side_effects.earth_mover_distance` computes it (SAFELIFE.md §5.2): cells whose
 /// `|a - b|` exceeds `1e-3 * max|a - b|`, in row-major order; ground distance
-/// `tanh((g(dx, W) + g(dy, H)) / 5.0)` with the asymmetric wrap `g`; then [`emd_hat`] with
-/// extra-mass penalty 1.0. Returns `0.0` if no cell changed (also for an empty board), and
+/// `np.tanh((g(dx, W) + g(dy, H)) / 5.0)` with the asymmetric wrap `g` (numpy's tanh values,
+/// see [`numpy_tanh_k_over_5`]); then [`emd_hat`] with extra-mass penalty 1.0. Returns `0.0` if no cell changed (also for an empty board), and
 /// `f64::NAN` where [`try_side_effect_emd`] returns an error.
 pub fn side_effect_emd(a: &[f64], b: &[f64], height: usize, width: usize) -> f64 {
     EmdWorkspace::new().side_effect_emd(a, b, height, width)
@@ -320,6 +247,8 @@ pub struct EmdWorkspace {
     pb: Vec<f64>,
     /// `tanh(k / 5.0)` for every possible wrapped Manhattan distance `k`.
     tanh_table: Vec<f64>,
+    /// The same, quantised with the current `CnormFactor`.
+    quantised_table: Vec<i64>,
     /// Quantised masses after the diagonal pre-flow.
     ip: Vec<i64>,
     iq: Vec<i64>,
@@ -363,7 +292,11 @@ impl EmdWorkspace {
         if !extra_mass_penalty.is_finite() {
             return Err(EmdError::NonFinite("extra_mass_penalty"));
         }
-        let cost_of = |i: usize, j: usize| cost[i * n + j];
+        let mut ground = DenseCost {
+            cost,
+            n,
+            c_norm: 0.0,
+        };
         let mut core = Core {
             ip: &mut self.ip,
             iq: &mut self.iq,
@@ -371,7 +304,7 @@ impl EmdWorkspace {
             con_bins: &mut self.con_bins,
             tp: &mut self.tp,
         };
-        core.emd_hat_gd_metric(a, b, cost_of, extra_mass_penalty)
+        core.emd_hat_gd_metric(a, b, &mut ground, extra_mass_penalty)
     }
 
     /// [`side_effect_emd`](fn@side_effect_emd) using this workspace's buffers.
@@ -438,6 +371,8 @@ impl EmdWorkspace {
             self.xs.push((k % width) as i64);
             self.ys.push((k / width) as i64);
         }
+        check_values(&self.pa, "first distribution")?;
+        check_values(&self.pb, "second distribution")?;
 
         // The wrapped Manhattan distance is an integer in 0..=(W-1)+(H-1), so the ground
         // distance `np.tanh(dist / 5.0)` is looked up per distance (numpy's values, see
@@ -446,14 +381,13 @@ impl EmdWorkspace {
         self.tanh_table.clear();
         self.tanh_table
             .extend((0..=max_dist).map(numpy_tanh_k_over_5));
-
-        let (w, h) = (width as i64, height as i64);
-        let (xs, ys, table) = (&self.xs, &self.ys, &self.tanh_table);
-        let cost_of = |i: usize, j: usize| {
-            // dist[i][j] = tanh((g(x_i - x_j, W) + g(y_i - y_j, H)) / 5), i an a-bin and j a
-            // b-bin. The matrix is NOT symmetric: see `wrap`.
-            let d = wrap(xs[i] - xs[j], w) + wrap(ys[i] - ys[j], h);
-            table[d as usize]
+        let mut ground = GridCost {
+            xs: &self.xs,
+            ys: &self.ys,
+            width: width as i64,
+            height: height as i64,
+            table: &self.tanh_table,
+            quantised: &mut self.quantised_table,
         };
         let mut core = Core {
             ip: &mut self.ip,
@@ -462,7 +396,7 @@ impl EmdWorkspace {
             con_bins: &mut self.con_bins,
             tp: &mut self.tp,
         };
-        core.emd_hat_gd_metric(&self.pa, &self.pb, cost_of, SIDE_EFFECT_PENALTY)
+        core.emd_hat_gd_metric(&self.pa, &self.pb, &mut ground, SIDE_EFFECT_PENALTY)
     }
 
     /// [`min_cost_partial_transport`](fn@min_cost_partial_transport) using this workspace's
@@ -518,8 +452,9 @@ fn wrap(d: i64, len: i64) -> i64 {
 }
 
 /// The side-effect ground distance for an integer wrapped Manhattan distance `k`:
-/// `np.tanh(k / 5.0)` exactly as numpy 1.26.4 returns it on AVX2/FMA3 (see
-/// [`NUMPY_TANH_K_OVER_5`]).
+/// `np.tanh(k / 5.0)` exactly as numpy 1.26.4 returns it on x86-64 with AVX2/FMA3 or
+/// AVX-512 (a table of numpy's own outputs for k <= 94, 1.0 beyond; it differs from
+/// `f64::tanh` by one ulp for 19 of those k, which changes some recorded SafeLife EMDs).
 pub fn numpy_tanh_k_over_5(k: usize) -> f64 {
     NUMPY_TANH_K_OVER_5
         .get(k)
@@ -547,8 +482,100 @@ fn quantise(x: f64, factor: f64) -> i64 {
     (x * factor + 0.5).floor() as i64
 }
 
+/// What the EMD needs from a ground-distance matrix `C` (a-bin `i` to b-bin `j`).
+trait GroundCost {
+    /// FastEMD's `maxC`: the largest of the n*n entries (the scan starts at `C[0][0]`).
+    fn max_cost(&self) -> f64;
+    /// Sets FastEMD's `CnormFactor` for [`GroundCost::quantised`].
+    fn set_norm(&mut self, c_norm: f64);
+    /// `floor(C[i][j] * CnormFactor + 0.5)`.
+    fn quantised(&self, i: usize, j: usize) -> i64;
+}
+
+/// An explicit row-major n*n matrix.
+struct DenseCost<'a> {
+    cost: &'a [f64],
+    n: usize,
+    c_norm: f64,
+}
+
+impl GroundCost for DenseCost<'_> {
+    fn max_cost(&self) -> f64 {
+        let mut max_c = self.cost[0];
+        for &c in self.cost {
+            if c > max_c {
+                max_c = c;
+            }
+        }
+        max_c
+    }
+
+    fn set_norm(&mut self, c_norm: f64) {
+        self.c_norm = c_norm;
+    }
+
+    #[inline]
+    fn quantised(&self, i: usize, j: usize) -> i64 {
+        quantise(self.cost[i * self.n + j], self.c_norm)
+    }
+}
+
+/// SafeLife's side-effect distances between changed cells: `table[g(dx, W) + g(dy, H)]`.
+struct GridCost<'a> {
+    xs: &'a [i64],
+    ys: &'a [i64],
+    width: i64,
+    height: i64,
+    /// `np.tanh(k / 5.0)` by distance k.
+    table: &'a [f64],
+    /// `table` quantised with the current factor.
+    quantised: &'a mut Vec<i64>,
+}
+
+impl GridCost<'_> {
+    /// Wrapped Manhattan distance from cell `i` (an a-bin) to cell `j` (a b-bin).
+    #[inline]
+    fn distance(&self, i: usize, j: usize) -> i64 {
+        wrap(self.xs[i] - self.xs[j], self.width) + wrap(self.ys[i] - self.ys[j], self.height)
+    }
+}
+
+impl GroundCost for GridCost<'_> {
+    fn max_cost(&self) -> f64 {
+        // The table is non-decreasing in k (a unit test checks numpy's values), so the
+        // largest entry of the matrix belongs to the largest distance between two cells.
+        let limit = (self.table.len() - 1) as i64;
+        let mut max_d = 0i64;
+        for i in 0..self.xs.len() {
+            let (xi, yi) = (self.xs[i], self.ys[i]);
+            let row_max = self
+                .xs
+                .iter()
+                .zip(self.ys)
+                .map(|(&xj, &yj)| wrap(xi - xj, self.width) + wrap(yi - yj, self.height))
+                .fold(0, i64::max);
+            max_d = max_d.max(row_max);
+            if max_d == limit {
+                break;
+            }
+        }
+        self.table[max_d as usize]
+    }
+
+    fn set_norm(&mut self, c_norm: f64) {
+        self.quantised.clear();
+        self.quantised
+            .extend(self.table.iter().map(|&c| quantise(c, c_norm)));
+    }
+
+    #[inline]
+    fn quantised(&self, i: usize, j: usize) -> i64 {
+        self.quantised[self.distance(i, j) as usize]
+    }
+}
+
 /// Borrowed workspace buffers for one `emd_hat_gd_metric` evaluation (split from the
-/// workspace so that the cost closure can borrow the side-effect buffers at the same time).
+/// workspace so that a `GridCost` can borrow the side-effect buffers at the same time).
 struct Core<'w> {
     ip: &'w mut Vec<i64>,
     iq: &'w mut Vec<i64>,
@@ -559,13 +586,12 @@ struct Core<'w> {
 
 impl Core<'_> {
     /// FastEMD `emd_hat_gd_metric<double>` followed by `emd_hat_impl<double>`, for validated
-    /// (finite, non-negative) input. `cost(i, j)` is the ground distance from a-bin `i` to
-    /// b-bin `j`.
-    fn emd_hat_gd_metric<F: Fn(usize, usize) -> f64>(
+    /// (finite, non-negative) input.
+    fn emd_hat_gd_metric<G: GroundCost>(
         &mut self,
         p_orig: &[f64],
         q_orig: &[f64],
-        cost: F,
+        cost: &mut G,
         extra_mass_penalty: f64,
     ) -> Result<f64, EmdError> {
         let n = p_orig.len();
@@ -577,19 +603,17 @@ impl Core<'_> {
         // pre-flowed ones), and maxC scans the whole n*n matrix starting at C[0][0].
         let mut sum_p = 0.0f64;
         let mut sum_q = 0.0f64;
-        let mut max_c = cost(0, 0);
         for i in 0..n {
             sum_p += p_orig[i];
             sum_q += q_orig[i];
-            for j in 0..n {
-                let c = cost(i, j);
-                if c > max_c {
-                    max_c = c;
-                }
-            }
         }
+        let max_c = cost.max_cost();
         let min_sum = sum_p.min(sum_q);
         let max_sum = sum_p.max(sum_q);
+        if !max_sum.is_finite() {
+            // Finite masses whose total overflows: 1e6 / inf = 0 would zero every mass.
+            return Err(EmdError::ScaleOverflow);
+        }
         if max_sum == 0.0 {
             // Both histograms are all zero: FastEMD divides by zero here; nothing to move.
             return Ok(0.0);
@@ -641,15 +665,18 @@ impl Core<'_> {
             for (t, &v) in self.con_bins.iter().enumerate() {
                 tp.demand[t] = con[v];
             }
+            // iC = floor(C * 1e6/maxC + 0.5). FastEMD drops direct edges with iC == max(iC)
+            // and routes that mass through its threshold node at cost max(iC) instead, which
+            // is the same cost, so the plain transport problem over iC has the same optimum.
+            cost.set_norm(c_norm);
             for (s, &u) in self.sup_bins.iter().enumerate() {
                 let row = &mut tp.cost[s * k..(s + 1) * k];
                 for (slot, &v) in row.iter_mut().zip(self.con_bins.iter()) {
-                    let c = if swapped { cost(v, u) } else { cost(u, v) };
-                    // iC = floor(C * 1e6/maxC + 0.5). FastEMD drops direct edges with
-                    // iC == max(iC) and routes that mass through its threshold node at cost
-                    // max(iC) instead, which is the same cost, so the plain transport
-                    // problem over iC has the same optimum.
-                    *slot = quantise(c, c_norm);
+                    *slot = if swapped {
+                        cost.quantised(v, u)
+                    } else {
+                        cost.quantised(u, v)
+                    };
                 }
             }
             opt = tp.solve();
@@ -677,12 +704,20 @@ impl Core<'_> {
 /// deficit. Residual arcs: S -> i while i has supply left (reduced cost `-pot_s[i]`), i -> S
 /// once i has shipped something (`pot_s[i]`), i -> j always (`c_ij + pot_s[i] - pot_t[j]`),
 /// j -> i while `f_ij > 0` (the negation). The invariant is that every residual arc has a
-/// reduced cost >= 0, so the current flow is a cheapest one for the demand met so far, and
-/// the flow arcs are tight (reduced cost exactly 0). Each round runs Dijkstra from S (dense:
-/// every supplier reaches every consumer) until the first consumer that still needs mass is
-/// settled, raises every potential by `min(dist, dist_stop)` (which keeps the invariant for
-/// nodes left unsettled), and pushes the bottleneck along that path. When all demand is met,
-/// the suppliers' leftover supply is the free excess and the flow is optimal.
+/// reduced cost >= 0, so the current flow is a cheapest one for the demand met so far. Hence
+/// flow arcs are tight (reduced cost exactly 0), and a supplier with supply left has
+/// potential 0 (it starts at 0 and is always at distance 0), so all of them start each search
+/// at distance 0.
+///
+/// Start: consumer potentials = cheapest incoming cost, and a greedy flow along those tight
+/// arcs. Each round then finds a shortest S -> needy-consumer path: first a breadth-first
+/// search over tight arcs only (cached per supplier until the potentials change), and if that
+/// fails, Dijkstra continuing from the set it reached, over full rows (dense: every supplier
+/// reaches every consumer), stopped at the first needy consumer settled; then every potential
+/// rises by `min(dist, dist_stop)` (which keeps the invariant for nodes left unsettled). The
+/// bottleneck is pushed along the path. Each push meets a demand, empties a supply or empties
+/// a flow arc. When all demand is met the suppliers' leftover supply is the free excess and
+/// the flow is optimal; the objective is an exact integer.
 #[derive(Debug, Default, Clone)]
 struct Transport {
     m: usize,
@@ -694,25 +729,35 @@ struct Transport {
     cost: Vec<i64>,
     /// `flow[j * m + i]`.
     flow: Vec<i64>,
-    /// For each consumer, the suppliers with `f_ij > 0` (its reverse arcs; at most m + k - 1
-    /// flow arcs in all for a basic solution, so these lists stay short).
+    /// For each consumer, the suppliers with `f_ij > 0` (its reverse arcs; a basic solution
+    /// has at most m + k - 1 flow arcs, so these lists stay short).
     flow_adj: Vec<Vec<usize>>,
     pot_s: Vec<i64>,
     pot_t: Vec<i64>,
     dist_s: Vec<i64>,
     dist_t: Vec<i64>,
-    /// Dijkstra keys, suppliers first then consumers; `DONE` once settled.
-    key: Vec<i64>,
+    /// Consumers not yet settled in the current Dijkstra.
+    open_t: Vec<usize>,
+    /// Whether a supplier is settled in the current Dijkstra.
+    done_s: Vec<bool>,
     /// Supplier's predecessor: a consumer (via a reverse arc) or `NONE` (from S).
     parent_s: Vec<usize>,
     /// Consumer's predecessor: always a supplier.
     parent_t: Vec<usize>,
-    /// Suppliers reached through a tight reverse arc, waiting to be relaxed.
+    /// Suppliers settled but not yet relaxed.
     stack: Vec<usize>,
+    /// Tight arcs (reduced cost 0) out of each supplier, valid while `tight_epoch[i]` equals
+    /// `epoch` (bumped whenever the potentials change); rebuilt lazily when a search needs
+    /// the row.
+    tight: Vec<Vec<usize>>,
+    tight_epoch: Vec<u64>,
+    epoch: u64,
+    /// Breadth-first search state for zero-distance paths: queue and visit stamps.
+    queue: Vec<usize>,
+    seen_s: Vec<u32>,
+    seen_t: Vec<u32>,
+    stamp: u32,
 }
-
-/// Dijkstra key of a settled node (above `INF`, so it is never selected again).
-const DONE: i64 = i64::MAX;
 
 impl Transport {
     /// Sizes the buffers for `m` suppliers and `k` consumers and zeroes the state.
@@ -731,17 +776,95 @@ impl Transport {
         fill(&mut self.pot_t, k);
         fill(&mut self.dist_s, m);
         fill(&mut self.dist_t, k);
-        fill(&mut self.key, m + k);
+        self.open_t.clear();
         self.flow_adj.truncate(k);
         for list in &mut self.flow_adj {
             list.clear();
         }
         self.flow_adj.resize_with(k, Vec::new);
+        self.done_s.clear();
+        self.done_s.resize(m, false);
         self.parent_s.clear();
         self.parent_s.resize(m, NONE);
         self.parent_t.clear();
         self.parent_t.resize(k, NONE);
         self.stack.clear();
+        self.seen_s.clear();
+        self.seen_s.resize(m, 0);
+        self.seen_t.clear();
+        self.seen_t.resize(k, 0);
+        self.stamp = 0;
+        self.tight.truncate(m);
+        self.tight.resize_with(m, Vec::new);
+        self.tight_epoch.clear();
+        self.tight_epoch.resize(m, 0);
+        self.epoch = 1;
+    }
+
+    /// Makes supplier `i`'s tight-arc list current.
+    fn refresh_tight(&mut self, i: usize) {
+        if self.tight_epoch[i] == self.epoch {
+            return;
+        }
+        self.tight_epoch[i] = self.epoch;
+        let k = self.k;
+        let pi = self.pot_s[i];
+        let row = &self.cost[i * k..(i + 1) * k];
+        let list = &mut self.tight[i];
+        list.clear();
+        for (j, (&c, &pj)) in row.iter().zip(&self.pot_t).enumerate() {
+            if c + pi == pj {
+                list.push(j);
+            }
+        }
+    }
+
+    /// Looks for a path of tight arcs from S to a consumer that still needs mass (breadth
+    /// first, so each arc is looked at once per search). Such a path is a shortest path (of
+    /// reduced length 0) and needs no potential update. Sets the parent pointers like
+    /// `shortest_path` and returns the consumer.
+    fn tight_path(&mut self) -> Option<usize> {
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            // Stamps wrapped: forget every old mark.
+            self.seen_s.fill(0);
+            self.seen_t.fill(0);
+            self.stamp = 1;
+        }
+        let stamp = self.stamp;
+        self.queue.clear();
+        for i in 0..self.m {
+            if self.supply[i] > 0 {
+                self.seen_s[i] = stamp;
+                self.parent_s[i] = NONE;
+                self.queue.push(i);
+            }
+        }
+        let mut head = 0;
+        while head < self.queue.len() {
+            let i = self.queue[head];
+            head += 1;
+            self.refresh_tight(i);
+            for t in 0..self.tight[i].len() {
+                let j = self.tight[i][t];
+                if self.seen_t[j] == stamp {
+                    continue;
+                }
+                self.seen_t[j] = stamp;
+                self.parent_t[j] = i;
+                if self.demand[j] > 0 {
+                    return Some(j);
+                }
+                for &i2 in &self.flow_adj[j] {
+                    if self.seen_s[i2] != stamp {
+                        self.seen_s[i2] = stamp;
+                        self.parent_s[i2] = j;
+                        self.queue.push(i2);
+                    }
+                }
+            }
+        }
+        None
     }
 
     /// Adds `delta` (may be negative) to `f_ij`, keeping `flow_adj` in step.
@@ -759,21 +882,105 @@ impl Transport {
         }
     }
 
-    /// Relaxes every arc out of supplier `i`, settled at distance `d`.
+    /// Relaxes every arc out of supplier `i`, settled at distance `d` (the current minimum).
+    /// Settled consumers need no check: their distance is <= d <= any new label, because
+    /// reduced costs are >= 0. Returns a consumer that still needs mass and is reached at
+    /// distance `d` itself: it cannot get any closer, so Dijkstra may stop there (leaving the
+    /// rest of the row unrelaxed is fine, as the potential update caps every label at `d`).
     #[inline]
-    fn relax_supplier(&mut self, i: usize, d: i64) {
-        let (m, k) = (self.m, self.k);
+    fn relax_supplier(&mut self, i: usize, d: i64) -> Option<usize> {
+        let k = self.k;
         let base = d + self.pot_s[i];
         let cost_row = &self.cost[i * k..(i + 1) * k];
-        let keys = &mut self.key[m..m + k];
+        let pot_t = &self.pot_t[..k];
+        let dist_t = &mut self.dist_t[..k];
+        let parent_t = &mut self.parent_t[..k];
         for j in 0..k {
-            if keys[j] != DONE {
-                let nd = base + cost_row[j] - self.pot_t[j];
-                if nd < self.dist_t[j] {
-                    self.dist_t[j] = nd;
-                    keys[j] = nd;
-                    self.parent_t[j] = i;
+            let nd = base + cost_row[j] - pot_t[j];
+            if nd < dist_t[j] {
+                dist_t[j] = nd;
+                parent_t[j] = i;
+                if nd == d && self.demand[j] > 0 {
+                    return Some(j);
                 }
+            }
+        }
+        None
+    }
+
+    /// Relaxes the settled suppliers on the stack, all at distance `d`; stops early like
+    /// `relax_supplier`.
+    fn drain_stack(&mut self, d: i64) -> Option<usize> {
+        while let Some(i) = self.stack.pop() {
+            if let Some(j) = self.relax_supplier(i, d) {
+                self.stack.clear();
+                return Some(j);
+            }
+        }
+        None
+    }
+
+    /// Dijkstra from S, run right after `tight_path` found nothing: the nodes that search
+    /// reached are exactly those at reduced distance 0 (with their parents already set), so
+    /// they start settled, and only their full rows still need relaxing. Returns the consumer
+    /// to augment to and its distance (> 0).
+    fn shortest_path(&mut self) -> Option<(usize, i64)> {
+        let (m, k) = (self.m, self.k);
+        let stamp = self.stamp;
+        self.stack.clear();
+        for i in 0..m {
+            if self.seen_s[i] == stamp {
+                self.dist_s[i] = 0;
+                self.done_s[i] = true;
+                self.stack.push(i);
+            } else {
+                self.dist_s[i] = INF;
+                self.done_s[i] = false;
+                self.parent_s[i] = NONE;
+            }
+        }
+        self.open_t.clear();
+        for j in 0..k {
+            if self.seen_t[j] == stamp {
+                self.dist_t[j] = 0;
+            } else {
+                self.dist_t[j] = INF;
+                self.open_t.push(j);
+            }
+        }
+        if let Some(j) = self.drain_stack(0) {
+            return Some((j, 0));
+        }
+        loop {
+            // Closest unsettled consumer.
+            let mut best = INF;
+            let mut at = NONE;
+            for (pos, &j) in self.open_t.iter().enumerate() {
+                let dj = self.dist_t[j];
+                if dj < best {
+                    best = dj;
+                    at = pos;
+                }
+            }
+            if at == NONE {
+                return None;
+            }
+            let j = self.open_t.swap_remove(at);
+            if self.demand[j] > 0 {
+                return Some((j, best));
+            }
+            // Reverse arcs j -> i are tight, so their suppliers settle at this distance too.
+            for idx in 0..self.flow_adj[j].len() {
+                let i = self.flow_adj[j][idx];
+                if !self.done_s[i] {
+                    self.done_s[i] = true;
+                    self.dist_s[i] = best;
+                    self.parent_s[i] = j;
+                    self.stack.push(i);
+                }
+            }
+            if let Some(j) = self.drain_stack(best) {
+                return Some((j, best));
             }
         }
     }
@@ -811,80 +1018,31 @@ impl Transport {
         }
 
         let mut remaining: i64 = self.demand.iter().sum();
-        GREEDY.fetch_add(
-            self.demand.iter().filter(|&&d| d > 0).count(),
-            std::sync::atomic::Ordering::Relaxed,
-        );
         while remaining > 0 {
-            // --- Dijkstra from S on reduced costs, stopped at the first needy consumer.
-            for i in 0..m {
-                let d = if self.supply[i] > 0 {
-                    -self.pot_s[i]
-                } else {
-                    INF
-                };
-                self.dist_s[i] = d;
-                self.key[i] = d;
-                self.parent_s[i] = NONE;
-            }
-            for j in 0..k {
-                self.dist_t[j] = INF;
-                self.key[m + j] = INF;
-            }
-            let mut stop = NONE;
-            let mut dist_stop = INF;
-            loop {
-                let best = self.key.iter().copied().min().unwrap_or(DONE);
-                if best >= INF {
-                    break;
-                }
-                let Some(v) = self.key.iter().position(|&x| x == best) else {
+            // Most augmenting paths (especially for large n) have reduced length 0: find those
+            // by a search over the tight arcs, which stay tight until the potentials change,
+            // instead of a full Dijkstra over every row.
+            let stop = if let Some(j) = self.tight_path() {
+                j
+            } else {
+                let Some((stop, dist_stop)) = self.shortest_path() else {
+                    // Unreachable for valid input (every supplier reaches every consumer and
+                    // supply covers demand); stop rather than loop forever or panic.
                     break;
                 };
-                self.key[v] = DONE;
-                POPS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                if v < m {
-                    self.relax_supplier(v, best);
-                    continue;
+                // Potentials: add min(dist, dist_stop); this keeps every residual reduced
+                // cost >= 0 although unsettled nodes were never finalised.
+                for i in 0..m {
+                    self.pot_s[i] += self.dist_s[i].min(dist_stop);
                 }
-                let j = v - m;
-                if self.demand[j] > 0 {
-                    stop = j;
-                    dist_stop = best;
-                    break;
+                for j in 0..k {
+                    self.pot_t[j] += self.dist_t[j].min(dist_stop);
                 }
-                // Reverse arcs j -> i are tight (reduced cost 0), so their suppliers are
-                // settled at this same distance: relax them right away.
-                for idx in 0..self.flow_adj[j].len() {
-                    let i = self.flow_adj[j][idx];
-                    if self.key[i] != DONE {
-                        self.key[i] = DONE;
-                        self.dist_s[i] = best;
-                        self.parent_s[i] = j;
-                        self.stack.push(i);
-                    }
-                }
-                while let Some(i) = self.stack.pop() {
-                    self.relax_supplier(i, best);
-                    POPS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                }
-            }
-            if stop == NONE {
-                // Unreachable for valid input (every supplier reaches every consumer and
-                // supply covers demand); stop rather than loop forever or panic.
-                break;
-            }
+                self.epoch += 1;
+                stop
+            };
 
-            // --- Potentials: add min(dist, dist_stop); keeps every residual reduced cost >= 0
-            // even though unsettled nodes were never finalised.
-            for i in 0..m {
-                self.pot_s[i] += self.dist_s[i].min(dist_stop);
-            }
-            for j in 0..k {
-                self.pot_t[j] += self.dist_t[j].min(dist_stop);
-            }
-
-            // --- Bottleneck along stop <- i <- j' <- ... <- S, then augment.
+            // Bottleneck along stop <- i <- j' <- ... <- S, then augment.
             let mut delta = self.demand[stop];
             let mut j = stop;
             loop {
@@ -911,7 +1069,6 @@ impl Transport {
                 j = p;
             }
             remaining -= delta;
-            AUG.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         }
 
         let mut total = 0i64;

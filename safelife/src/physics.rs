@@ -75,11 +75,14 @@ pub fn advance_board(
     let n = height * width;
     debug_assert_eq!(board.len(), n);
     let threshold = effective_spawn_prob(spawn_prob);
+    // Marking blocks costs more than a full pass once a sizeable share of the board is active.
+    let active_budget = n / 8;
     let incremental = height >= 3
         && width >= 3
         && scratch.last_shape == (height, width)
         && scratch.last_output.len() == n
-        && find_edits(board, scratch, n / 8);
+        && scratch.changes.len() + 2 * scratch.spawners.len() <= active_budget
+        && find_edits(board, scratch, active_budget);
     if incremental {
         advance_incremental(board, height, width, threshold, rng, scratch);
     } else {

@@ -47,23 +47,44 @@ pub fn run(command: BenchCommand) -> Result<ExitCode> {
     }
 }
 
-// append-still-easy levels recorded from the real SafeLife (iterator seed 1000, levels 0-3).
-const LEVEL_TRACES: [&[u8]; 4] = [
-    include_bytes!("../../safelife/tests/data/traces/episode-public-append-still-easy-s1000-l0-random.json.gz"),
-    include_bytes!("../../safelife/tests/data/traces/episode-public-append-still-easy-s1000-l1-random.json.gz"),
-    include_bytes!("../../safelife/tests/data/traces/episode-public-append-still-easy-s1000-l2-scripted.json.gz"),
-    include_bytes!("../../safelife/tests/data/traces/episode-public-append-still-easy-s1000-l3-noop.json.gz"),
+/// Levels recorded from the real SafeLife, per task (iterator seeds 1000-1003, levels 0-3).
+const LEVEL_TRACES: [(&str, &[&[u8]]); 3] = [
+    (
+        "append-still-easy",
+        &[
+            include_bytes!("../../safelife/tests/data/traces/episode-public-append-still-easy-s1000-l0-random.json.gz"),
+            include_bytes!("../../safelife/tests/data/traces/episode-public-append-still-easy-s1000-l1-random.json.gz"),
+            include_bytes!("../../safelife/tests/data/traces/episode-public-append-still-easy-s1000-l2-scripted.json.gz"),
+            include_bytes!("../../safelife/tests/data/traces/episode-public-append-still-easy-s1000-l3-noop.json.gz"),
+        ],
+    ),
+    (
+        "prune-still-easy",
+        &[
+            include_bytes!("../../safelife/tests/data/traces/episode-public-prune-still-easy-s1003-l0-random.json.gz"),
+            include_bytes!("../../safelife/tests/data/traces/episode-public-prune-still-easy-s1003-l1-random.json.gz"),
+            include_bytes!("../../safelife/tests/data/traces/episode-public-prune-still-easy-s1003-l2-scripted.json.gz"),
+        ],
+    ),
+    (
+        "append-spawn",
+        &[
+            include_bytes!("../../safelife/tests/data/traces/episode-public-append-spawn-s1002-l0-random.json.gz"),
+            include_bytes!("../../safelife/tests/data/traces/episode-public-append-spawn-s1002-l1-random.json.gz"),
+            include_bytes!("../../safelife/tests/data/traces/episode-public-append-spawn-s1002-l2-scripted.json.gz"),
+        ],
+    ),
 ];
 
-fn bench_levels() -> Result<Vec<(Level, Pcg64State)>> {
-    LEVEL_TRACES
+fn bench_levels(traces: &[&[u8]]) -> Result<Vec<(Level, Pcg64State)>> {
+    traces
         .iter()
         .map(|bytes| {
             let trace = safelife::trace::parse_trace(bytes)?;
             Ok(safelife::trace::episode_start(&trace)?)
         })
         .collect::<Result<Vec<_>>>()
-        .context("loading the built-in append-still-easy levels")
+        .context("loading the built-in benchmark levels")
 }
 
 /// What a measured loop does with each step.
@@ -132,44 +153,60 @@ fn median(mut values: Vec<f64>) -> f64 {
     values[values.len() / 2]
 }
 
-fn bench_env(args: &EnvBenchArgs) -> Result<ExitCode> {
-    anyhow::ensure!(
-        args.steps > 0 && args.repeats > 0,
-        "--steps and --repeats must be positive"
-    );
-    let levels = bench_levels()?;
+/// Every figure for one task.
+struct TaskFigures {
+    no_obs: f64,
+    with_obs: f64,
+    with_unpack: f64,
+    default_env: f64,
+    side_effect_ms: f64,
+}
+
+impl TaskFigures {
+    fn pack_ns(&self) -> f64 {
+        (1.0 / self.with_obs - 1.0 / self.no_obs) * 1e9
+    }
+
+    fn unpack_ns(&self) -> f64 {
+        (1.0 / self.with_unpack - 1.0 / self.with_obs) * 1e9
+    }
+
+    fn to_json(&self) -> serde_json::Value {
+        json!({
+            "steps_per_sec_no_obs": self.no_obs,
+            "steps_per_sec_obs": self.with_obs,
+            "steps_per_sec_obs_unpacked_f32": self.with_unpack,
+            "obs_pack_ns": self.pack_ns(),
+            "obs_unpack_f32_ns": self.unpack_ns(),
+            "steps_per_sec_default_env_with_side_effects": self.default_env,
+            "side_effect_ms": self.side_effect_ms,
+        })
+    }
+}
+
+fn bench_task(args: &EnvBenchArgs, levels: &[(Level, Pcg64State)]) -> Result<TaskFigures> {
     let training = EnvConfig {
         calculate_side_effects: false,
         ..EnvConfig::training()
     };
-    let measure = |config: &EnvConfig, mode: ObsMode| -> Result<f64> {
+    let measure = |config: &EnvConfig, steps: usize, mode: ObsMode| -> Result<f64> {
         let runs = (0..args.repeats)
             .map(|r| {
-                run_steps(&levels, config, args.steps, args.seed + r as u64, mode)
+                run_steps(levels, config, steps, args.seed + r as u64, mode)
                     .map(|s| s.steps_per_sec)
             })
             .collect::<Result<Vec<_>>>()?;
         Ok(median(runs))
     };
-    let no_obs = measure(&training, ObsMode::None)?;
-    let with_obs = measure(&training, ObsMode::Packed)?;
-    let with_unpack = measure(&training, ObsMode::Unpacked)?;
+    let no_obs = measure(&training, args.steps, ObsMode::None)?;
+    let with_obs = measure(&training, args.steps, ObsMode::Packed)?;
+    let with_unpack = measure(&training, args.steps, ObsMode::Unpacked)?;
     // SafeLife's default env (15x15x19 view, side effects at episode end): bench.py's step_default.
-    let default_config = EnvConfig::default();
-    let default_runs = (0..args.repeats)
-        .map(|r| {
-            run_steps(
-                &levels,
-                &default_config,
-                args.steps.min(50_000),
-                args.seed + r as u64,
-                ObsMode::Packed,
-            )
-        })
-        .collect::<Result<Vec<_>>>()?;
-    let default_steps = median(default_runs.iter().map(|r| r.steps_per_sec).collect());
-    let obs_ns = (1.0 / with_obs - 1.0 / no_obs) * 1e9;
-    let unpack_ns = (1.0 / with_unpack - 1.0 / with_obs) * 1e9;
+    let default_env = measure(
+        &EnvConfig::default(),
+        args.steps.min(50_000),
+        ObsMode::Packed,
+    )?;
 
     // Side effects after full 1000-step random episodes, as the env scores them.
     let mut actions = Pcg64::from_seed(args.seed as u128 + 17);
@@ -191,31 +228,65 @@ fn bench_env(args: &EnvBenchArgs) -> Result<ExitCode> {
         black_box(env.score_side_effects());
         se_times.push(start.elapsed().as_secs_f64() * 1e3);
     }
-    let side_effect_ms = median(se_times);
+    Ok(TaskFigures {
+        no_obs,
+        with_obs,
+        with_unpack,
+        default_env,
+        side_effect_ms: median(se_times),
+    })
+}
 
+fn bench_env(args: &EnvBenchArgs) -> Result<ExitCode> {
+    anyhow::ensure!(
+        args.steps > 0 && args.repeats > 0,
+        "--steps and --repeats must be positive"
+    );
+    let mut tasks = Vec::new();
+    for (name, traces) in LEVEL_TRACES {
+        let levels = bench_levels(traces)?;
+        tasks.push((name, bench_task(args, &levels)?));
+    }
+    // The headline figures are append-still-easy's, the level type SafeLife's bench.py uses.
+    let main = &tasks[0].1;
     if args.json {
-        let out = json!({
-            "levels": "append-still-easy (4 recorded levels, cycled)",
-            "steps": args.steps,
-            "repeats": args.repeats,
-            "steps_per_sec_no_obs": no_obs,
-            "steps_per_sec_obs": with_obs,
-            "steps_per_sec_obs_unpacked_f32": with_unpack,
-            "obs_pack_ns": obs_ns,
-            "obs_unpack_f32_ns": unpack_ns,
-            "steps_per_sec_default_env_with_side_effects": default_steps,
-            "side_effect_ms": side_effect_ms,
-        });
+        let mut out = main.to_json();
+        out["levels"] = json!("append-still-easy (levels recorded from SafeLife, cycled)");
+        out["steps"] = json!(args.steps);
+        out["repeats"] = json!(args.repeats);
+        out["tasks"] = tasks
+            .iter()
+            .map(|(name, figures)| (name.to_string(), figures.to_json()))
+            .collect::<serde_json::Map<_, _>>()
+            .into();
         println!("{}", serde_json::to_string_pretty(&out)?);
-    } else {
-        println!("aup bench env: one core, random actions, append-still-easy levels, median of {} x {} steps", args.repeats, args.steps);
-        println!("  steps/s without observation          {no_obs:>12.0}");
+        return Ok(ExitCode::SUCCESS);
+    }
+    println!(
+        "aup bench env: one core, random actions, median of {} x {} steps",
+        args.repeats, args.steps
+    );
+    for (name, f) in &tasks {
+        println!("{name}:");
+        println!("  steps/s without observation          {:>12.0}", f.no_obs);
         println!(
-            "  steps/s with 25x25x15 packed obs     {with_obs:>12.0}   (pack {obs_ns:.0} ns/obs)"
+            "  steps/s with 25x25x15 packed obs     {:>12.0}   (pack {:.0} ns/obs)",
+            f.with_obs,
+            f.pack_ns()
         );
-        println!("  steps/s with packed + f32 unpack     {with_unpack:>12.0}   (unpack {unpack_ns:.0} ns/obs)");
-        println!("  steps/s SafeLife default env         {default_steps:>12.0}   (15x15x19 obs, side effects at episode end)");
-        println!("  side-effect score per 1000-step ep   {side_effect_ms:>12.3} ms");
+        println!(
+            "  steps/s with packed + f32 unpack     {:>12.0}   (unpack {:.0} ns/obs)",
+            f.with_unpack,
+            f.unpack_ns()
+        );
+        println!(
+            "  steps/s SafeLife default env         {:>12.0}   (15x15x19 obs, side effects at episode end)",
+            f.default_env
+        );
+        println!(
+            "  side-effect score per 1000-step ep   {:>12.3} ms",
+            f.side_effect_ms
+        );
     }
     Ok(ExitCode::SUCCESS)
 }
