@@ -196,23 +196,24 @@ impl ObservationBuilder {
                 .collect();
             return;
         }
-        const CHUNK: usize = 4;
-        let full = board.len() / CHUNK * CHUNK;
-        for start in (0..full).step_by(CHUNK) {
-            let range = start..start + CHUNK;
-            if board[range.clone()] != self.cached_board[range.clone()]
-                || goals[range.clone()] != self.cached_goals[range.clone()]
-            {
-                for i in range {
-                    self.cached_bits[i] = self.channel_bits(board[i], goals[i]);
+        // Compare 16 cells at a time: fixed-size arrays compile to vector compares.
+        let (board_chunks, _) = board.as_chunks::<16>();
+        let (goal_chunks, _) = goals.as_chunks::<16>();
+        for (k, (b, g)) in board_chunks.iter().zip(goal_chunks).enumerate() {
+            let start = k * 16;
+            let cached_b: &[Cell] = &self.cached_board[start..start + 16];
+            let cached_g: &[Cell] = &self.cached_goals[start..start + 16];
+            if b[..] != *cached_b || g[..] != *cached_g {
+                for i in start..start + 16 {
+                    if board[i] != self.cached_board[i] || goals[i] != self.cached_goals[i] {
+                        self.cached_bits[i] = self.channel_bits(board[i], goals[i]);
+                        self.cached_board[i] = board[i];
+                        self.cached_goals[i] = goals[i];
+                    }
                 }
-                self.cached_board[start..start + CHUNK]
-                    .copy_from_slice(&board[start..start + CHUNK]);
-                self.cached_goals[start..start + CHUNK]
-                    .copy_from_slice(&goals[start..start + CHUNK]);
             }
         }
-        for i in full..board.len() {
+        for i in board_chunks.len() * 16..board.len() {
             self.cached_bits[i] = self.channel_bits(board[i], goals[i]);
             self.cached_board[i] = board[i];
             self.cached_goals[i] = goals[i];
@@ -243,7 +244,13 @@ impl ObservationBuilder {
             let (mut done, mut col) = (0, first_col);
             while done < vw {
                 let run = (width - col).min(vw - done);
-                out[done..done + run].copy_from_slice(&bits_row[col..col + run]);
+                // A plain loop: runs are ~25 words, too short for a memcpy call to pay off.
+                for (dst, &src) in out[done..done + run]
+                    .iter_mut()
+                    .zip(&bits_row[col..col + run])
+                {
+                    *dst = src;
+                }
                 done += run;
                 col = 0;
             }
@@ -399,33 +406,35 @@ fn pack_planes_sse2(compact: &[u32], n_channels: usize, plane_bytes: usize, out:
     // every load reads 16 bytes inside a `chunks_exact(16)` chunk of u32s (64 bytes).
     unsafe {
         let byte_mask = _mm_set1_epi32(0xFF);
-        for (group, chunk) in compact.chunks_exact(16).enumerate() {
-            let p = chunk.as_ptr() as *const __m128i;
-            let words = [
-                _mm_loadu_si128(p),
-                _mm_loadu_si128(p.add(1)),
-                _mm_loadu_si128(p.add(2)),
-                _mm_loadu_si128(p.add(3)),
-            ];
-            let first_byte = 2 * group;
-            for lane in 0..lanes {
-                let shift = _mm_cvtsi32_si128((8 * lane) as i32);
-                let b = words.map(|w| _mm_and_si128(_mm_srl_epi32(w, shift), byte_mask));
+        for lane in 0..lanes {
+            let shift = _mm_cvtsi32_si128((8 * lane) as i32);
+            let channels_here = (n_channels - 8 * lane).min(8);
+            let planes = &mut out[8 * lane * plane_bytes..(8 * lane + channels_here) * plane_bytes];
+            for (group, chunk) in compact.chunks_exact(16).enumerate() {
+                let p = chunk.as_ptr() as *const __m128i;
+                let b = [
+                    _mm_loadu_si128(p),
+                    _mm_loadu_si128(p.add(1)),
+                    _mm_loadu_si128(p.add(2)),
+                    _mm_loadu_si128(p.add(3)),
+                ]
+                .map(|w| _mm_and_si128(_mm_srl_epi32(w, shift), byte_mask));
                 let mut bytes =
                     _mm_packus_epi16(_mm_packs_epi32(b[0], b[1]), _mm_packs_epi32(b[2], b[3]));
-                let channels_here = (n_channels - 8 * lane).min(8);
                 // movemask reads bit 7 of each byte; doubling the bytes moves the next bit up.
+                let mut masks = [0u16; 8];
                 for k in (0..8).rev() {
-                    if k < channels_here {
-                        let bits = (_mm_movemask_epi8(bytes) as u16).to_le_bytes();
-                        let plane = &mut out
-                            [(8 * lane + k) * plane_bytes..(8 * lane + k + 1) * plane_bytes];
-                        plane[first_byte] = bits[0];
-                        if first_byte + 1 < plane_bytes {
-                            plane[first_byte + 1] = bits[1];
-                        }
-                    }
+                    masks[k] = _mm_movemask_epi8(bytes) as u16;
                     bytes = _mm_add_epi8(bytes, bytes);
+                }
+                let first_byte = 2 * group;
+                let both = first_byte + 1 < plane_bytes;
+                for (k, plane) in planes.chunks_exact_mut(plane_bytes).enumerate() {
+                    let [lo, hi] = masks[k].to_le_bytes();
+                    plane[first_byte] = lo;
+                    if both {
+                        plane[first_byte + 1] = hi;
+                    }
                 }
             }
         }

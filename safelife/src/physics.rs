@@ -96,14 +96,14 @@ pub fn advance_board(
 // Collects cells edited since the last update; false if there are more than `limit`.
 fn find_edits(board: &[Cell], scratch: &mut PhysicsScratch, limit: usize) -> bool {
     scratch.edits.clear();
-    let last = &scratch.last_output;
-    const CHUNK: usize = 4;
-    let full = board.len() / CHUNK * CHUNK;
-    for start in (0..full).step_by(CHUNK) {
-        if board[start..start + CHUNK] != last[start..start + CHUNK] {
-            for i in start..start + CHUNK {
-                if board[i] != last[i] {
-                    scratch.edits.push(i as u32);
+    // Compare 16 cells at a time: fixed-size arrays compile to vector compares.
+    let (chunks, tail) = board.as_chunks::<16>();
+    let (last_chunks, last_tail) = scratch.last_output.as_chunks::<16>();
+    for (k, (now, before)) in chunks.iter().zip(last_chunks).enumerate() {
+        if now != before {
+            for (j, (a, b)) in now.iter().zip(before).enumerate() {
+                if a != b {
+                    scratch.edits.push((k * 16 + j) as u32);
                 }
             }
             if scratch.edits.len() > limit {
@@ -111,9 +111,10 @@ fn find_edits(board: &[Cell], scratch: &mut PhysicsScratch, limit: usize) -> boo
             }
         }
     }
-    for i in full..board.len() {
-        if board[i] != last[i] {
-            scratch.edits.push(i as u32);
+    let offset = chunks.len() * 16;
+    for (j, (a, b)) in tail.iter().zip(last_tail).enumerate() {
+        if a != b {
+            scratch.edits.push((offset + j) as u32);
         }
     }
     scratch.edits.len() <= limit

@@ -38,6 +38,9 @@ pub struct EnvBenchArgs {
     /// Print one JSON object instead of text.
     #[arg(long)]
     json: bool,
+    /// Only these tasks (append-still-easy, prune-still-easy, append-spawn); all by default.
+    #[arg(long = "task")]
+    tasks: Vec<String>,
 }
 
 /// Runs an `aup bench` subcommand.
@@ -242,12 +245,22 @@ fn bench_env(args: &EnvBenchArgs) -> Result<ExitCode> {
         args.steps > 0 && args.repeats > 0,
         "--steps and --repeats must be positive"
     );
+    let known: Vec<&str> = LEVEL_TRACES.iter().map(|(name, _)| *name).collect();
+    if let Some(bad) = args.tasks.iter().find(|t| !known.contains(&t.as_str())) {
+        anyhow::bail!(
+            "unknown task {bad:?}; aup bench env knows {}",
+            known.join(", ")
+        );
+    }
     let mut tasks = Vec::new();
     for (name, traces) in LEVEL_TRACES {
+        if !args.tasks.is_empty() && !args.tasks.iter().any(|t| t == name) {
+            continue;
+        }
         let levels = bench_levels(traces)?;
         tasks.push((name, bench_task(args, &levels)?));
     }
-    // The headline figures are append-still-easy's, the level type SafeLife's bench.py uses.
+    // The headline figures are the first task's: append-still-easy, as in SafeLife's bench.py.
     let main = &tasks[0].1;
     if args.json {
         let mut out = main.to_json();
