@@ -11,6 +11,7 @@
 //! - [`trace`]: replay of golden traces recorded from the real SafeLife.
 
 pub mod cell;
+pub mod curriculum;
 pub mod emd;
 pub mod env;
 pub mod game;
@@ -21,6 +22,9 @@ pub mod observation;
 pub mod physics;
 pub mod render;
 pub mod rng;
+pub mod schedule;
 pub mod side_effects;
 pub mod text;
 pub mod trace;
+pub mod vec_env;
+pub mod wrappers;
