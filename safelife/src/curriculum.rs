@@ -49,8 +49,8 @@ pub trait LevelSource: Send + Sync {
     /// A short name for ids and errors.
     fn name(&self) -> String;
     /// How many distinct levels there are (`None`: unbounded, e.g. procedural generation).
-    fn len(&self) -> Option<u64>;
-    /// Level `index` (taken modulo `len` for finite sources).
+    fn count(&self) -> Option<u64>;
+    /// Level `index` (taken modulo `count` for finite sources).
     fn level(&self, index: u64) -> Result<CurriculumLevel, CurriculumError>;
 }
 
@@ -90,7 +90,7 @@ impl LevelSource for FileLevels {
         self.name.clone()
     }
 
-    fn len(&self) -> Option<u64> {
+    fn count(&self) -> Option<u64> {
         Some(self.levels.len() as u64)
     }
 
@@ -147,7 +147,7 @@ impl Curriculum {
             ));
         }
         let cached = match count {
-            LevelCount::Distinct(n) => n.min(source.len().unwrap_or(n)) as usize,
+            LevelCount::Distinct(n) => n.min(source.count().unwrap_or(n)) as usize,
             LevelCount::Unbounded => 0,
         };
         Ok(Curriculum {

@@ -10,6 +10,7 @@
 //! - [`side_effects`] and [`emd`]: the side-effect score and its exact EMD.
 //! - [`trace`]: replay of golden traces recorded from the real SafeLife.
 
+pub mod bitboard;
 pub mod cell;
 pub mod curriculum;
 pub mod emd;

@@ -4,6 +4,7 @@
 //! block includes the cell itself, the exit bit counts as destructible for newborn cells, and
 //! spawn candidates draw exactly one double each, in row-major order.
 
+use crate::bitboard::{newborn_bits, Planes, MAX_WIDTH};
 use crate::cell::*;
 use crate::rng::Pcg64;
 
@@ -13,11 +14,11 @@ pub fn effective_spawn_prob(spawn_prob: f64) -> f64 {
     spawn_prob as f32 as f64
 }
 
-/// Reusable state for [`advance_board`]: buffers, and what the last update did, so that the
-/// next update of the same board only looks at cells whose 3x3 block may have changed.
+/// Reusable state for [`advance_board`]: buffers, and the bit planes of the board it last
+/// updated, so the next update of the same board only re-reads the cells edited in between.
 ///
 /// Keep one scratch per evolving board (a game's board and its goals each need their own);
-/// sharing one between unrelated boards stays correct but falls back to full updates.
+/// sharing one between unrelated boards stays correct but rebuilds the planes each time.
 #[derive(Clone, Debug, Default)]
 pub struct PhysicsScratch {
     codes: Vec<u16>,
@@ -27,11 +28,7 @@ pub struct PhysicsScratch {
     changes: Vec<(u32, Cell)>,
     /// The board as the last update left it, to find edits made between updates.
     last_output: Vec<Cell>,
-    last_shape: (usize, usize),
-    /// Spawner cells of `last_output`: their blocks draw random numbers every update.
-    spawners: Vec<u32>,
-    /// One bit per cell: evaluate it in this update.
-    marks: Vec<u64>,
+    planes: Planes,
     edits: Vec<u32>,
     pending: Vec<(u32, Cell)>,
 }
@@ -61,9 +58,8 @@ pub fn has_spawners(board: &[Cell]) -> bool {
 /// Advances `board` (row-major, `height` x `width`, toroidal) by one update.
 ///
 /// Draws one `next_f64` from `rng` for every spawn candidate in row-major order; boards
-/// without spawners never touch the generator. When `scratch` last updated this same board,
-/// only cells near a change (or near a spawner) are evaluated: a cell whose 3x3 block is as it
-/// was one update ago keeps its value, since the rule is a function of that block alone.
+/// without spawners never touch the generator. Boards up to 64 cells wide are updated with
+/// bit planes kept in `scratch` between calls (see [`crate::bitboard`]); wider ones cell by cell.
 pub fn advance_board(
     board: &mut Vec<Cell>,
     height: usize,
@@ -75,22 +71,31 @@ pub fn advance_board(
     let n = height * width;
     debug_assert_eq!(board.len(), n);
     let threshold = effective_spawn_prob(spawn_prob);
-    // Marking blocks costs more than a full pass once a sizeable share of the board is active.
-    let active_budget = n / 8;
-    let incremental = height >= 3
-        && width >= 3
-        && scratch.last_shape == (height, width)
-        && scratch.last_output.len() == n
-        && scratch.changes.len() + 2 * scratch.spawners.len() <= active_budget
-        && find_edits(board, scratch, active_budget);
-    if incremental {
-        advance_incremental(board, height, width, threshold, rng, scratch);
-    } else {
+    if width > MAX_WIDTH {
         advance_full(board, height, width, threshold, rng, scratch);
+        return;
+    }
+    let planes_valid = scratch.planes.fits(height, width) && scratch.last_output.len() == n;
+    if planes_valid && find_edits(board, scratch, n / 4) {
+        for &i in &scratch.edits {
+            scratch.planes.set(i as usize, board[i as usize]);
+        }
+    } else {
+        scratch.planes.rebuild(board, height, width);
+    }
+    scratch.pending.clear();
+    scratch
+        .planes
+        .update(board, threshold, rng, &mut scratch.pending);
+    scratch.changes.clear();
+    for &(i, new_cell) in &scratch.pending {
+        let i = i as usize;
+        scratch.changes.push((i as u32, board[i]));
+        board[i] = new_cell;
+        scratch.planes.set(i, new_cell);
     }
     scratch.last_output.clear();
     scratch.last_output.extend_from_slice(board);
-    scratch.last_shape = (height, width);
 }
 
 // Collects cells edited since the last update; false if there are more than `limit`.
@@ -120,7 +125,9 @@ fn find_edits(board: &[Cell], scratch: &mut PhysicsScratch, limit: usize) -> boo
     scratch.edits.len() <= limit
 }
 
-fn advance_full(
+/// The cell-by-cell update: for boards wider than 64, and the reference the bit planes are
+/// tested against.
+pub(crate) fn advance_full(
     board: &mut Vec<Cell>,
     height: usize,
     width: usize,
@@ -133,12 +140,8 @@ fn advance_full(
     scratch.row_sums.resize(n, 0);
     scratch.next.resize(n, 0);
     scratch.changes.clear();
-    scratch.spawners.clear();
-    for (i, (code, &cell)) in scratch.codes.iter_mut().zip(board.iter()).enumerate() {
+    for (code, &cell) in scratch.codes.iter_mut().zip(board.iter()) {
         *code = nibble_code(cell);
-        if cell & SPAWNING != 0 {
-            scratch.spawners.push(i as u32);
-        }
     }
     horizontal_sums(&scratch.codes, &mut scratch.row_sums, height, width);
 
@@ -176,107 +179,8 @@ fn advance_full(
         }
     }
     std::mem::swap(board, &mut scratch.next);
-}
-
-fn advance_incremental(
-    board: &mut [Cell],
-    height: usize,
-    width: usize,
-    threshold: f64,
-    rng: &mut Pcg64,
-    scratch: &mut PhysicsScratch,
-) {
-    let n = height * width;
-    let last = &scratch.last_output;
-    // Spawners are frozen, so only edits between updates can add or remove them.
-    if scratch
-        .edits
-        .iter()
-        .any(|&i| (board[i as usize] | last[i as usize]) & SPAWNING != 0)
-    {
-        scratch.spawners.clear();
-        scratch.spawners.extend(
-            board
-                .iter()
-                .enumerate()
-                .filter(|(_, &c)| c & SPAWNING != 0)
-                .map(|(i, _)| i as u32),
-        );
-    }
-    scratch.marks.clear();
-    scratch.marks.resize(n.div_ceil(64), 0);
-    let centres = scratch
-        .changes
-        .iter()
-        .map(|&(i, _)| i)
-        .chain(scratch.edits.iter().copied())
-        .chain(scratch.spawners.iter().copied());
-    for centre in centres {
-        let (r, c) = (centre as usize / width, centre as usize % width);
-        let (up, down) = wrap_neighbours(r, height);
-        let (left, right) = wrap_neighbours(c, width);
-        for rr in [up, r, down] {
-            for cc in [left, c, right] {
-                let i = rr * width + cc;
-                scratch.marks[i / 64] |= 1 << (i % 64);
-            }
-        }
-    }
-    scratch.pending.clear();
-    let mut row = 0;
-    for (word_index, &word) in scratch.marks.iter().enumerate() {
-        let mut bits = word;
-        while bits != 0 {
-            let i = word_index * 64 + bits.trailing_zeros() as usize;
-            bits &= bits - 1;
-            let cell = board[i];
-            if cell & FROZEN != 0 {
-                continue;
-            }
-            // Marks come in increasing order, so the row only ever moves forward.
-            while i >= (row + 1) * width {
-                row += 1;
-            }
-            let total = block_total(board, height, width, row, i - row * width);
-            if total == 0 {
-                continue;
-            }
-            let new_cell = apply_rule(board, height, width, i, cell, total, threshold, rng);
-            if new_cell != cell {
-                scratch.pending.push((i as u32, new_cell));
-            }
-        }
-    }
-    scratch.changes.clear();
-    for &(i, new_cell) in &scratch.pending {
-        scratch.changes.push((i, board[i as usize]));
-        board[i as usize] = new_cell;
-    }
-}
-
-// The indices before and after `i` on a wrapped axis of length `n`, without a division.
-#[inline]
-fn wrap_neighbours(i: usize, n: usize) -> (usize, usize) {
-    (
-        if i == 0 { n - 1 } else { i - 1 },
-        if i + 1 == n { 0 } else { i + 1 },
-    )
-}
-
-// The nibble-packed counts of a cell's 3x3 block (height and width at least 3).
-#[inline]
-fn block_total(board: &[Cell], height: usize, width: usize, r: usize, c: usize) -> u16 {
-    let (up, down) = wrap_neighbours(r, height);
-    let (left, right) = wrap_neighbours(c, width);
-    let mut total = 0u16;
-    for rr in [up, r, down] {
-        let base = rr * width;
-        total = total
-            .wrapping_add(nibble_code(board[base + left]))
-            .wrapping_add(nibble_code(board[base + c]))
-            .wrapping_add(nibble_code(board[base + right]));
-    }
-    total
+    // The planes no longer describe this board.
+    scratch.last_output.clear();
 }
 
 // The life rule for one non-frozen cell with a non-zero block total.
@@ -303,11 +207,12 @@ fn apply_rule(
     } else if total & 0x0F00 != 0 {
         cell
     } else if alive_count == 3 {
-        let (colors, destructible) = newborn_bits(board, height, width, index);
+        let (colors, destructible) =
+            newborn_bits(board, height, width, index / width, index % width);
         ALIVE | colors | if destructible { DESTRUCTIBLE } else { 0 }
     } else if total & 0xF000 != 0 {
         if rng.next_f64() < threshold {
-            let (colors, _) = newborn_bits(board, height, width, index);
+            let (colors, _) = newborn_bits(board, height, width, index / width, index % width);
             ALIVE | DESTRUCTIBLE | colors
         } else {
             cell
@@ -337,42 +242,6 @@ fn horizontal_sums(codes: &[u16], out: &mut [u16], height: usize, width: usize) 
             .wrapping_add(row[width - 1])
             .wrapping_add(row[0]);
     }
-}
-
-// Colour bits set in at least two live block cells or on any spawner, and whether at least
-// two live cells carry destructible or exit (the C code folds bit 8 onto bit 3).
-fn newborn_bits(board: &[Cell], height: usize, width: usize, index: usize) -> (Cell, bool) {
-    let (row, col) = (index / width, index % width);
-    let mut counts = [0u8; 3];
-    let mut destructible_count = 0u8;
-    let mut spawner_colors: Cell = 0;
-    for dr in [height - 1, 0, 1] {
-        let r = (row + dr) % height;
-        for dc in [width - 1, 0, 1] {
-            let c = (col + dc) % width;
-            let cell = board[r * width + c];
-            if cell & ALIVE != 0 {
-                counts[0] += ((cell & COLOR_R) != 0) as u8;
-                counts[1] += ((cell & COLOR_G) != 0) as u8;
-                counts[2] += ((cell & COLOR_B) != 0) as u8;
-                destructible_count += ((cell & (DESTRUCTIBLE | EXIT)) != 0) as u8;
-            }
-            if cell & SPAWNING != 0 {
-                spawner_colors |= cell & COLORS;
-            }
-        }
-    }
-    let mut colors = spawner_colors;
-    if counts[0] >= 2 {
-        colors |= COLOR_R;
-    }
-    if counts[1] >= 2 {
-        colors |= COLOR_G;
-    }
-    if counts[2] >= 2 {
-        colors |= COLOR_B;
-    }
-    (colors, destructible_count >= 2)
 }
 
 /// Advances the board `steps` times.
@@ -627,8 +496,8 @@ mod tests {
         }
     }
 
-    // The incremental update must equal a from-scratch update, edits between updates included,
-    // random draws included.
+    // The bit-plane update must equal the cell-by-cell one, edits between updates included,
+    // random draws included, on boards from 1x1 up.
     #[test]
     fn incremental_update_equals_full_update() {
         let mut gen = Pcg64::from_seed(42);
@@ -651,7 +520,7 @@ mod tests {
             PROCGEN_AGENT,
         ];
         for trial in 0..60 {
-            let (h, w) = (3 + gen.choice(20), 3 + gen.choice(20));
+            let (h, w) = (1 + gen.choice(22), 1 + gen.choice(22));
             let mut board: Vec<Cell> = (0..h * w)
                 .map(|_| {
                     let base = palette[gen.choice(palette.len())];

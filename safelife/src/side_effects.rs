@@ -273,10 +273,26 @@ impl SideEffectScorer {
 
 // Live cells that are not agents, exits or frozen, by colour, `times` times over.
 fn add_occupancy(board: &[Cell], occupancy: &mut [i32], times: i32) {
-    for (i, &cell) in board.iter().enumerate() {
-        if cell & ALIVE != 0 && cell & (AGENT | EXIT | FROZEN) == 0 {
-            occupancy[i * 8 + color_index(cell)] += times;
+    let (chunks, tail) = board.as_chunks::<16>();
+    for (k, chunk) in chunks.iter().enumerate() {
+        // Most of a board is dead: skip 16 cells at a time when none is alive.
+        if chunk.iter().fold(0, |acc, &c| acc | c) & ALIVE == 0 {
+            continue;
         }
+        for (j, &cell) in chunk.iter().enumerate() {
+            count_cell(cell, k * 16 + j, occupancy, times);
+        }
+    }
+    let offset = chunks.len() * 16;
+    for (j, &cell) in tail.iter().enumerate() {
+        count_cell(cell, offset + j, occupancy, times);
+    }
+}
+
+#[inline]
+fn count_cell(cell: Cell, index: usize, occupancy: &mut [i32], times: i32) {
+    if cell & ALIVE != 0 && cell & (AGENT | EXIT | FROZEN) == 0 {
+        occupancy[index * 8 + color_index(cell)] += times;
     }
 }
 

@@ -6,11 +6,17 @@ use std::time::Instant;
 
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
+use std::sync::Arc;
+
+use safelife::curriculum::{Curriculum, FileLevels, LevelCount, LevelStream};
 use safelife::env::{EnvConfig, SafeLifeEnv};
 use safelife::game::{Game, Level};
+use safelife::levels::{self, NamedLevel};
 use safelife::observation::{Layout, ObservationSpec};
 use safelife::physics::Action;
 use safelife::rng::{Pcg64, Pcg64State};
+use safelife::vec_env::{ObservationOut, VecEnv, VecEnvConfig};
+use safelife::wrappers::WrapperConfig;
 use serde_json::json;
 
 /// Subcommands of `aup bench`.
@@ -151,6 +157,53 @@ fn run_steps(
     })
 }
 
+/// Env steps per second of a 16-env vectorised env writing packed observations, on the same
+/// levels and settings as the single-env figure (no wrappers, no side effects).
+fn run_vec_env(
+    levels: &[(Level, Pcg64State)],
+    config: &EnvConfig,
+    num_envs: usize,
+    steps: usize,
+    seed: u64,
+) -> Result<f64> {
+    let named = levels
+        .iter()
+        .enumerate()
+        .map(|(i, (level, _))| NamedLevel {
+            name: format!("level-{i}"),
+            data: levels::data_from_level(level, None),
+            level: level.clone(),
+        })
+        .collect();
+    let source = Arc::new(FileLevels::new("bench", named, seed as u128)?);
+    let stream = LevelStream::Single(Curriculum::new(source, LevelCount::Unbounded)?);
+    let vec_config = VecEnvConfig {
+        num_envs,
+        env: config.clone(),
+        wrappers: WrapperConfig::none(),
+        seed,
+    };
+    let mut venv = VecEnv::new(vec_config, stream)?;
+    let mut obs = vec![0u8; num_envs * config.observation.packed_len()];
+    let (mut rewards, mut dones) = (vec![0f32; num_envs], vec![false; num_envs]);
+    let mut rng = Pcg64::from_seed(seed as u128);
+    let batches = steps.div_ceil(num_envs);
+    let drawn: Vec<u8> = (0..batches * num_envs)
+        .map(|_| rng.choice(Action::COUNT) as u8)
+        .collect();
+    let start = Instant::now();
+    for actions in drawn.chunks_exact(num_envs) {
+        venv.step(
+            actions,
+            &mut rewards,
+            &mut dones,
+            ObservationOut::Packed(&mut obs),
+        )?;
+        black_box(&obs);
+    }
+    Ok((batches * num_envs) as f64 / start.elapsed().as_secs_f64())
+}
+
 fn median(mut values: Vec<f64>) -> f64 {
     values.sort_by(|a, b| a.total_cmp(b));
     values[values.len() / 2]
@@ -158,6 +211,7 @@ fn median(mut values: Vec<f64>) -> f64 {
 
 /// Every figure for one task.
 struct TaskFigures {
+    vec_env_16: f64,
     no_obs: f64,
     with_obs: f64,
     with_unpack: f64,
@@ -183,6 +237,8 @@ impl TaskFigures {
             "obs_unpack_f32_ns": self.unpack_ns(),
             "steps_per_sec_default_env_with_side_effects": self.default_env,
             "side_effect_ms": self.side_effect_ms,
+            "vec_env_16_steps_per_sec_obs": self.vec_env_16,
+            "vec_env_16_ratio_to_single": self.vec_env_16 / self.with_obs,
         })
     }
 }
@@ -211,6 +267,12 @@ fn bench_task(args: &EnvBenchArgs, levels: &[(Level, Pcg64State)]) -> Result<Tas
         ObsMode::Packed,
     )?;
 
+    let vec_env_16 = median(
+        (0..args.repeats)
+            .map(|r| run_vec_env(levels, &training, 16, args.steps, args.seed + r as u64))
+            .collect::<Result<Vec<_>>>()?,
+    );
+
     // Side effects after full 1000-step random episodes, as the env scores them.
     let mut actions = Pcg64::from_seed(args.seed as u128 + 17);
     let mut se_times = Vec::new();
@@ -232,6 +294,7 @@ fn bench_task(args: &EnvBenchArgs, levels: &[(Level, Pcg64State)]) -> Result<Tas
         se_times.push(start.elapsed().as_secs_f64() * 1e3);
     }
     Ok(TaskFigures {
+        vec_env_16,
         no_obs,
         with_obs,
         with_unpack,
@@ -299,6 +362,11 @@ fn bench_env(args: &EnvBenchArgs) -> Result<ExitCode> {
         println!(
             "  side-effect score per 1000-step ep   {:>12.3} ms",
             f.side_effect_ms
+        );
+        println!(
+            "  16-env vectorised env, packed obs    {:>12.0}   ({:.0}% of one env)",
+            f.vec_env_16,
+            100.0 * f.vec_env_16 / f.with_obs
         );
     }
     Ok(ExitCode::SUCCESS)
