@@ -230,6 +230,36 @@ impl Checker {
         }))
     }
 
+    // The float32 spawn threshold and whether the level is stochastic (it has spawners).
+    fn check_spawn_facts(
+        &mut self,
+        trace: &Value,
+        record: &Value,
+        start: &[Cell],
+    ) -> Result<(), Stop> {
+        if let (Some(p), Some(effective)) = (
+            record.get("spawn_prob"),
+            record.get("spawn_prob_effective_f32"),
+        ) {
+            let (p, effective) = (p.as_f64(), effective.as_f64());
+            if let (Some(p), Some(effective)) = (p, effective) {
+                self.expect(
+                    "spawn_prob_effective_f32",
+                    effective.to_bits(),
+                    physics::effective_spawn_prob(p).to_bits(),
+                )?;
+            }
+        }
+        let spawners = physics::has_spawners(start);
+        if let Some(s) = trace.get("stochastic").and_then(Value::as_bool) {
+            self.expect("stochastic", s, spawners)?;
+        }
+        if let Some(s) = record.get("is_stochastic").and_then(Value::as_bool) {
+            self.expect("is_stochastic", s, spawners)?;
+        }
+        Ok(())
+    }
+
     fn rng_reference(&mut self, trace: &Value) -> Result<(), Stop> {
         for (i, case) in array_at(trace, "cases")?.iter().enumerate() {
             self.step = Some(i + 1);
@@ -281,6 +311,7 @@ impl Checker {
             .into());
         }
         let mut board = cells(&boards[0], "boards[0]", height * width)?;
+        self.check_spawn_facts(trace, trace, &board)?;
         let mut scratch = PhysicsScratch::default();
         for (k, expected) in boards.iter().enumerate().skip(1) {
             self.step = Some(k);
@@ -434,6 +465,13 @@ impl Checker {
             self.expect("done", bool_at(step, "done")?, outcome.done)?;
             self.compare_state(step, &mut env, "steps[]")?;
             if let Some(info) = step.get("info") {
+                if let Some(l) = info.get("agent_locs") {
+                    self.expect(
+                        "info.agent_locs",
+                        locs(l, "info.agent_locs")?,
+                        env.game.agent_locs.clone(),
+                    )?;
+                }
                 if let Some(t) = info.get("times_up") {
                     self.expect("info.times_up", t.as_bool(), Some(outcome.times_up))?;
                 }
