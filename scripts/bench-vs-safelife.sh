@@ -22,11 +22,14 @@ mkdir -p "$OUT"
 cargo build --release --quiet
 "$ORACLE_DIR/.venv/bin/python" "$ORACLE_DIR/bench.py" --steps "$STEPS" --repeats "$REPEATS" \
   --core "$CORE" --json "$OUT/safelife.json" > "$OUT/safelife.txt" 2>&1
+"$ORACLE_DIR/.venv/bin/python" scripts/safelife_side_effects_spawn.py "$CORE" "$REPEATS" \
+  2>/dev/null > "$OUT/safelife-spawn.json"
 taskset -c "$CORE" target/release/aup bench env --json --repeats "$REPEATS" > "$OUT/aup.json"
-python3 - "$OUT/safelife.json" "$OUT/aup.json" <<'PY'
+python3 - "$OUT/safelife.json" "$OUT/aup.json" "$OUT/safelife-spawn.json" <<'PY'
 import json, sys
 safelife = json.load(open(sys.argv[1]))
 aup = json.load(open(sys.argv[2]))
+spawn = json.load(open(sys.argv[3]))["append-spawn"]
 print(f"{'task':<20}{'figure':<44}{'SafeLife':>12}{'aup':>14}{'ratio':>9}")
 for task in ("append-still-easy", "prune-still-easy"):
     s = safelife["levels"][task]
@@ -38,5 +41,8 @@ for task in ("append-still-easy", "prune-still-easy"):
     ]
     for label, theirs, ours in rows:
         ratio = theirs / ours if "ms" in label else ours / theirs
-        print(f"{task:<20}{label:<44}{theirs:>12.1f}{ours:>14.1f}{ratio:>8.0f}x")
+        print(f"{task:<20}{label:<44}{theirs:>12.1f}{ours:>14.3f}{ratio:>8.0f}x")
+theirs, ours = spawn["side_effect_ms"], aup["tasks"]["append-spawn"]["side_effect_ms"]
+label = "side-effect score, ms (lower is better)"
+print(f"{'append-spawn':<20}{label:<44}{theirs:>12.1f}{ours:>14.1f}{theirs / ours:>8.0f}x")
 PY

@@ -328,13 +328,10 @@ impl ObservationBuilder {
             match layout {
                 Layout::Chw => {
                     let dst = &mut out[k * cells..(k + 1) * cells];
-                    let mut chunks = dst.chunks_exact_mut(8);
-                    for (chunk, &byte) in (&mut chunks).zip(plane) {
-                        let bits: &mut [f32; 8] =
-                            chunk.try_into().unwrap_or_else(|_| unreachable!());
-                        *bits = self.byte_to_f32[byte as usize];
+                    let (chunks, tail) = dst.as_chunks_mut::<8>();
+                    for (chunk, &byte) in chunks.iter_mut().zip(plane) {
+                        *chunk = self.byte_to_f32[byte as usize];
                     }
-                    let tail = chunks.into_remainder();
                     if !tail.is_empty() {
                         let bits = &self.byte_to_f32[plane[plane_bytes - 1] as usize];
                         let n = tail.len();
