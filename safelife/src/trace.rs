@@ -390,7 +390,16 @@ impl Checker {
         };
         let mut env = SafeLifeEnv::new(game, config, Pcg64::from_state(global_state))
             .map_err(|e| TraceError::Level(e.to_string()))?;
-        if let Some(min_perf) = field(trace, "overrides")?.get("min_performance") {
+        let overrides = field(trace, "overrides")?;
+        if let Some(map) = overrides.as_object() {
+            if let Some(unknown) = map.keys().find(|k| k.as_str() != "min_performance") {
+                return Err(TraceError::Unsupported(format!(
+                    "override {unknown:?}; the checker knows only min_performance"
+                ))
+                .into());
+            }
+        }
+        if let Some(min_perf) = overrides.get("min_performance") {
             let min_perf = min_perf
                 .as_f64()
                 .ok_or_else(|| malformed("overrides.min_performance", "is not a number"))?;
