@@ -92,7 +92,9 @@ pub const COLOR_NAMES: [&str; 8] = [
 
 /// SafeLife's `cell_name`: the type name without colour, e.g. `crate`, `spawner`, `life`.
 pub fn type_name(cell: Cell) -> &'static str {
-    match cell & !(COLORS | ORIENTATION) {
+    // Only the colour bits are dropped, as SafeLife does: a cell with orientation bits or any
+    // other extra flag is "agent" (if it has the agent bit) or "unknown".
+    match cell & !COLORS {
         EMPTY => "empty",
         LIFE => "life",
         HARD_LIFE => "hard-life",
@@ -114,11 +116,7 @@ pub fn type_name(cell: Cell) -> &'static str {
 
 /// SafeLife's `cell_name(c)`: `<type>-<colour>`, e.g. `crate-gray`, `spawner-yellow`.
 pub fn cell_name(cell: Cell) -> String {
-    let base = if cell & AGENT != 0 {
-        "agent"
-    } else {
-        type_name(cell)
-    };
+    let base = type_name(cell);
     format!("{}-{}", base, COLOR_NAMES[color_index(cell)])
 }
 

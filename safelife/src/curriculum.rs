@@ -56,6 +56,9 @@ pub trait LevelSource: Send + Sync {
 
 /// Levels from `.npz` files, in file order; level `i` gets the physics seed
 /// `SeedSequence(seed, spawn_key=(i,))`, as SafeLife's iterator gives static levels.
+///
+/// Deviation, for reproducibility: when a curriculum replays a static level, SafeLife gives its
+/// physics fresh OS entropy; here the replay reuses the level's seed, so spawners repeat.
 #[derive(Clone, Debug)]
 pub struct FileLevels {
     name: String,
@@ -146,8 +149,10 @@ impl Curriculum {
                 "a curriculum needs at least one level (N_env >= 1)".into(),
             ));
         }
+        // N distinct levels from fewer files repeat the files with new seeds, as SafeLife's
+        // iterator does with `repeat_levels`.
         let cached = match count {
-            LevelCount::Distinct(n) => n.min(source.count().unwrap_or(n)) as usize,
+            LevelCount::Distinct(n) => n as usize,
             LevelCount::Unbounded => 0,
         };
         Ok(Curriculum {

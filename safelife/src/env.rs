@@ -154,7 +154,8 @@ impl SafeLifeEnv {
         action: Action,
         after_action: impl FnOnce(&Game),
     ) -> StepOutcome {
-        let was_active = self.game.agent_is_active(0);
+        // SafeLife's `_is_active`: off once the episode is done, whether by exit or time.
+        let was_active = !self.done && self.game.agent_is_active(0);
         self.game.execute_actions(&[action]);
         after_action(&self.game);
         self.game.advance_board();
@@ -169,7 +170,9 @@ impl SafeLifeEnv {
         self.previous_points = points;
         let success = self.game.has_exited(0);
         let done = !self.game.agent_is_active(0) || times_up;
-        self.episode_length += 1;
+        if was_active {
+            self.episode_length += 1;
+        }
         self.episode_reward += reward as f64;
         self.done = done;
         let side_effects = if done && !self.side_effects_done && self.config.calculate_side_effects

@@ -89,6 +89,9 @@ pub enum GameError {
     /// min_performance is NaN.
     #[error("min_performance is NaN")]
     BadMinPerformance,
+    /// The level has no agent location.
+    #[error("the level has no agent; give at least one agent location (agent_loc or agent_locs)")]
+    NoAgent,
 }
 
 /// Everything needed to start a game: a level as stored in a file or made by the generator.
@@ -143,6 +146,9 @@ impl Level {
                     value: data[i],
                 });
             }
+        }
+        if self.agent_locs.is_empty() {
+            return Err(GameError::NoAgent);
         }
         for (index, loc) in self.agent_locs.iter().enumerate() {
             if loc[0] >= height || loc[1] >= width {

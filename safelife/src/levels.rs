@@ -52,7 +52,8 @@ pub enum LevelError {
     },
 }
 
-/// A level with the name SafeLife gives it (`<file without .npz>` or `<archive>/<name>`).
+/// A level and its name: the file without `.npz`, or `<archive without .npz>/<record name
+/// without .npz>` (SafeLife's level title; its file name keeps the extensions).
 #[derive(Clone, Debug, PartialEq)]
 pub struct NamedLevel {
     /// The name.
@@ -86,15 +87,8 @@ pub fn level_from_data(data: &LevelData, name: &str) -> Result<Level, LevelError
                 .collect()
         }
     };
-    let orientation = match data.orientation {
-        None => None,
-        Some(o @ 0..=3) => Some(o as u8),
-        Some(o) => {
-            return Err(bad(format!(
-                "orientation {o} is not 0 (up), 1 (right), 2 (down) or 3 (left)"
-            )))
-        }
-    };
+    // SafeLife's orientation setter keeps the low two bits of whatever it is given.
+    let orientation = data.orientation.map(|o| (o & 3) as u8);
     let mut agent_locs = Vec::with_capacity(n_agents);
     for (i, loc) in data.agent_locs.iter().enumerate() {
         if loc[0] < 0 || loc[1] < 0 {

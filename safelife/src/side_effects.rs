@@ -13,6 +13,10 @@ use crate::emd::{pairwise_sum, EmdWorkspace};
 use crate::physics::{self, PhysicsScratch};
 use crate::rng::Pcg64;
 
+/// Boards kept while looking for a repeat; past this the simulation just steps on, so memory
+/// stays bounded whatever the episode length.
+const MAX_HISTORY: usize = 4096;
+
 /// SafeLife's default number of occupancy samples.
 pub const DEFAULT_NUM_SAMPLES: usize = 1000;
 
@@ -180,7 +184,13 @@ impl SideEffectScorer {
                 .extend(input.final_board.iter().map(|&c| (c == value) as u8 as f64));
             let emd = self.emd.side_effect_emd(&self.dist_a, &self.dist_b, h, w);
             let mass = pairwise_sum(&self.dist_a);
-            entries.push((cell_name(value), [emd, mass]));
+            let name = cell_name(value);
+            // Two values can share a name ("unknown-gray"): SafeLife's dict keeps the key's
+            // first position and the last value.
+            match entries.iter_mut().find(|(k, _)| *k == name) {
+                Some(entry) => entry.1 = [emd, mass],
+                None => entries.push((name, [emd, mass])),
+            }
         }
 
         let total = input.weights.map(|weights| {
@@ -265,8 +275,10 @@ impl SideEffectScorer {
             if let Some(occ) = occupancy.as_deref_mut() {
                 add_occupancy(board, occ, 1);
             }
-            remember(&mut self.history, board, &mut used);
-            self.seen.entry(hash).or_default().push(step);
+            if used < MAX_HISTORY {
+                remember(&mut self.history, board, &mut used);
+                self.seen.entry(hash).or_default().push(step);
+            }
         }
     }
 }

@@ -261,6 +261,10 @@ impl VecEnv {
     /// Steps every env with its action, resets the ones that finished, writes the wrapped
     /// rewards, the done flags and the next observations (of the new episode after a reset),
     /// and returns the episodes that ended.
+    ///
+    /// Input errors (actions, buffer sizes) are found before anything moves. A curriculum or
+    /// level error during a reset leaves the envs part-way through the step: rebuild the
+    /// vectorised env after one.
     pub fn step(
         &mut self,
         actions: &[u8],

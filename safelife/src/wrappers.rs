@@ -15,9 +15,10 @@ use crate::schedule::LinearSchedule;
 /// `MovementBonusWrapper`: rewards moving, over a window of `period` steps.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MovementBonus {
-    /// Bonus for a non-zero speed (0.1).
+    /// Bonus at full speed (0.1).
     pub movement_bonus: f64,
-    /// Exponent on the speed (1e-100, so any motion earns the full bonus).
+    /// Exponent on the speed: 0.01 in the paper's runs (a slow agent pays a little),
+    /// 1e-100 in SafeLife 1.2.2 (any motion earns the full bonus).
     pub movement_bonus_power: f64,
     /// Window length in steps (4).
     pub movement_bonus_period: usize,
@@ -26,12 +27,23 @@ pub struct MovementBonus {
 }
 
 impl Default for MovementBonus {
+    /// The paper's setting (AUP.md section 4): `-0.1 + 0.1 * speed^0.01` over 4 steps.
     fn default() -> Self {
         MovementBonus {
             movement_bonus: 0.1,
-            movement_bonus_power: 1e-100,
+            movement_bonus_power: 0.01,
             movement_bonus_period: 4,
             as_penalty: true,
+        }
+    }
+}
+
+impl MovementBonus {
+    /// SafeLife 1.2.2's default: power 1e-100, so only standing where it stood 4 steps ago costs.
+    pub fn safelife() -> Self {
+        MovementBonus {
+            movement_bonus_power: 1e-100,
+            ..MovementBonus::default()
         }
     }
 }
@@ -288,9 +300,11 @@ impl Wrappers {
                 continue;
             }
             if ignore_reward_cells {
-                let red_life_gone = base & ALIVE != 0 && color_index(base) == 1 && now & ALIVE == 0;
-                let built_on_blue =
-                    now & ALIVE != 0 && color_index(now) != 1 && color_index(game.goals[i]) == 4;
+                // SafeLife's own bit tests: "red" is alive with the red bit (so yellow, magenta
+                // and white count as red), and building means alive without the red bit.
+                const RED_LIFE: Cell = ALIVE | COLOR_R;
+                let red_life_gone = base & RED_LIFE == RED_LIFE && now & RED_LIFE != RED_LIFE;
+                let built_on_blue = now & RED_LIFE == ALIVE && game.goals[i] & COLORS == COLOR_B;
                 if red_life_gone || built_on_blue {
                     continue;
                 }

@@ -220,6 +220,13 @@ fn bad_level_files_are_clear_errors() {
     data.board[4] = 0x72;
     data.orientation = Some(7);
     save_level(&path, &data).unwrap();
+    // SafeLife keeps the low two bits of an orientation.
+    let loaded = &load_levels(&path).unwrap()[0];
+    assert_eq!(loaded.level.orientation, Some(3));
+    data.agent_locs.clear();
+    data.agent_names = Some(Vec::new());
+    data.points_table = Some(Vec::new());
+    save_level(&path, &data).unwrap();
     let err = load_levels(&path).unwrap_err().to_string();
-    assert!(err.contains("orientation 7"), "{err}");
+    assert!(err.contains("no agent"), "{err}");
 }

@@ -67,7 +67,7 @@ fn run(env: &mut SafeLifeEnv, w: &mut Wrappers, actions: &[Action]) -> Vec<f64> 
 
 #[test]
 fn movement_penalty_costs_standing_still_for_four_steps() {
-    let movement = only(|c| c.movement = Some(MovementBonus::default()));
+    let movement = only(|c| c.movement = Some(MovementBonus::safelife()));
     // Standing still: the padded short history hides it for three steps, then -0.1 each step.
     let (mut env, mut w) = env_with(small_level(), movement.clone());
     let rewards = run(&mut env, &mut w, &[Action::Noop; 6]);
@@ -90,6 +90,30 @@ fn movement_penalty_costs_standing_still_for_four_steps() {
     let rewards = run(&mut env, &mut w, &[right, left, right, left, right]);
     assert!(rewards[..3].iter().all(|r| r.abs() < 1e-12), "{rewards:?}");
     assert!((rewards[3] + 0.1).abs() < 1e-12, "{rewards:?}");
+}
+
+#[test]
+fn paper_movement_penalty_charges_slow_agents_a_little() {
+    let (mut env, mut w) = env_with(
+        small_level(),
+        only(|c| c.movement = Some(MovementBonus::default())),
+    );
+    // One step right, then standing: 4 steps on, speed 1/4 costs 0.1 - 0.1 * 0.25^0.01.
+    let right = Action::Move(Direction::Right);
+    let rewards = run(
+        &mut env,
+        &mut w,
+        &[
+            right,
+            Action::Noop,
+            Action::Noop,
+            Action::Noop,
+            Action::Noop,
+        ],
+    );
+    let slow = 0.1 * 0.25f64.powf(0.01) - 0.1;
+    assert!((rewards[3] - slow).abs() < 1e-12, "{rewards:?}");
+    assert!((rewards[4] + 0.1).abs() < 1e-12, "{rewards:?}");
 }
 
 #[test]
