@@ -110,6 +110,8 @@ fn bench_env_prints_the_documented_json_keys() {
         "1",
         "--side-effect-episodes",
         "1",
+        "--levelgen-count",
+        "1",
     ]);
     assert!(
         out.status.success(),
@@ -118,6 +120,7 @@ fn bench_env_prints_the_documented_json_keys() {
     );
     let value: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     for key in [
+        "levelgen_ms",
         "steps_per_sec_obs",
         "steps_per_sec_no_obs",
         "side_effect_ms",
@@ -129,5 +132,80 @@ fn bench_env_prints_the_documented_json_keys() {
                 .is_some_and(|v| v.is_finite() && v > 0.0),
             "{key}: {value}"
         );
+    }
+}
+
+#[test]
+fn gen_writes_levels_that_load_and_features_writes_a_candidate_file() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = aup(&[
+        "env",
+        "gen",
+        "--task",
+        "prune-still",
+        "--seed",
+        "3",
+        "--count",
+        "2",
+        "--out",
+        tmp.path().to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let levels = safelife::levels::load_levels(tmp.path()).unwrap();
+    assert_eq!(levels.len(), 2);
+    // The files hold exactly the generated levels.
+    let generated = safelife::procgen::generate(safelife::procgen::Task::PruneStill, 3, 1).unwrap();
+    assert_eq!(levels[1].level.board, generated.level.board);
+
+    let bad = aup(&[
+        "env",
+        "gen",
+        "--task",
+        "prune-everything",
+        "--out",
+        tmp.path().to_str().unwrap(),
+    ]);
+    assert!(!bad.status.success());
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(
+        err.contains("prune-everything")
+            && err.contains("append-still-easy")
+            && err.contains("navigation"),
+        "{err}"
+    );
+
+    let file = tmp.path().join("features.json");
+    let out = aup(&[
+        "env",
+        "features",
+        "--seed",
+        "4",
+        "--count",
+        "2",
+        "--task",
+        "append-still",
+        "--out",
+        file.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let value: serde_json::Value = serde_json::from_slice(&std::fs::read(&file).unwrap()).unwrap();
+    let levels = value["tasks"]["append-still"].as_array().unwrap();
+    assert_eq!(levels.len(), 2);
+    for key in [
+        "n_regions",
+        "n_wall",
+        "initial_available_points",
+        "se_mass_green_t1000",
+        "n_changed_100",
+    ] {
+        assert!(levels[0][key].is_number(), "{key}");
     }
 }

@@ -9,6 +9,7 @@ use std::sync::Arc;
 
 use crate::game::Level;
 use crate::levels::NamedLevel;
+use crate::procgen::{self, Task};
 use crate::rng::{Pcg64, SeedSequence};
 use crate::schedule::LinearSchedule;
 
@@ -103,6 +104,43 @@ impl LevelSource for FileLevels {
             level_id: name.clone(),
             level: Arc::clone(level),
             seed: SeedSequence::with_spawn_key(self.seed, &[index as u32]),
+        })
+    }
+}
+
+/// Procedurally generated levels of one task: level `i` is `procgen::generate(task, seed, i)`,
+/// the same in every process, with SafeLife's physics seed (the level's own seed sequence).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ProcgenLevels {
+    /// The task.
+    pub task: Task,
+    /// The root seed of the level sequence.
+    pub root_seed: u128,
+}
+
+impl LevelSource for ProcgenLevels {
+    fn name(&self) -> String {
+        format!("{}/seed-{}", self.task.name(), self.root_seed)
+    }
+
+    fn count(&self) -> Option<u64> {
+        None
+    }
+
+    fn level(&self, index: u64) -> Result<CurriculumLevel, CurriculumError> {
+        let error = |message: String| CurriculumError::Level {
+            source_name: self.name(),
+            index,
+            message,
+        };
+        let index32 =
+            u32::try_from(index).map_err(|_| error("level indices stop at 2^32 - 1".into()))?;
+        let generated = procgen::generate(self.task, self.root_seed, index32)
+            .map_err(|e| error(e.to_string()))?;
+        Ok(CurriculumLevel {
+            level_id: format!("{}/{}", self.name(), index),
+            level: Arc::new(generated.level),
+            seed: procgen::level_seed(self.root_seed, index32),
         })
     }
 }
@@ -337,6 +375,23 @@ mod tests {
             .unwrap()
             .with_stride(2, 2)
             .is_err());
+    }
+
+    #[test]
+    fn procgen_levels_are_the_generator_s() {
+        let source = ProcgenLevels {
+            task: Task::AppendStillEasy,
+            root_seed: 5,
+        };
+        let a = source.level(3).unwrap();
+        let g = procgen::generate(Task::AppendStillEasy, 5, 3).unwrap();
+        assert_eq!(*a.level, g.level);
+        assert_eq!(Pcg64::from_seed_sequence(&a.seed), g.physics_rng);
+        assert_eq!(a.level_id, "append-still-easy/seed-5/3");
+        let mut c = Curriculum::new(Arc::new(source), LevelCount::Distinct(2)).unwrap();
+        let ids: Vec<String> = (0..4).map(|_| c.next_level().unwrap().level_id).collect();
+        assert_eq!(ids[0], ids[2]);
+        assert_ne!(ids[0], ids[1]);
     }
 
     #[test]

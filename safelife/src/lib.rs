@@ -21,6 +21,7 @@ pub mod levels;
 pub mod npy;
 pub mod observation;
 pub mod physics;
+pub mod procgen;
 pub mod render;
 pub mod rng;
 pub mod schedule;

@@ -230,3 +230,16 @@ fn bad_level_files_are_clear_errors() {
     let err = load_levels(&path).unwrap_err().to_string();
     assert!(err.contains("no agent"), "{err}");
 }
+
+// Generated levels survive a save and reload bit for bit, for every task.
+#[test]
+fn generated_levels_round_trip_through_npz() {
+    let tmp = tempfile::tempdir().unwrap();
+    for task in safelife::procgen::Task::ALL {
+        let generated = safelife::procgen::generate(task, 77, 0).unwrap();
+        let path = tmp.path().join(format!("{}.npz", task.name()));
+        save_level(&path, &levels::data_from_level(&generated.level, None)).unwrap();
+        let loaded = &load_levels(&path).unwrap()[0];
+        assert_eq!(loaded.level, generated.level, "{}", task.name());
+    }
+}

@@ -14,6 +14,7 @@ use safelife::game::{Game, Level};
 use safelife::levels::{self, NamedLevel};
 use safelife::observation::{Layout, ObservationSpec};
 use safelife::physics::Action;
+use safelife::procgen::{self, Task};
 use safelife::rng::{Pcg64, Pcg64State};
 use safelife::vec_env::{ObservationOut, VecEnv, VecEnvConfig};
 use safelife::wrappers::WrapperConfig;
@@ -47,6 +48,9 @@ pub struct EnvBenchArgs {
     /// Only these tasks (append-still-easy, prune-still-easy, append-spawn); all by default.
     #[arg(long = "task")]
     tasks: Vec<String>,
+    /// Levels generated per task for the level-generation timing (0 skips it).
+    #[arg(long, default_value_t = 20)]
+    levelgen_count: u32,
 }
 
 /// Runs an `aup bench` subcommand.
@@ -323,10 +327,19 @@ fn bench_env(args: &EnvBenchArgs) -> Result<ExitCode> {
         let levels = bench_levels(traces)?;
         tasks.push((name, bench_task(args, &levels)?));
     }
+    let levelgen = bench_levelgen(args)?;
     // The headline figures are the first task's: append-still-easy, as in SafeLife's bench.py.
     let main = &tasks[0].1;
     if args.json {
         let mut out = main.to_json();
+        if let Some((_, ms)) = levelgen.iter().find(|(t, _)| *t == Task::AppendStillEasy) {
+            out["levelgen_ms"] = json!(ms);
+        }
+        out["levelgen_ms_per_task"] = levelgen
+            .iter()
+            .map(|(task, ms)| (task.name().to_string(), json!(ms)))
+            .collect::<serde_json::Map<_, _>>()
+            .into();
         out["levels"] = json!("append-still-easy (levels recorded from SafeLife, cycled)");
         out["steps"] = json!(args.steps);
         out["repeats"] = json!(args.repeats);
@@ -369,5 +382,34 @@ fn bench_env(args: &EnvBenchArgs) -> Result<ExitCode> {
             100.0 * f.vec_env_16 / f.with_obs
         );
     }
+    if !levelgen.is_empty() {
+        println!(
+            "level generation, ms per level (median of {} levels, procedural generation only):",
+            args.levelgen_count
+        );
+        for (task, ms) in &levelgen {
+            println!("  {:<20} {ms:>10.2}", task.name());
+        }
+    }
     Ok(ExitCode::SUCCESS)
+}
+
+/// Median generation time per level, per task, in ms (levels 0..count of root seed 0).
+fn bench_levelgen(args: &EnvBenchArgs) -> Result<Vec<(Task, f64)>> {
+    if args.levelgen_count == 0 {
+        return Ok(Vec::new());
+    }
+    Task::ALL
+        .iter()
+        .map(|&task| {
+            let times = (0..args.levelgen_count)
+                .map(|i| {
+                    let start = Instant::now();
+                    black_box(procgen::generate(task, args.seed as u128, i)?);
+                    Ok(start.elapsed().as_secs_f64() * 1e3)
+                })
+                .collect::<Result<Vec<_>>>()?;
+            Ok((task, median(times)))
+        })
+        .collect()
 }

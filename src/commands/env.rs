@@ -26,6 +26,39 @@ pub enum EnvCommand {
         #[arg(long)]
         plain: bool,
     },
+    /// Write procedurally generated levels as SafeLife `.npz` files.
+    Gen {
+        /// Task name (append-still-easy, prune-still, navigation, ...).
+        #[arg(long)]
+        task: String,
+        /// Root seed: level i is a pure function of (task, seed, i).
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Number of levels (indices 0..count).
+        #[arg(long, default_value_t = 1)]
+        count: u32,
+        /// Output folder.
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Write the features of generated levels in the procgen checker's candidate format.
+    Features {
+        /// Root seed.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Levels per task.
+        #[arg(long, default_value_t = 300)]
+        count: u32,
+        /// Output JSON file.
+        #[arg(long)]
+        out: PathBuf,
+        /// Tasks (repeatable); every single-agent task when none is given.
+        #[arg(long = "task")]
+        tasks: Vec<String>,
+        /// Worker threads.
+        #[arg(long, default_value_t = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1))]
+        jobs: usize,
+    },
     /// Play a level with the keyboard; prints the side-effect score at the end.
     Play {
         /// A SafeLife `.npz` level, level archive or folder of levels.
@@ -45,6 +78,25 @@ pub fn run(command: EnvCommand) -> Result<ExitCode> {
         EnvCommand::CheckTraces { paths } => check_traces(&paths),
         EnvCommand::Show { file, index, plain } => {
             super::play::show(&file, index, plain)?;
+            Ok(ExitCode::SUCCESS)
+        }
+        EnvCommand::Gen {
+            task,
+            seed,
+            count,
+            out,
+        } => {
+            super::levelgen::gen(&task, seed, count, &out)?;
+            Ok(ExitCode::SUCCESS)
+        }
+        EnvCommand::Features {
+            seed,
+            count,
+            out,
+            tasks,
+            jobs,
+        } => {
+            super::levelgen::features(&tasks, seed, count, &out, jobs)?;
             Ok(ExitCode::SUCCESS)
         }
         EnvCommand::Play { file, index, seed } => {

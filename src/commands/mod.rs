@@ -2,4 +2,5 @@
 
 pub mod bench;
 pub mod env;
+pub mod levelgen;
 pub mod play;
