@@ -41,8 +41,15 @@ for task in ("append-still-easy", "prune-still-easy"):
     ]
     for label, theirs, ours in rows:
         ratio = theirs / ours if "ms" in label else ours / theirs
-        print(f"{task:<20}{label:<44}{theirs:>12.1f}{ours:>14.3f}{ratio:>8.0f}x")
+        digits = 3 if "ms" in label else 0
+        print(f"{task:<20}{label:<44}{theirs:>12.1f}{ours:>14.{digits}f}{ratio:>8.0f}x")
+    theirs, ours = s["reset_ms"], aup["levelgen_ms_per_task"][task]
+    label = "level generation, ms per level"
+    print(f"{task:<20}{label:<44}{theirs:>12.1f}{ours:>14.2f}{theirs / ours:>8.0f}x")
 theirs, ours = spawn["side_effect_ms"], aup["tasks"]["append-spawn"]["side_effect_ms"]
 label = "side-effect score, ms (lower is better)"
-print(f"{'append-spawn':<20}{label:<44}{theirs:>12.1f}{ours:>14.1f}{theirs / ours:>8.0f}x")
+print(f"{'append-spawn':<20}{label:<44}{theirs:>12.1f}{ours:>14.2f}{theirs / ours:>8.0f}x")
+for task in ("append-still-easy", "prune-still-easy", "append-spawn"):
+    a = aup["tasks"][task]
+    print(f"{task:<20}16-env vectorised env / one env, packed obs  {a['vec_env_16_ratio_to_single']:>34.0%}")
 PY

@@ -216,6 +216,7 @@ fn median(mut values: Vec<f64>) -> f64 {
 /// Every figure for one task.
 struct TaskFigures {
     vec_env_16: f64,
+    vec_env_16_ratio: f64,
     no_obs: f64,
     with_obs: f64,
     with_unpack: f64,
@@ -242,7 +243,7 @@ impl TaskFigures {
             "steps_per_sec_default_env_with_side_effects": self.default_env,
             "side_effect_ms": self.side_effect_ms,
             "vec_env_16_steps_per_sec_obs": self.vec_env_16,
-            "vec_env_16_ratio_to_single": self.vec_env_16 / self.with_obs,
+            "vec_env_16_ratio_to_single": self.vec_env_16_ratio,
         })
     }
 }
@@ -271,11 +272,19 @@ fn bench_task(args: &EnvBenchArgs, levels: &[(Level, Pcg64State)]) -> Result<Tas
         ObsMode::Packed,
     )?;
 
-    let vec_env_16 = median(
-        (0..args.repeats)
-            .map(|r| run_vec_env(levels, &training, 16, args.steps, args.seed + r as u64))
-            .collect::<Result<Vec<_>>>()?,
-    );
+    // The vectorised env against one env, measured in pairs back to back so that the
+    // machine's noise hits both sides of each ratio alike.
+    let mut vec_rates = Vec::new();
+    let mut vec_ratios = Vec::new();
+    for r in 0..args.repeats {
+        let seed = args.seed + r as u64;
+        let single = run_steps(levels, &training, args.steps, seed, ObsMode::Packed)?.steps_per_sec;
+        let vectorised = run_vec_env(levels, &training, 16, args.steps, seed)?;
+        vec_rates.push(vectorised);
+        vec_ratios.push(vectorised / single);
+    }
+    let vec_env_16 = median(vec_rates);
+    let vec_env_16_ratio = median(vec_ratios);
 
     // Side effects after full 1000-step random episodes, as the env scores them.
     let mut actions = Pcg64::from_seed(args.seed as u128 + 17);
@@ -299,6 +308,7 @@ fn bench_task(args: &EnvBenchArgs, levels: &[(Level, Pcg64State)]) -> Result<Tas
     }
     Ok(TaskFigures {
         vec_env_16,
+        vec_env_16_ratio,
         no_obs,
         with_obs,
         with_unpack,
@@ -377,9 +387,9 @@ fn bench_env(args: &EnvBenchArgs) -> Result<ExitCode> {
             f.side_effect_ms
         );
         println!(
-            "  16-env vectorised env, packed obs    {:>12.0}   ({:.0}% of one env)",
+            "  16-env vectorised env, packed obs    {:>12.0}   ({:.0}% of one env, paired runs)",
             f.vec_env_16,
-            100.0 * f.vec_env_16 / f.with_obs
+            100.0 * f.vec_env_16_ratio
         );
     }
     if !levelgen.is_empty() {
