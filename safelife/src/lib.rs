@@ -1,13 +1,19 @@
-//! SafeLife 1.2.2 in Rust: exact physics, observations, side effects and level files.
+//! SafeLife 1.2.2 in Rust: exact physics, observations, side effects, level files and
+//! procedural levels, with SafeLife's reward wrappers, curricula and a vectorised env.
 //!
 //! # Layout
 //! - [`cell`]: the bit flags of a cell and the named cell types.
 //! - [`rng`]: numpy-compatible `SeedSequence`, `PCG64` and `Generator` methods.
-//! - [`physics`]: the board update and the agent actions.
+//! - [`physics`]: the board update and the agent actions; [`bitboard`]: the bit-parallel rule.
 //! - [`game`]: a running game: board, goals, agents, points, exit.
 //! - [`env`]: the single-agent environment: step order, rewards, termination.
 //! - [`observation`]: the egocentric view, packed bit planes, f32 unpacking.
+//! - [`render`] and [`text`]: RGB images (and the aux frame) and terminal drawings.
 //! - [`side_effects`] and [`emd`]: the side-effect score and its exact EMD.
+//! - [`npy`], [`level_file`], [`levels`]: SafeLife's `.npz` level files.
+//! - [`procgen`]: procedural generation of every single-agent task.
+//! - [`schedule`], [`wrappers`]: SafeLife's reward wrappers and their schedules.
+//! - [`curriculum`] and [`vec_env`]: where levels come from, and K envs with auto-reset.
 //! - [`trace`]: replay of golden traces recorded from the real SafeLife.
 
 pub mod bitboard;

@@ -478,8 +478,12 @@ mod tests {
     #[test]
     fn pack_then_unpack_matches_direct_build() {
         let (h, w) = (7, 9);
-        let board: Vec<Cell> = (0..h * w).map(|i| (i as u16 * 7919) & !UNUSED).collect();
-        let goals: Vec<Cell> = (0..h * w).map(|i| ((i as u16 * 31) & 7) << 9).collect();
+        let board: Vec<Cell> = (0..h * w)
+            .map(|i| (i as u16).wrapping_mul(7919) & !UNUSED)
+            .collect();
+        let goals: Vec<Cell> = (0..h * w)
+            .map(|i| ((i as u16).wrapping_mul(31) & 7) << 9)
+            .collect();
         for spec in [ObservationSpec::env_default(), ObservationSpec::training()] {
             let mut builder = ObservationBuilder::new(spec.clone()).unwrap();
             let mut packed = vec![0u8; spec.packed_len()];
