@@ -36,11 +36,11 @@ const LIFE_RGB: [Rgb; 8] = [
 ];
 
 const BACKGROUND: Rgb = [18, 18, 22];
-const WALL_RGB: Rgb = [95, 85, 75];
+const WALL_RGB: Rgb = [120, 120, 128];
 const CRATE_RGB: Rgb = [150, 105, 55];
 const TREE_RGB: Rgb = [35, 110, 40];
 const AGENT_RGB: Rgb = [250, 250, 250];
-const EXIT_CLOSED: Rgb = [70, 70, 90];
+const EXIT_CLOSED: Rgb = [120, 40, 40];
 const EXIT_OPEN: Rgb = [240, 60, 60];
 
 fn tint(color: Rgb, amount: f32) -> Rgb {
@@ -90,7 +90,8 @@ pub fn render(board: &[Cell], goals: &[Cell], height: usize, width: usize) -> Rg
 
 fn draw_cell(cell: Cell, goal: Cell, row: usize, col: usize, image: &mut RgbImage) {
     let goal_color = color_index(goal);
-    let background = if goal_color == 0 {
+    // White goals only mark the buffer between regions; like the observation, leave them out.
+    let background = if goal_color == 0 || goal_color == 7 {
         BACKGROUND
     } else {
         tint(LIFE_RGB[goal_color], 0.3)

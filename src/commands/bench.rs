@@ -2,11 +2,11 @@
 
 use std::hint::black_box;
 use std::process::ExitCode;
+use std::sync::Arc;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
-use std::sync::Arc;
 
 use safelife::curriculum::{Curriculum, FileLevels, LevelCount, LevelStream};
 use safelife::env::{EnvConfig, SafeLifeEnv};
