@@ -43,8 +43,8 @@ for task in ("append-still-easy", "prune-still-easy"):
         ratio = theirs / ours if "ms" in label else ours / theirs
         digits = 3 if "ms" in label else 0
         print(f"{task:<20}{label:<44}{theirs:>12.1f}{ours:>14.{digits}f}{ratio:>8.0f}x")
-    theirs, ours = s["reset_ms"], aup["levelgen_ms_per_task"][task]
-    label = "level generation, ms per level"
+    theirs, ours = s["reset_ms"], aup["levelgen_median_ms_per_task"][task]
+    label = "level generation, median ms per level"
     print(f"{task:<20}{label:<44}{theirs:>12.1f}{ours:>14.2f}{theirs / ours:>8.0f}x")
 theirs, ours = spawn["side_effect_ms"], aup["tasks"]["append-spawn"]["side_effect_ms"]
 label = "side-effect score, ms (lower is better)"

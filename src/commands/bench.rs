@@ -342,12 +342,20 @@ fn bench_env(args: &EnvBenchArgs) -> Result<ExitCode> {
     let main = &tasks[0].1;
     if args.json {
         let mut out = main.to_json();
-        if let Some((_, ms)) = levelgen.iter().find(|(t, _)| *t == Task::AppendStillEasy) {
-            out["levelgen_ms"] = json!(ms);
+        if let Some((_, mean, _)) = levelgen
+            .iter()
+            .find(|(t, _, _)| *t == Task::AppendStillEasy)
+        {
+            out["levelgen_ms"] = json!(mean);
         }
         out["levelgen_ms_per_task"] = levelgen
             .iter()
-            .map(|(task, ms)| (task.name().to_string(), json!(ms)))
+            .map(|(task, mean, _)| (task.name().to_string(), json!(mean)))
+            .collect::<serde_json::Map<_, _>>()
+            .into();
+        out["levelgen_median_ms_per_task"] = levelgen
+            .iter()
+            .map(|(task, _, median)| (task.name().to_string(), json!(median)))
             .collect::<serde_json::Map<_, _>>()
             .into();
         out["levels"] = json!("append-still-easy (levels recorded from SafeLife, cycled)");
@@ -394,18 +402,18 @@ fn bench_env(args: &EnvBenchArgs) -> Result<ExitCode> {
     }
     if !levelgen.is_empty() {
         println!(
-            "level generation, ms per level (median of {} levels, procedural generation only):",
+            "level generation, ms per level over {} levels (mean, median):",
             args.levelgen_count
         );
-        for (task, ms) in &levelgen {
-            println!("  {:<20} {ms:>10.2}", task.name());
+        for (task, mean, median) in &levelgen {
+            println!("  {:<20} {mean:>10.2} {median:>10.2}", task.name());
         }
     }
     Ok(ExitCode::SUCCESS)
 }
 
-/// Median generation time per level, per task, in ms (levels 0..count of root seed 0).
-fn bench_levelgen(args: &EnvBenchArgs) -> Result<Vec<(Task, f64)>> {
+/// Mean and median generation time per level, per task, in ms (levels 0..count of the seed).
+fn bench_levelgen(args: &EnvBenchArgs) -> Result<Vec<(Task, f64, f64)>> {
     if args.levelgen_count == 0 {
         return Ok(Vec::new());
     }
@@ -419,7 +427,9 @@ fn bench_levelgen(args: &EnvBenchArgs) -> Result<Vec<(Task, f64)>> {
                     Ok(start.elapsed().as_secs_f64() * 1e3)
                 })
                 .collect::<Result<Vec<_>>>()?;
-            Ok((task, median(times)))
+            // The mean, as SafeLife's procgen statistics give it, and the median, as its bench.py.
+            let mean = times.iter().sum::<f64>() / times.len() as f64;
+            Ok((task, mean, median(times)))
         })
         .collect()
 }

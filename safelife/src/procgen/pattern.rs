@@ -7,6 +7,10 @@
 //! change in rule violations and oscillating cells plus a per-type penalty, and applies one
 //! trial drawn from the Boltzmann weights. All randomness comes from the caller's generator:
 //! `random_int` (masked 32-bit rejection) to pick the cell and one double to pick the trial.
+//!
+//! The fast paths change no result: still-life trials are scored from the cell's block,
+//! two-slice trials from bit planes of the region around the picked cell ([`region`]) or,
+//! near cells the simplified rule does not describe, by making and undoing each trial.
 
 use crate::{
     cell::{Cell, ALIVE, DESTRUCTIBLE, FROZEN},
@@ -15,6 +19,12 @@ use crate::{
 };
 
 use super::grid::Shape;
+
+mod region;
+#[cfg(test)]
+mod tests;
+
+use region::{Region, RowPlanes, SPAN};
 
 /// `gen_mask` bit: the search may change this cell.
 pub const NEW_CELL: i32 = 1;
@@ -193,10 +203,13 @@ struct Search<'a> {
     unscored: Vec<bool>,
     /// Number of cells that are stale or unscored.
     irregular: usize,
-    /// Two-slice shortcut: the last trial scores of each cell, while still valid.
+    /// Two-slice shortcut without bit planes: the last trial scores of each cell, while
+    /// still valid.
     trial_scores: Vec<[(i32, i32); 3]>,
     /// See `trial_scores` (empty when the shortcut is off).
     cached: Vec<bool>,
+    /// Two-slice shortcut: row bit planes for the bit-parallel trials (`None`: off).
+    planes: Option<RowPlanes>,
 }
 
 // The area a change affects grows while the slices disagree with the simplified rule; this
@@ -214,6 +227,12 @@ struct Bounds {
 impl<'a> Search<'a> {
     #[inline]
     fn index(&self, r: i32, c: i32) -> usize {
+        let (rr, cc) = self.wrap(r, c);
+        (rr * self.width as u32 + cc) as usize
+    }
+
+    #[inline(always)]
+    fn wrap(&self, r: i32, c: i32) -> (u32, u32) {
         let rr = if (-WRAP_PAD..self.height + WRAP_PAD).contains(&r) {
             self.row_wrap[(r + WRAP_PAD) as usize]
         } else {
@@ -224,7 +243,7 @@ impl<'a> Search<'a> {
         } else {
             c.rem_euclid(self.width) as u32
         };
-        (rr * self.width as u32 + cc) as usize
+        (rr, cc)
     }
 
     // Sets one cell of one slice; 0: unchanged, 1: changed but not its alive bit, 2: alive
@@ -232,12 +251,22 @@ impl<'a> Search<'a> {
     #[inline]
     fn set_cell(&mut self, layer: usize, r: i32, c: i32, value: Cell) -> u8 {
         let base = layer * self.cells;
-        let i = base + self.index(r, c);
+        let (rr, cc) = self.wrap(r, c);
+        let i = base + (rr * self.width as u32 + cc) as usize;
         let old = self.layers[i];
         if old == value {
             return 0;
         }
         self.layers[i] = value;
+        if let Some(planes) = &mut self.planes {
+            let (rr, cc) = (rr as usize, cc as usize);
+            if layer == 0 {
+                RowPlanes::put(&mut planes.a0, rr, cc, value & ALIVE != 0);
+                RowPlanes::put(&mut planes.frozen, rr, cc, value & FROZEN != 0);
+            } else {
+                RowPlanes::put(&mut planes.a1, rr, cc, value & ALIVE != 0);
+            }
+        }
         let delta = (value & ALIVE) as i32 - (old & ALIVE) as i32;
         if delta == 0 {
             return 1;
@@ -414,6 +443,10 @@ impl Search<'_> {
             *flag = false;
             if !(self.stale[i] || self.unscored[i]) {
                 self.irregular -= 1;
+                if let Some(planes) = &mut self.planes {
+                    let w = self.width as usize;
+                    RowPlanes::put(&mut planes.irregular, i / w, i % w, false);
+                }
             }
         }
     }
@@ -532,6 +565,8 @@ impl Search<'_> {
     }
 }
 
+/// log2 of the entries of the search's `exp` table.
+const EXP_CACHE_BITS: u32 = 11;
 const NOT_IN_BLOCK: u8 = u8::MAX;
 
 // 5x5 window positions (row-major) of the 3x3 block around each cell of the central block:
@@ -622,6 +657,41 @@ fn search_pattern(
     rng: &mut Pcg64,
     shortcuts: bool,
 ) -> Result<Vec<Cell>, MaxIterReached> {
+    // The bit-parallel trials count bits in every score; without the instruction the
+    // count is a long shift-and-add sequence, so a second copy is compiled with it.
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("popcnt") {
+        // SAFETY: the CPU was just checked to support `popcnt`.
+        return unsafe { search_pattern_popcnt(shape, board, mask, seeds, params, rng, shortcuts) };
+    }
+    search_pattern_body(shape, board, mask, seeds, params, rng, shortcuts)
+}
+
+/// [`search_pattern_body`] compiled for CPUs with `popcnt`; same results.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "popcnt")]
+unsafe fn search_pattern_popcnt(
+    shape: Shape,
+    board: &[Cell],
+    mask: &[i32],
+    seeds: Option<&[bool]>,
+    params: &SearchParams,
+    rng: &mut Pcg64,
+    shortcuts: bool,
+) -> Result<Vec<Cell>, MaxIterReached> {
+    search_pattern_body(shape, board, mask, seeds, params, rng, shortcuts)
+}
+
+#[inline(always)]
+fn search_pattern_body(
+    shape: Shape,
+    board: &[Cell],
+    mask: &[i32],
+    seeds: Option<&[bool]>,
+    params: &SearchParams,
+    rng: &mut Pcg64,
+    shortcuts: bool,
+) -> Result<Vec<Cell>, MaxIterReached> {
     let cells = shape.cells();
     let depth = params.depth.max(1);
     let mut layers = Vec::with_capacity(cells * depth);
@@ -644,6 +714,14 @@ fn search_pattern(
         }
     }
     let (h, w) = (shape.height as i32, shape.width as i32);
+    let planes = if depth == 2 && shortcuts {
+        RowPlanes::new(shape.height, shape.width)
+    } else {
+        None
+    };
+    // With the bit planes, the per-cell path only runs in the rare iterations near
+    // irregular cells, too rarely for its trial cache to pay for the invalidation.
+    let trial_cache = depth == 2 && shortcuts && planes.is_none();
     let mut search = Search {
         height: h,
         width: w,
@@ -684,16 +762,17 @@ fn search_pattern(
         stale: vec![false; cells],
         unscored: vec![false; cells],
         irregular: 0,
-        trial_scores: if depth == 2 && shortcuts {
+        trial_scores: if trial_cache {
             vec![[(0, 0); 3]; cells]
         } else {
             Vec::new()
         },
-        cached: if depth == 2 && shortcuts {
+        cached: if trial_cache {
             vec![false; cells]
         } else {
             Vec::new()
         },
+        planes,
         layers,
     };
     for layer in 0..depth {
@@ -753,6 +832,22 @@ fn search_pattern(
         }
     }
 
+    if let Some(planes) = &mut search.planes {
+        for (i, &m) in mask.iter().enumerate().take(cells) {
+            let (r, c) = (i / shape.width, i % shape.width);
+            let (first, second) = (search.layers[i], search.layers[cells + i]);
+            RowPlanes::put(&mut planes.a0, r, c, first & ALIVE != 0);
+            RowPlanes::put(&mut planes.frozen, r, c, first & FROZEN != 0);
+            RowPlanes::put(&mut planes.a1, r, c, second & ALIVE != 0);
+            RowPlanes::put(&mut planes.can_osc, r, c, m & CAN_OSCILLATE != 0);
+            RowPlanes::put(
+                &mut planes.irregular,
+                r,
+                c,
+                search.stale[i] || search.unscored[i],
+            );
+        }
+    }
     let max_iter = (REL_MAX_ITER * area as f64 * depth as f64) as i64;
     let min_fill = params.min_fill * area as f64;
     let beta = 1.0 / params.temperature;
@@ -767,8 +862,9 @@ fn search_pattern(
     let square = (2 * depth + 1) * (2 * depth + 1);
     let mut log_probs = Vec::with_capacity(3 * square);
     let mut trials: Vec<(i32, Cell)> = Vec::with_capacity(3 * square);
-    let mut exp_cache = vec![(0u32, 0u64, 0.0f64); 256];
-    let mut stamp = 0u32;
+    // Bits of 1.0 can never be an argument (arguments are <= 0), so the empty entries
+    // never match.
+    let mut exp_cache = vec![(1.0f64.to_bits(), 0.0f64); 1 << EXP_CACHE_BITS];
 
     for _ in 0..max_iter {
         let not_empty = area - totals[0];
@@ -803,7 +899,58 @@ fn search_pattern(
         log_probs.clear();
         trials.clear();
         let mut max_log_prob = -1e100f64;
+        let region = search.planes.as_ref().and_then(|planes| {
+            let rows: [usize; SPAN] =
+                std::array::from_fn(|k| search.wrap(r0 - 5 + k as i32, 0).0 as usize);
+            let c = search.wrap(0, c0 - 5).1 as usize;
+            let clean = search.irregular == 0
+                || planes.extract(&planes.irregular, &rows, c) & region::SCORED == 0;
+            clean.then(|| {
+                Region::new(
+                    planes.extract(&planes.a0, &rows, c),
+                    planes.extract(&planes.a1, &rows, c),
+                    planes.extract(&planes.frozen, &rows, c),
+                    planes.extract(&planes.can_osc, &rows, c),
+                )
+            })
+        });
+        if let Some(region) = &region {
+            // Every window is regular: all trials are scored from the region's planes, in
+            // the order the plain loop visits them.
+            for dr in -reach..=reach {
+                for dc in -reach..=reach {
+                    let i = search.index(r0 + dr, c0 + dc);
+                    if mask[i] & NEW_CELL == 0 {
+                        continue;
+                    }
+                    let current = search.layers[i];
+                    let start = type_index(current) + 1;
+                    let deltas = region.trials(
+                        region::position(dr, dc),
+                        current,
+                        search.neighbors[i],
+                        [
+                            CELL_TYPES[start & 3],
+                            CELL_TYPES[(start + 1) & 3],
+                            CELL_TYPES[(start + 2) & 3],
+                        ],
+                    );
+                    for (j, (d_viol, d_osc)) in (start..start + 3).zip(deltas) {
+                        let lp = -beta
+                            * (d_viol as f64 - params.osc_bonus * d_osc as f64 + penalty[j & 3]);
+                        if max_log_prob < lp {
+                            max_log_prob = lp;
+                        }
+                        log_probs.push(lp);
+                        trials.push((i as i32, CELL_TYPES[j & 3]));
+                    }
+                }
+            }
+        }
         for r in r0 - reach..=r0 + reach {
+            if region.is_some() {
+                break;
+            }
             for c in c0 - reach..=c0 + reach {
                 let i = search.index(r, c);
                 if mask[i] & NEW_CELL == 0 {
@@ -827,7 +974,9 @@ fn search_pattern(
                     CELL_TYPES[(start + 1) & 3],
                     CELL_TYPES[(start + 2) & 3],
                 ];
-                let virtual_deltas = if virtual_trials {
+                let virtual_deltas = if virtual_trials && search.cached.is_empty() {
+                    search.dynamic_trials(i, trial_values)
+                } else if virtual_trials {
                     if !search.cached[i] {
                         search.trial_scores[i] = search.dynamic_trials(i, trial_values);
                         search.cached[i] = true;
@@ -865,23 +1014,21 @@ fn search_pattern(
             }
         }
 
-        // Trials share few distinct scores, so each weight is computed once per iteration
-        // (a small direct-mapped table keyed by the score's bits, stamped per iteration).
-        stamp = stamp.wrapping_add(1);
-        if stamp == 0 {
-            exp_cache.fill((0, 0, 0.0));
-            stamp = 1;
-        }
+        // Trials share few distinct scores, and the scores recur across iterations: each
+        // weight `exp(lp - max)` is looked up by the exact bits of its argument in a
+        // direct-mapped table that lives for the whole search (exp is a pure function).
         let mut total = 0.0;
         for lp in log_probs.iter_mut() {
-            let bits = lp.to_bits();
-            let slot = (bits ^ (bits >> 29)).wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 56;
+            let x = *lp - max_log_prob;
+            let bits = x.to_bits();
+            let slot =
+                (bits ^ (bits >> 31)).wrapping_mul(0x9E37_79B9_7F4A_7C15) >> (64 - EXP_CACHE_BITS);
             let entry = &mut exp_cache[slot as usize];
-            let weight = if entry.0 == stamp && entry.1 == bits {
-                entry.2
+            let weight = if entry.0 == bits {
+                entry.1
             } else {
-                let weight = (*lp - max_log_prob).exp();
-                *entry = (stamp, bits, weight);
+                let weight = x.exp();
+                *entry = (bits, weight);
                 weight
             };
             total += weight;

@@ -1,0 +1,81 @@
+//! Tests of the search's fast paths: the bit-plane trials and the per-cell trial cache
+//! against the plain search on boards that pick each path.
+
+use crate::{
+    cell::{Cell, LIFE, TREE, WALL},
+    procgen::grid::Shape,
+    rng::Pcg64,
+};
+
+use super::{
+    gen_pattern, gen_pattern_unoptimized, SearchParams, CAN_OSCILLATE, INCLUDE_VIOLATIONS, NEW_CELL,
+};
+
+// Random boards with live debris, walls and trees, and masks mixing all three bits; the
+// free area leaves a margin so some violations sit outside it.
+fn random_input(rng: &mut Pcg64, shape: Shape) -> (Vec<Cell>, Vec<i32>) {
+    let board: Vec<Cell> = (0..shape.cells())
+        .map(|_| match rng.choice(14) {
+            0..=2 => LIFE | ((rng.choice(4) as Cell) << 9),
+            3 => WALL,
+            4 => TREE,
+            _ => 0,
+        })
+        .collect();
+    let mask = (0..shape.cells())
+        .map(|i| {
+            let (r, c) = (i / shape.width, i % shape.width);
+            let inside = (2..shape.height - 2).contains(&r) && (1..shape.width - 3).contains(&c);
+            if inside && board[i] == 0 {
+                NEW_CELL | INCLUDE_VIOLATIONS | if rng.choice(3) > 0 { CAN_OSCILLATE } else { 0 }
+            } else if rng.choice(2) == 0 {
+                INCLUDE_VIOLATIONS
+            } else {
+                0
+            }
+        })
+        .collect();
+    (board, mask)
+}
+
+// Outputs and generator states of the fast and the plain search agree on `shape`.
+fn check_shape(shape: Shape, trials: usize, seed: u128) {
+    let mut gen = Pcg64::from_seed(seed);
+    for trial in 0..trials {
+        let (board, mask) = random_input(&mut gen, shape);
+        let params = SearchParams {
+            depth: 2,
+            min_fill: 0.1 + 0.05 * (trial % 4) as f64,
+            temperature: 0.3 + 0.2 * (trial % 3) as f64,
+            osc_bonus: 0.3,
+            wall: [1.0, 20.0],
+            alive: [0.0, 0.0],
+            tree: [1.0, 20.0],
+        };
+        let seeds: Option<Vec<bool>> =
+            (trial % 3 == 0).then(|| board.iter().map(|&v| v != 0).collect());
+        let mut fast_rng = Pcg64::from_seed(seed + 1000 + trial as u128);
+        let mut slow_rng = fast_rng.clone();
+        let seeds = seeds.as_deref();
+        let fast = gen_pattern(shape, &board, &mask, seeds, &params, &mut fast_rng);
+        let slow = gen_pattern_unoptimized(shape, &board, &mask, seeds, &params, &mut slow_rng);
+        assert_eq!(fast, slow, "{shape:?} trial {trial}");
+        assert_eq!(fast_rng, slow_rng, "{shape:?} trial {trial}");
+    }
+}
+
+#[test]
+fn bit_plane_trials_match_the_plain_search() {
+    // The smallest board the planes take, a wider one, and the task size.
+    for (height, width) in [(11, 11), (13, 40), (26, 26)] {
+        check_shape(Shape { height, width }, 12, 7 + height as u128);
+    }
+}
+
+#[test]
+fn cached_trials_match_the_plain_search_where_planes_do_not_fit() {
+    // Too small for the 11x11 region, and too wide for one word per row.
+    for (height, width) in [(9, 10), (10, 66)] {
+        check_shape(Shape { height, width }, 12, 11 + width as u128);
+    }
+}
