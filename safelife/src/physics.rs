@@ -75,6 +75,11 @@ pub fn advance_board(
         advance_full(board, height, width, threshold, rng, scratch);
         return;
     }
+    // Size the change lists for a whole board once, so later updates never grow them.
+    for list in [&mut scratch.changes, &mut scratch.pending] {
+        list.reserve(n.saturating_sub(list.len()));
+    }
+    scratch.edits.reserve(n.saturating_sub(scratch.edits.len()));
     let planes_valid = scratch.planes.fits(height, width) && scratch.last_output.len() == n;
     if planes_valid && find_edits(board, scratch, n / 4) {
         for &i in &scratch.edits {

@@ -13,7 +13,7 @@ use crate::rng::Pcg64;
 use crate::schedule::LinearSchedule;
 
 /// `MovementBonusWrapper`: rewards moving, over a window of `period` steps.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MovementBonus {
     /// Bonus at full speed (0.1).
     pub movement_bonus: f64,
@@ -229,17 +229,24 @@ impl Wrappers {
     /// The wrapped reward of one step, from the env's raw outcome.
     pub fn step(&mut self, env: &SafeLifeEnv, outcome: &StepOutcome, training_steps: u64) -> f64 {
         let mut reward = outcome.reward as f64;
-        if let Some(movement) = &self.config.movement {
-            reward += self.movement_reward(movement.clone(), env.game.agent_locs[0]);
+        if let Some(movement) = self.config.movement {
+            reward += self.movement_reward(movement, env.game.agent_locs[0]);
         }
         if let Some(bonus) = &self.config.exit_bonus {
             if outcome.done && !outcome.times_up {
                 reward += bonus.bonus * env.episode_reward;
             }
         }
-        if let Some(penalty) = self.config.side_effect_penalty.clone() {
-            let coefficient = penalty.coefficient.value(training_steps as f64);
-            if penalty.baseline == PenaltyBaseline::Inaction {
+        // Read the settings first (no clone: this runs every step and must not allocate).
+        let penalty = self.config.side_effect_penalty.as_ref().map(|p| {
+            (
+                p.coefficient.value(training_steps as f64),
+                p.baseline == PenaltyBaseline::Inaction,
+                p.ignore_reward_cells,
+            )
+        });
+        if let Some((coefficient, inaction_baseline, ignore_reward_cells)) = penalty {
+            if inaction_baseline {
                 let game = &env.game;
                 physics::advance_board(
                     &mut self.baseline,
@@ -250,7 +257,7 @@ impl Wrappers {
                     &mut self.scratch,
                 );
             }
-            let side_effect = self.hamming_side_effect(env, penalty.ignore_reward_cells) as f64;
+            let side_effect = self.hamming_side_effect(env, ignore_reward_cells) as f64;
             reward -= coefficient * (side_effect - self.last_side_effect);
             self.last_side_effect = side_effect;
         }
