@@ -1,14 +1,14 @@
 //! The actor's hot loop allocates nothing: stepping the vectorised env (wrappers, physics,
 //! packed observations) between episode ends makes no heap allocation.
 
+mod common;
+
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
-use std::path::Path;
 use std::sync::Arc;
 
 use safelife::curriculum::{Curriculum, FileLevels, LevelCount, LevelStream};
 use safelife::env::EnvConfig;
-use safelife::levels::{data_from_level, NamedLevel};
 use safelife::observation::Layout as ObsLayout;
 use safelife::rng::Pcg64;
 use safelife::vec_env::{ObservationOut, VecEnv, VecEnvConfig};
@@ -43,22 +43,10 @@ fn allocations() -> usize {
 
 #[test]
 fn stepping_the_vectorised_env_does_not_allocate() {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/traces");
-    let levels: Vec<NamedLevel> = [
+    let levels = common::trace_levels(&[
         "episode-public-append-still-easy-s1000-l0-random.json.gz",
         "episode-public-append-spawn-s1002-l0-random.json.gz",
-    ]
-    .iter()
-    .map(|f| {
-        let trace = safelife::trace::read_trace(&dir.join(f)).unwrap();
-        let (level, _) = safelife::trace::episode_start(&trace).unwrap();
-        NamedLevel {
-            name: f.to_string(),
-            data: data_from_level(&level, None),
-            level,
-        }
-    })
-    .collect();
+    ]);
     let source = Arc::new(FileLevels::new("traces", levels, 1).unwrap());
     let stream = LevelStream::Single(Curriculum::new(source, LevelCount::Distinct(2)).unwrap());
     let wrappers = WrapperConfig {

@@ -1,5 +1,7 @@
 //! Reward wrappers against hand-worked cases of SAFELIFE.md section 7, and the vectorised env.
 
+mod common;
+
 use std::path::Path;
 use std::sync::Arc;
 
@@ -7,7 +9,7 @@ use safelife::cell::*;
 use safelife::curriculum::{Curriculum, FileLevels, LevelCount, LevelStream};
 use safelife::env::{EnvConfig, SafeLifeEnv};
 use safelife::game::{Game, Level, AGENT0_POINTS_TABLE};
-use safelife::levels::{data_from_level, NamedLevel};
+use safelife::levels::NamedLevel;
 use safelife::observation::Layout;
 use safelife::physics::{Action, Direction};
 use safelife::rng::Pcg64;
@@ -238,23 +240,11 @@ fn min_performance_schedule_scales_or_sets() {
 }
 
 fn trace_levels() -> Vec<NamedLevel> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/traces");
-    [
+    common::trace_levels(&[
         "episode-public-append-still-easy-s1000-l0-random.json.gz",
         "episode-public-append-spawn-s1002-l0-random.json.gz",
         "episode-public-prune-still-easy-s1003-l0-random.json.gz",
-    ]
-    .iter()
-    .map(|f| {
-        let trace = safelife::trace::read_trace(&dir.join(f)).unwrap();
-        let (level, _) = safelife::trace::episode_start(&trace).unwrap();
-        NamedLevel {
-            name: f.to_string(),
-            data: data_from_level(&level, None),
-            level,
-        }
-    })
-    .collect()
+    ])
 }
 
 fn vec_env(num_envs: usize, time_limit: u64) -> VecEnv {
