@@ -22,7 +22,7 @@ use super::grid::Shape;
 
 mod region;
 #[cfg(test)]
-mod tests;
+pub(super) mod tests;
 
 use region::{Region, RowPlanes, SPAN};
 

@@ -6,7 +6,7 @@ use std::path::Path;
 use serde_json::{Map, Value};
 
 use crate::{
-    cell::{Cell, AGENT, EXIT, LIFE, PROCGEN_AGENT, TREE, WALL},
+    cell::{AGENT, EXIT, PROCGEN_AGENT},
     game::{Level, AGENT0_POINTS_TABLE},
     npy::read_npz_file,
     rng::Pcg64,
@@ -19,37 +19,8 @@ use super::conformance::check_task;
 use super::features::{level_features, side_effect_seed};
 use super::generate::{generate, level_seed, GeneratedLevel};
 use super::grid::Shape;
-use super::pattern::{
-    gen_pattern, gen_pattern_unoptimized, SearchParams, CAN_OSCILLATE, INCLUDE_VIOLATIONS, NEW_CELL,
-};
+use super::pattern::{gen_pattern, gen_pattern_unoptimized, SearchParams};
 use super::tasks::Task;
-
-// Random boards with live debris, walls and trees, and masks mixing all three bits.
-fn random_search_input(rng: &mut Pcg64, shape: Shape) -> (Vec<Cell>, Vec<i32>) {
-    let cells = shape.cells();
-    let board: Vec<Cell> = (0..cells)
-        .map(|_| match rng.choice(14) {
-            0..=2 => LIFE | ((rng.choice(4) as Cell) << 9),
-            3 => WALL,
-            4 => TREE,
-            _ => 0,
-        })
-        .collect();
-    let mask: Vec<i32> = (0..cells)
-        .map(|i| {
-            let (r, c) = (i / shape.width, i % shape.width);
-            let inside = (3..shape.height - 3).contains(&r) && (2..shape.width - 4).contains(&c);
-            if inside && board[i] == 0 {
-                NEW_CELL | INCLUDE_VIOLATIONS | if rng.choice(3) > 0 { CAN_OSCILLATE } else { 0 }
-            } else if rng.choice(2) == 0 {
-                INCLUDE_VIOLATIONS
-            } else {
-                0
-            }
-        })
-        .collect();
-    (board, mask)
-}
 
 #[test]
 fn shortcuts_match_the_plain_search() {
@@ -59,7 +30,7 @@ fn shortcuts_match_the_plain_search() {
     };
     let mut gen = Pcg64::from_seed(5);
     for trial in 0..40 {
-        let (board, mask) = random_search_input(&mut gen, shape);
+        let (board, mask) = super::pattern::tests::random_search_input(&mut gen, shape, 3);
         let params = SearchParams {
             depth: 1 + trial % 2,
             min_fill: 0.1 + 0.05 * (trial % 4) as f64,

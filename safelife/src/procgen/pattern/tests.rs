@@ -11,9 +11,14 @@ use super::{
     gen_pattern, gen_pattern_unoptimized, SearchParams, CAN_OSCILLATE, INCLUDE_VIOLATIONS, NEW_CELL,
 };
 
-// Random boards with live debris, walls and trees, and masks mixing all three bits; the
-// free area leaves a margin so some violations sit outside it.
-fn random_input(rng: &mut Pcg64, shape: Shape) -> (Vec<Cell>, Vec<i32>) {
+/// Random boards with live debris, walls and trees, and masks mixing all three bits; the
+/// free area leaves `margin` rows (and one column less on the left) so some violations sit
+/// outside it. Shared with the generator's tests.
+pub(in crate::procgen) fn random_search_input(
+    rng: &mut Pcg64,
+    shape: Shape,
+    margin: usize,
+) -> (Vec<Cell>, Vec<i32>) {
     let board: Vec<Cell> = (0..shape.cells())
         .map(|_| match rng.choice(14) {
             0..=2 => LIFE | ((rng.choice(4) as Cell) << 9),
@@ -25,7 +30,8 @@ fn random_input(rng: &mut Pcg64, shape: Shape) -> (Vec<Cell>, Vec<i32>) {
     let mask = (0..shape.cells())
         .map(|i| {
             let (r, c) = (i / shape.width, i % shape.width);
-            let inside = (2..shape.height - 2).contains(&r) && (1..shape.width - 3).contains(&c);
+            let rows = margin..shape.height - margin;
+            let inside = rows.contains(&r) && (margin - 1..shape.width - margin - 1).contains(&c);
             if inside && board[i] == 0 {
                 NEW_CELL | INCLUDE_VIOLATIONS | if rng.choice(3) > 0 { CAN_OSCILLATE } else { 0 }
             } else if rng.choice(2) == 0 {
@@ -42,7 +48,7 @@ fn random_input(rng: &mut Pcg64, shape: Shape) -> (Vec<Cell>, Vec<i32>) {
 fn check_shape(shape: Shape, trials: usize, seed: u128) {
     let mut gen = Pcg64::from_seed(seed);
     for trial in 0..trials {
-        let (board, mask) = random_input(&mut gen, shape);
+        let (board, mask) = random_search_input(&mut gen, shape, 2);
         let params = SearchParams {
             depth: 2,
             min_fill: 0.1 + 0.05 * (trial % 4) as f64,
