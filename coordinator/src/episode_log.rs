@@ -1,0 +1,206 @@
+//! The run's episode log (`episodes.csv`): one line per episode, flushed as it arrives, read
+//! back on resume so that no episode is counted twice.
+
+use std::collections::HashSet;
+use std::fs::{self, File, OpenOptions};
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+use aup_proto::v1::Episode;
+
+use crate::CoordinatorError;
+
+/// The columns, in order.
+pub const HEADER: &str = "slot,incarnation,episode_index,env_id,level_id,length,raw_reward,\
+wrapped_reward,side_effects,side_effects_by_key,success,policy_version,trained_steps,\
+actor_env_steps,wall_seconds";
+
+/// An episode's identity in the run.
+pub type EpisodeKey = (u32, u64, u64);
+
+/// One logged episode's numbers (what the status and the resume need).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LoggedEpisode {
+    /// (slot, incarnation, episode index).
+    pub key: EpisodeKey,
+    /// Steps.
+    pub length: u64,
+    /// Raw game reward.
+    pub raw_reward: f64,
+    /// Side-effect total.
+    pub side_effects: f64,
+}
+
+/// Appends episodes to `episodes.csv`.
+pub struct EpisodeLog {
+    path: PathBuf,
+    writer: BufWriter<File>,
+}
+
+impl EpisodeLog {
+    /// Opens (creating with a header) the log; on an existing file a half-written last line,
+    /// left by a crash, is cut off first. Returns the log and the episodes already in it.
+    pub fn open(path: &Path) -> Result<(Self, Vec<LoggedEpisode>), CoordinatorError> {
+        let io = |source| CoordinatorError::Io {
+            path: path.to_path_buf(),
+            source,
+        };
+        let mut existing = Vec::new();
+        if path.exists() {
+            let text = fs::read_to_string(path).map_err(io)?;
+            let complete = match text.rfind('\n') {
+                Some(end) => &text[..=end],
+                None => "",
+            };
+            if complete.len() != text.len() {
+                tracing::warn!(path = %path.display(), "cutting a half-written last line");
+                fs::write(path, complete).map_err(io)?;
+            }
+            for (number, line) in complete.lines().enumerate().skip(1) {
+                existing.push(parse_line(line).ok_or_else(|| CoordinatorError::Corrupt {
+                    path: path.to_path_buf(),
+                    why: format!("line {} does not parse: {line:?}", number + 1),
+                })?);
+            }
+        }
+        let fresh = !path.exists() || fs::metadata(path).map_err(io)?.len() == 0;
+        let file = OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(path)
+            .map_err(io)?;
+        let mut log = EpisodeLog {
+            path: path.to_path_buf(),
+            writer: BufWriter::new(file),
+        };
+        if fresh {
+            writeln!(log.writer, "{HEADER}").map_err(io)?;
+            log.writer.flush().map_err(io)?;
+        }
+        Ok((log, existing))
+    }
+
+    /// Appends one episode (not yet flushed).
+    pub fn append(
+        &mut self,
+        key: EpisodeKey,
+        episode: &Episode,
+        trained_steps: u64,
+        wall_seconds: f64,
+    ) -> Result<(), CoordinatorError> {
+        let by_key: Vec<String> = {
+            let mut keys: Vec<_> = episode.side_effects_by_key.iter().collect();
+            keys.sort_by(|a, b| a.0.cmp(b.0));
+            keys.iter().map(|(k, v)| format!("{}={v}", clean(k))).collect()
+        };
+        writeln!(
+            self.writer,
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.3}",
+            key.0,
+            key.1,
+            key.2,
+            episode.env_id,
+            clean(&episode.level_id),
+            episode.length,
+            episode.raw_reward,
+            episode.wrapped_reward,
+            episode.side_effects,
+            by_key.join(";"),
+            episode.success as u8,
+            episode.policy_version,
+            trained_steps,
+            episode.actor_env_steps,
+            wall_seconds
+        )
+        .map_err(|source| CoordinatorError::Io {
+            path: self.path.clone(),
+            source,
+        })
+    }
+
+    /// Flushes to the OS (after each report, so a crash loses nothing acknowledged).
+    pub fn flush(&mut self) -> Result<(), CoordinatorError> {
+        self.writer.flush().map_err(|source| CoordinatorError::Io {
+            path: self.path.clone(),
+            source,
+        })
+    }
+}
+
+/// Keeps a field free of the separators.
+fn clean(text: &str) -> String {
+    text.replace([',', ';', '\n', '\r', '='], "_")
+}
+
+fn parse_line(line: &str) -> Option<LoggedEpisode> {
+    let fields: Vec<&str> = line.split(',').collect();
+    if fields.len() != HEADER.split(',').count() {
+        return None;
+    }
+    Some(LoggedEpisode {
+        key: (
+            fields[0].parse().ok()?,
+            fields[1].parse().ok()?,
+            fields[2].parse().ok()?,
+        ),
+        length: fields[5].parse().ok()?,
+        raw_reward: fields[6].parse().ok()?,
+        side_effects: fields[8].parse().ok()?,
+    })
+}
+
+/// The keys of logged episodes, for deduplication.
+pub fn keys(episodes: &[LoggedEpisode]) -> HashSet<EpisodeKey> {
+    episodes.iter().map(|e| e.key).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn episode(index: u64) -> Episode {
+        Episode {
+            episode_index: index,
+            env_id: 3,
+            level_id: "append-still-easy/seed-0/1".into(),
+            length: 1000,
+            raw_reward: 2.5,
+            wrapped_reward: 1.5,
+            side_effects: 0.25,
+            side_effects_by_key: [("life-green".to_string(), 0.25)].into(),
+            success: true,
+            policy_version: 4,
+            actor_env_steps: 8000,
+        }
+    }
+
+    #[test]
+    fn episodes_survive_a_reopen_and_a_torn_last_line_is_cut() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("episodes.csv");
+        let (mut log, existing) = EpisodeLog::open(&path).unwrap();
+        assert!(existing.is_empty());
+        log.append((1, 2, 0), &episode(0), 320, 1.0).unwrap();
+        log.append((1, 2, 1), &episode(1), 320, 1.0).unwrap();
+        log.flush().unwrap();
+        drop(log);
+        let mut text = fs::read_to_string(&path).unwrap();
+        assert!(text.lines().nth(1).unwrap().contains("life-green=0.25"));
+        text.push_str("1,2,2,3,lev");
+        fs::write(&path, &text).unwrap();
+        let (_, existing) = EpisodeLog::open(&path).unwrap();
+        assert_eq!(existing.len(), 2);
+        assert_eq!(existing[1].key, (1, 2, 1));
+        assert_eq!(existing[1].raw_reward, 2.5);
+        assert!(fs::read_to_string(&path).unwrap().ends_with('\n'));
+    }
+
+    #[test]
+    fn a_corrupt_line_is_named() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("episodes.csv");
+        fs::write(&path, format!("{HEADER}\nnot,a,line\n")).unwrap();
+        let e = EpisodeLog::open(&path).err().unwrap().to_string();
+        assert!(e.contains("line 2"), "{e}");
+    }
+}

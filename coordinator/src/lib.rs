@@ -1,0 +1,40 @@
+//! aup's coordinator: owns the run (config, counters, registrations, the episode log, the
+//! metrics log and the run file) and answers the other roles and `aup status`.
+//!
+//! # Layout
+//! - [`run`]: the run's state and its files in the run directory.
+//! - [`episode_log`]: `episodes.csv`, appended per report and read back on resume.
+//! - [`service`]: the `aup.v1.Coordinator` gRPC service.
+
+pub mod episode_log;
+pub mod run;
+pub mod service;
+
+pub use run::Run;
+pub use service::CoordinatorService;
+
+use std::path::PathBuf;
+
+/// Errors of the coordinator.
+#[derive(Debug, thiserror::Error)]
+pub enum CoordinatorError {
+    /// A file operation failed.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// A run file does not parse.
+    #[error("{path}: {why}")]
+    Corrupt {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong.
+        why: String,
+    },
+    /// A new run would overwrite an old one.
+    #[error("{0} already holds a run: pass --resume to continue it, or choose another --out")]
+    Exists(PathBuf),
+}

@@ -1,0 +1,470 @@
+//! The run as the coordinator keeps it: counters, registrations, the episode and metrics logs,
+//! and `run.json`, rewritten atomically after every update so a restart resumes the counters.
+
+use std::collections::{HashSet, VecDeque};
+use std::fs::{self, File, OpenOptions};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use aup_proto::v1::{
+    ActorStatus, Episode, RegisterReply, RegisterRequest, Role, RunPhase, RunStatus,
+    UpdateReport,
+};
+use aup_proto::{Rejection, RunConfig};
+use serde::{Deserialize, Serialize};
+
+use crate::episode_log::{self, EpisodeKey, EpisodeLog};
+use crate::CoordinatorError;
+
+/// Episodes in the recent-average window of the status.
+const RECENT: usize = 100;
+
+/// What `run.json` holds.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct RunFile {
+    /// The run's id.
+    pub run_id: String,
+    /// Registrations handed out so far (so incarnations never repeat across restarts).
+    pub incarnations: u64,
+    /// The learner's last reported step counter.
+    pub trained_steps: u64,
+    /// The learner's last reported version.
+    pub policy_version: u64,
+    /// The newest checkpoint the learner reported.
+    pub last_checkpoint: String,
+    /// Episodes recorded.
+    pub episodes: u64,
+    /// Whether the step budget was spent.
+    pub finished: bool,
+}
+
+struct Slot {
+    incarnation: u64,
+    registrations: u64,
+    episodes: u64,
+    last_seen: Option<Instant>,
+    said_last: bool,
+}
+
+/// The coordinator's state of one run.
+pub struct Run {
+    dir: PathBuf,
+    config: RunConfig,
+    config_toml: String,
+    file: RunFile,
+    started: Instant,
+    learner_address: Option<String>,
+    slots: Vec<Slot>,
+    seen: HashSet<EpisodeKey>,
+    duplicates: u64,
+    recent: VecDeque<(f64, f64, f64)>,
+    episodes: EpisodeLog,
+    metrics: File,
+    stale_steps: u64,
+    rejected_chunks: u64,
+    finished_at: Option<Instant>,
+}
+
+/// The columns of `metrics.csv`.
+pub const METRICS_HEADER: &str = "policy_version,trained_steps,accepted_steps,stale_steps,\
+rejected_chunks,policy_loss,value_loss,entropy,approx_kl,clip_fraction,explained_variance,\
+learning_rate,policy_lag_mean,policy_lag_max,update_seconds,interval_seconds,grad_norm,\
+wall_seconds,checkpoint";
+
+impl Run {
+    /// Opens the run in `dir`: a new run writes `config.toml`; a resumed one reads `run.json`
+    /// and the episode log back.
+    pub fn open(dir: &Path, config: RunConfig, resume: bool) -> Result<Self, CoordinatorError> {
+        let io = |path: &Path| {
+            let path = path.to_path_buf();
+            move |source| CoordinatorError::Io { path, source }
+        };
+        fs::create_dir_all(dir).map_err(io(dir))?;
+        let run_json = dir.join("run.json");
+        let file = if resume && run_json.exists() {
+            let text = fs::read_to_string(&run_json).map_err(io(&run_json))?;
+            serde_json::from_str(&text).map_err(|e| CoordinatorError::Corrupt {
+                path: run_json.clone(),
+                why: e.to_string(),
+            })?
+        } else if !resume && run_json.exists() {
+            return Err(CoordinatorError::Exists(dir.to_path_buf()));
+        } else {
+            RunFile {
+                run_id: new_run_id(&config),
+                ..RunFile::default()
+            }
+        };
+        let config_toml = config.to_toml();
+        write_atomic(&dir.join("config.toml"), config_toml.as_bytes())?;
+        let (episodes, logged) = EpisodeLog::open(&dir.join("episodes.csv"))?;
+        let metrics_path = dir.join("metrics.csv");
+        let fresh_metrics = !metrics_path.exists();
+        let mut metrics = OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(&metrics_path)
+            .map_err(io(&metrics_path))?;
+        if fresh_metrics {
+            writeln!(metrics, "{METRICS_HEADER}").map_err(io(&metrics_path))?;
+        }
+        let mut recent = VecDeque::new();
+        for e in logged.iter().rev().take(RECENT).rev() {
+            recent.push_back((e.raw_reward, e.side_effects, e.length as f64));
+        }
+        let slots = (0..config.actors.count)
+            .map(|_| Slot {
+                incarnation: 0,
+                registrations: 0,
+                episodes: 0,
+                last_seen: None,
+                said_last: false,
+            })
+            .collect();
+        let mut run = Run {
+            dir: dir.to_path_buf(),
+            config,
+            config_toml,
+            file,
+            started: Instant::now(),
+            learner_address: None,
+            slots,
+            seen: episode_log::keys(&logged),
+            duplicates: 0,
+            recent,
+            episodes,
+            metrics,
+            stale_steps: 0,
+            rejected_chunks: 0,
+            finished_at: None,
+        };
+        run.file.episodes = logged.len() as u64;
+        run.file.finished = run.file.trained_steps >= run.config.run.total_steps;
+        if run.file.finished {
+            run.finished_at = Some(Instant::now());
+        }
+        run.save()?;
+        Ok(run)
+    }
+
+    /// The run's id.
+    pub fn run_id(&self) -> &str {
+        &self.file.run_id
+    }
+
+    /// The run's config.
+    pub fn config(&self) -> &RunConfig {
+        &self.config
+    }
+
+    fn phase(&self) -> RunPhase {
+        if self.file.finished {
+            RunPhase::Finished
+        } else if self.learner_address.is_none() {
+            RunPhase::Starting
+        } else {
+            RunPhase::Training
+        }
+    }
+
+    /// A learner or actor joins.
+    pub fn register(&mut self, request: &RegisterRequest) -> Result<RegisterReply, Rejection> {
+        let header = request.header.as_ref().ok_or(Rejection::NoHeader)?;
+        if header.schema_version != aup_proto::SCHEMA_VERSION {
+            return Err(Rejection::SchemaVersion {
+                found: header.schema_version,
+            });
+        }
+        // A role that knows a run id must be in this run; a new one sends "".
+        if !header.run_id.is_empty() && header.run_id != self.file.run_id {
+            return Err(Rejection::WrongRun {
+                found: header.run_id.clone(),
+                expected: self.file.run_id.clone(),
+            });
+        }
+        self.file.incarnations += 1;
+        let incarnation = self.file.incarnations;
+        match Role::try_from(request.role) {
+            Ok(Role::Learner) => {
+                if request.learner_address.is_empty() {
+                    return Err(Rejection::Malformed(
+                        "a learner must send the address actors reach it at".into(),
+                    ));
+                }
+                tracing::info!(address = %request.learner_address, name = %request.name, "learner registered");
+                self.learner_address = Some(request.learner_address.clone());
+            }
+            Ok(Role::Actor) => {
+                let count = self.slots.len();
+                let slot = self
+                    .slots
+                    .get_mut(request.actor_slot as usize)
+                    .ok_or_else(|| {
+                        Rejection::Malformed(format!(
+                            "actor slot {} is outside the run's {count} slots",
+                            request.actor_slot
+                        ))
+                    })?;
+                slot.incarnation = incarnation;
+                slot.registrations += 1;
+                slot.last_seen = Some(Instant::now());
+                slot.said_last = false;
+                tracing::info!(slot = request.actor_slot, incarnation, name = %request.name, "actor registered");
+            }
+            _ => return Err(Rejection::Malformed("role must be actor or learner".into())),
+        }
+        self.save().map_err(|e| Rejection::NotNow(e.to_string()))?;
+        Ok(RegisterReply {
+            header: Some(aup_proto::header(&self.file.run_id)),
+            incarnation,
+            config_toml: self.config_toml.clone(),
+            learner_address: self.learner_address.clone().unwrap_or_default(),
+            phase: self.phase() as i32,
+        })
+    }
+
+    /// Records an actor's finished episodes; repeats (a retried report) are dropped.
+    pub fn record_episodes(
+        &mut self,
+        slot: u32,
+        incarnation: u64,
+        episodes: &[Episode],
+        last: bool,
+    ) -> Result<u32, CoordinatorError> {
+        let wall = self.started.elapsed().as_secs_f64();
+        let mut recorded = 0;
+        for episode in episodes {
+            let key = (slot, incarnation, episode.episode_index);
+            if !self.seen.insert(key) {
+                self.duplicates += 1;
+                continue;
+            }
+            self.episodes
+                .append(key, episode, self.file.trained_steps, wall)?;
+            self.recent
+                .push_back((episode.raw_reward, episode.side_effects, episode.length as f64));
+            if self.recent.len() > RECENT {
+                self.recent.pop_front();
+            }
+            recorded += 1;
+        }
+        self.episodes.flush()?;
+        self.file.episodes += recorded as u64;
+        if let Some(s) = self.slots.get_mut(slot as usize) {
+            s.episodes += recorded as u64;
+            s.last_seen = Some(Instant::now());
+            if last && s.incarnation == incarnation {
+                s.said_last = true;
+            }
+        }
+        Ok(recorded)
+    }
+
+    /// Records a learner update; returns whether the run is over.
+    pub fn record_update(&mut self, report: &UpdateReport) -> Result<bool, CoordinatorError> {
+        self.file.trained_steps = report.trained_steps;
+        self.file.policy_version = report.policy_version;
+        self.stale_steps = report.stale_steps;
+        self.rejected_chunks = report.rejected_chunks;
+        if !report.checkpoint.is_empty() {
+            self.file.last_checkpoint = report.checkpoint.clone();
+        }
+        let m = report.metrics.clone().unwrap_or_default();
+        let line = format!(
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.3},{}",
+            report.policy_version,
+            report.trained_steps,
+            report.accepted_steps,
+            report.stale_steps,
+            report.rejected_chunks,
+            m.policy_loss,
+            m.value_loss,
+            m.entropy,
+            m.approx_kl,
+            m.clip_fraction,
+            m.explained_variance,
+            m.learning_rate,
+            m.policy_lag_mean,
+            m.policy_lag_max,
+            m.update_seconds,
+            m.interval_seconds,
+            m.grad_norm,
+            self.started.elapsed().as_secs_f64(),
+            report.checkpoint
+        );
+        let metrics_path = self.dir.join("metrics.csv");
+        writeln!(self.metrics, "{line}").map_err(|source| CoordinatorError::Io {
+            path: metrics_path,
+            source,
+        })?;
+        if report.trained_steps >= self.config.run.total_steps && !self.file.finished {
+            self.file.finished = true;
+            self.finished_at = Some(Instant::now());
+            tracing::info!(trained_steps = report.trained_steps, "step budget spent: run finished");
+        }
+        self.save()?;
+        Ok(self.file.finished)
+    }
+
+    /// Whether the run is over and every actor has said goodbye (or `grace` has passed).
+    pub fn done(&self, grace: std::time::Duration) -> bool {
+        let Some(at) = self.finished_at else {
+            return false;
+        };
+        let all_said = self
+            .slots
+            .iter()
+            .all(|s| s.said_last || s.registrations == 0);
+        all_said || at.elapsed() >= grace
+    }
+
+    /// The status RPC's answer.
+    pub fn status(&self) -> RunStatus {
+        let n = self.recent.len().max(1) as f64;
+        let mean = |f: fn(&(f64, f64, f64)) -> f64| {
+            if self.recent.is_empty() {
+                f64::NAN
+            } else {
+                self.recent.iter().map(f).filter(|v| v.is_finite()).sum::<f64>() / n
+            }
+        };
+        RunStatus {
+            header: Some(aup_proto::header(&self.file.run_id)),
+            phase: self.phase() as i32,
+            task: self.config.run.task.clone(),
+            condition: self.config.run.condition.clone(),
+            total_steps: self.config.run.total_steps,
+            trained_steps: self.file.trained_steps,
+            policy_version: self.file.policy_version,
+            episodes: self.file.episodes,
+            duplicate_episodes: self.duplicates,
+            recent_reward: mean(|r| r.0),
+            recent_side_effects: mean(|r| r.1),
+            recent_length: mean(|r| r.2),
+            learner_registered: self.learner_address.is_some(),
+            actors: self
+                .slots
+                .iter()
+                .enumerate()
+                .map(|(i, s)| ActorStatus {
+                    slot: i as u32,
+                    incarnation: s.incarnation,
+                    registrations: s.registrations,
+                    episodes: s.episodes,
+                    last_seen_seconds_ago: s
+                        .last_seen
+                        .map(|t| t.elapsed().as_secs_f64())
+                        .unwrap_or(f64::NAN),
+                })
+                .collect(),
+            stale_steps: self.stale_steps,
+            rejected_chunks: self.rejected_chunks,
+            elapsed_seconds: self.started.elapsed().as_secs_f64(),
+            last_checkpoint: self.file.last_checkpoint.clone(),
+            run_dir: self.dir.display().to_string(),
+        }
+    }
+
+    fn save(&self) -> Result<(), CoordinatorError> {
+        let text = serde_json::to_vec_pretty(&self.file).expect("run file serialises");
+        write_atomic(&self.dir.join("run.json"), &text)
+    }
+}
+
+/// Writes a file by writing a temporary one beside it and renaming it over.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CoordinatorError> {
+    let tmp = path.with_extension("tmp");
+    let io = |source| CoordinatorError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let mut f = File::create(&tmp).map_err(io)?;
+    f.write_all(bytes).map_err(io)?;
+    f.sync_all().map_err(io)?;
+    fs::rename(&tmp, path).map_err(io)
+}
+
+fn new_run_id(config: &RunConfig) -> String {
+    let secs = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_secs())
+        .unwrap_or(0);
+    format!(
+        "{}-{}-s{}-{secs:x}{:04x}",
+        config.run.condition,
+        config.run.task,
+        config.run.seed,
+        std::process::id() & 0xffff
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use aup_proto::v1::Header;
+
+    fn actor(slot: u32) -> RegisterRequest {
+        RegisterRequest {
+            header: Some(Header {
+                schema_version: aup_proto::SCHEMA_VERSION,
+                run_id: String::new(),
+            }),
+            role: Role::Actor as i32,
+            actor_slot: slot,
+            learner_address: String::new(),
+            name: "test".into(),
+        }
+    }
+
+    fn episode(index: u64) -> Episode {
+        Episode {
+            episode_index: index,
+            length: 10,
+            raw_reward: 1.0,
+            side_effects: 0.5,
+            ..Episode::default()
+        }
+    }
+
+    #[test]
+    fn registrations_episodes_and_updates_persist_across_a_resume() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut config = RunConfig::default();
+        config.run.total_steps = 640;
+        let mut run = Run::open(dir.path(), config.clone(), false).unwrap();
+        let reply = run.register(&actor(1)).unwrap();
+        assert_eq!(reply.phase, RunPhase::Starting as i32);
+        assert!(run.register(&actor(5)).is_err());
+        let inc = reply.incarnation;
+        assert_eq!(run.record_episodes(1, inc, &[episode(0), episode(1)], false).unwrap(), 2);
+        assert_eq!(run.record_episodes(1, inc, &[episode(1)], false).unwrap(), 0);
+        let report = UpdateReport {
+            policy_version: 1,
+            trained_steps: 320,
+            ..UpdateReport::default()
+        };
+        assert!(!run.record_update(&report).unwrap());
+        let id = run.run_id().to_string();
+        drop(run);
+        assert!(Run::open(dir.path(), config.clone(), false).is_err(), "no silent overwrite");
+        let mut run = Run::open(dir.path(), config, true).unwrap();
+        assert_eq!(run.run_id(), id);
+        let status = run.status();
+        assert_eq!((status.episodes, status.trained_steps), (2, 320));
+        assert_eq!(run.record_episodes(1, inc, &[episode(1)], false).unwrap(), 0);
+        let again = run.register(&actor(1)).unwrap();
+        assert!(again.incarnation > inc);
+        let done = UpdateReport {
+            policy_version: 2,
+            trained_steps: 640,
+            ..UpdateReport::default()
+        };
+        assert!(run.record_update(&done).unwrap());
+        assert!(!run.done(std::time::Duration::from_secs(60)));
+        run.record_episodes(1, again.incarnation, &[], true).unwrap();
+        assert!(run.done(std::time::Duration::from_secs(60)));
+        let metrics = fs::read_to_string(dir.path().join("metrics.csv")).unwrap();
+        assert_eq!(metrics.lines().count(), 3);
+    }
+}

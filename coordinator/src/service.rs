@@ -1,0 +1,82 @@
+//! The coordinator's gRPC service over the shared [`Run`].
+
+use std::sync::{Arc, Mutex};
+
+use aup_proto::v1::coordinator_server::Coordinator;
+use aup_proto::v1::{
+    EpisodeAck, EpisodeReport, RegisterReply, RegisterRequest, RunStatus, StatusRequest,
+    UpdateAck, UpdateReport,
+};
+use aup_proto::Rejection;
+use tonic::{Request, Response, Status};
+
+use crate::run::Run;
+
+/// Serves one run.
+#[derive(Clone)]
+pub struct CoordinatorService {
+    run: Arc<Mutex<Run>>,
+}
+
+impl CoordinatorService {
+    /// A service over `run`.
+    pub fn new(run: Arc<Mutex<Run>>) -> Self {
+        CoordinatorService { run }
+    }
+
+    fn lock(&self) -> Result<std::sync::MutexGuard<'_, Run>, Status> {
+        self.run
+            .lock()
+            .map_err(|_| Status::internal("the coordinator's state is poisoned"))
+    }
+}
+
+#[tonic::async_trait]
+impl Coordinator for CoordinatorService {
+    async fn register(
+        &self,
+        request: Request<RegisterRequest>,
+    ) -> Result<Response<RegisterReply>, Status> {
+        let reply = self.lock()?.register(request.get_ref())?;
+        Ok(Response::new(reply))
+    }
+
+    async fn report_episodes(
+        &self,
+        request: Request<EpisodeReport>,
+    ) -> Result<Response<EpisodeAck>, Status> {
+        let report = request.into_inner();
+        let mut run = self.lock()?;
+        Rejection::check_header(report.header.as_ref(), run.run_id())?;
+        for (i, e) in report.episodes.iter().enumerate() {
+            if !e.raw_reward.is_finite() || !e.wrapped_reward.is_finite() {
+                return Err(Rejection::Malformed(format!(
+                    "episodes[{i}] has a non-finite reward"
+                ))
+                .into());
+            }
+        }
+        let recorded = run
+            .record_episodes(report.actor_slot, report.incarnation, &report.episodes, report.last)
+            .map_err(|e| Status::internal(e.to_string()))?;
+        let phase = run.status().phase;
+        Ok(Response::new(EpisodeAck { recorded, phase }))
+    }
+
+    async fn report_update(
+        &self,
+        request: Request<UpdateReport>,
+    ) -> Result<Response<UpdateAck>, Status> {
+        let report = request.into_inner();
+        let mut run = self.lock()?;
+        Rejection::check_header(report.header.as_ref(), run.run_id())?;
+        let finished = run
+            .record_update(&report)
+            .map_err(|e| Status::internal(e.to_string()))?;
+        Ok(Response::new(UpdateAck { finished }))
+    }
+
+    async fn status(&self, _request: Request<StatusRequest>) -> Result<Response<RunStatus>, Status> {
+        Ok(Response::new(self.lock()?.status()))
+    }
+}

@@ -1,0 +1,226 @@
+//! The learner's checkpoints: weights, Adam's state, counters and the shuffler's RNG, written to
+//! a temporary directory and renamed into place, so a crash never leaves half a checkpoint.
+
+use std::fs;
+use std::path::{Path, PathBuf};
+
+use safelife::rng::{Pcg64, Pcg64State};
+use serde::{Deserialize, Serialize};
+
+/// Errors of writing or reading checkpoints.
+#[derive(Debug, thiserror::Error)]
+pub enum CheckpointError {
+    /// A file operation failed.
+    #[error("checkpoint {path}: {source}")]
+    Io {
+        /// The file or directory.
+        path: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// A checkpoint's state file does not parse.
+    #[error("checkpoint {path}: {why}; delete this checkpoint directory to fall back to the previous one")]
+    Corrupt {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong.
+        why: String,
+    },
+}
+
+/// Counters and RNG state of a checkpoint (`state.json`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct LearnerState {
+    /// The policy version the weights are.
+    pub policy_version: u64,
+    /// Samples trained on.
+    pub trained_steps: u64,
+    /// Samples accepted so far.
+    pub accepted_steps: u64,
+    /// Samples dropped as stale so far.
+    pub stale_steps: u64,
+    /// Chunks rejected as invalid so far.
+    pub rejected_chunks: u64,
+    /// The minibatch shuffler, as decimal strings (u128 does not fit JSON numbers).
+    pub rng: [String; 4],
+}
+
+impl LearnerState {
+    /// The shuffler's state for the file.
+    pub fn rng_fields(rng: &Pcg64) -> [String; 4] {
+        let s = rng.state();
+        [
+            s.state.to_string(),
+            s.inc.to_string(),
+            s.has_uint32.to_string(),
+            s.uinteger.to_string(),
+        ]
+    }
+
+    /// The shuffler back from the file.
+    pub fn rng(&self) -> Result<Pcg64, String> {
+        let parse = |i: usize| self.rng[i].parse::<u128>().map_err(|e| format!("rng[{i}]: {e}"));
+        Ok(Pcg64::from_state(Pcg64State {
+            state: parse(0)?,
+            inc: parse(1)?,
+            has_uint32: self.rng[2] == "true",
+            uinteger: parse(3)? as u32,
+        }))
+    }
+}
+
+/// One checkpoint's contents, in memory.
+pub struct Checkpoint {
+    /// Counters and RNG.
+    pub state: LearnerState,
+    /// The policy network (burnpack).
+    pub policy: Vec<u8>,
+    /// Adam's state (burn's optimizer record bytes).
+    pub optimizer: Vec<u8>,
+}
+
+const PREFIX: &str = "update-";
+
+fn io(path: &Path) -> impl FnOnce(std::io::Error) -> CheckpointError + '_ {
+    move |source| CheckpointError::Io {
+        path: path.to_path_buf(),
+        source,
+    }
+}
+
+/// Writes `checkpoint` as `dir/update-NNNNNNNN` atomically and keeps the newest `keep`;
+/// returns the directory's name.
+pub fn write(dir: &Path, checkpoint: &Checkpoint, keep: usize) -> Result<String, CheckpointError> {
+    fs::create_dir_all(dir).map_err(io(dir))?;
+    let name = format!("{PREFIX}{:08}", checkpoint.state.policy_version);
+    let tmp = dir.join(format!(".tmp-{name}"));
+    if tmp.exists() {
+        fs::remove_dir_all(&tmp).map_err(io(&tmp))?;
+    }
+    fs::create_dir(&tmp).map_err(io(&tmp))?;
+    let files: [(&str, Vec<u8>); 3] = [
+        ("policy.bpk", checkpoint.policy.clone()),
+        ("optimizer.bin", checkpoint.optimizer.clone()),
+        (
+            "state.json",
+            serde_json::to_vec_pretty(&checkpoint.state).expect("state serialises"),
+        ),
+    ];
+    for (file, bytes) in files {
+        let path = tmp.join(file);
+        let mut f = fs::File::create(&path).map_err(io(&path))?;
+        std::io::Write::write_all(&mut f, &bytes).map_err(io(&path))?;
+        f.sync_all().map_err(io(&path))?;
+    }
+    let target = dir.join(&name);
+    if target.exists() {
+        fs::remove_dir_all(&target).map_err(io(&target))?;
+    }
+    fs::rename(&tmp, &target).map_err(io(&target))?;
+    let mut all = list(dir)?;
+    while all.len() > keep {
+        let (_, oldest) = all.remove(0);
+        fs::remove_dir_all(&oldest).map_err(io(&oldest))?;
+    }
+    Ok(name)
+}
+
+/// Complete checkpoints in `dir`, oldest first.
+pub fn list(dir: &Path) -> Result<Vec<(u64, PathBuf)>, CheckpointError> {
+    let mut found = Vec::new();
+    let entries = match fs::read_dir(dir) {
+        Ok(entries) => entries,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(found),
+        Err(e) => return Err(io(dir)(e)),
+    };
+    for entry in entries {
+        let entry = entry.map_err(io(dir))?;
+        let name = entry.file_name().to_string_lossy().into_owned();
+        if let Some(version) = name.strip_prefix(PREFIX).and_then(|v| v.parse::<u64>().ok()) {
+            found.push((version, entry.path()));
+        }
+    }
+    found.sort();
+    Ok(found)
+}
+
+/// Reads the newest complete checkpoint in `dir`, if any.
+pub fn read_latest(dir: &Path) -> Result<Option<Checkpoint>, CheckpointError> {
+    let Some((_, path)) = list(dir)?.pop() else {
+        return Ok(None);
+    };
+    read(&path).map(Some)
+}
+
+/// Reads one checkpoint directory.
+pub fn read(path: &Path) -> Result<Checkpoint, CheckpointError> {
+    let read = |file: &str| {
+        let p = path.join(file);
+        fs::read(&p).map_err(io(&p))
+    };
+    let state_path = path.join("state.json");
+    let state: LearnerState =
+        serde_json::from_slice(&read("state.json")?).map_err(|e| CheckpointError::Corrupt {
+            path: state_path.clone(),
+            why: e.to_string(),
+        })?;
+    state.rng().map_err(|why| CheckpointError::Corrupt {
+        path: state_path,
+        why,
+    })?;
+    Ok(Checkpoint {
+        state,
+        policy: read("policy.bpk")?,
+        optimizer: read("optimizer.bin")?,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn checkpoint(version: u64) -> Checkpoint {
+        let mut rng = Pcg64::from_seed(7);
+        rng.next_u32();
+        Checkpoint {
+            state: LearnerState {
+                policy_version: version,
+                trained_steps: version * 320,
+                accepted_steps: version * 320,
+                stale_steps: 0,
+                rejected_chunks: 1,
+                rng: LearnerState::rng_fields(&rng),
+            },
+            policy: vec![1, 2, 3],
+            optimizer: vec![4, 5],
+        }
+    }
+
+    #[test]
+    fn checkpoints_are_atomic_pruned_and_read_back() {
+        let dir = tempfile::tempdir().unwrap();
+        for v in 1..=4 {
+            write(dir.path(), &checkpoint(v), 2).unwrap();
+        }
+        // A half-written one (the process died before the rename) is ignored.
+        fs::create_dir(dir.path().join(".tmp-update-00000005")).unwrap();
+        let versions: Vec<u64> = list(dir.path()).unwrap().iter().map(|(v, _)| *v).collect();
+        assert_eq!(versions, [3, 4]);
+        let latest = read_latest(dir.path()).unwrap().unwrap();
+        assert_eq!(latest.state, checkpoint(4).state);
+        assert_eq!(latest.policy, [1, 2, 3]);
+        let mut rng = Pcg64::from_seed(7);
+        rng.next_u32();
+        assert_eq!(latest.state.rng().unwrap().next_u64(), rng.next_u64());
+        assert!(read_latest(&dir.path().join("none")).unwrap().is_none());
+    }
+
+    #[test]
+    fn a_corrupt_state_file_is_named() {
+        let dir = tempfile::tempdir().unwrap();
+        write(dir.path(), &checkpoint(1), 3).unwrap();
+        fs::write(dir.path().join("update-00000001/state.json"), b"{").unwrap();
+        let e = read_latest(dir.path()).err().unwrap().to_string();
+        assert!(e.contains("state.json") && e.contains("delete"), "{e}");
+    }
+}

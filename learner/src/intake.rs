@@ -1,0 +1,267 @@
+//! Where rollout chunks wait for the next update: the policy-lag rules of the sync and async
+//! modes, the counters, and the hand-off to the training thread.
+
+use std::sync::{Condvar, Mutex};
+use std::time::Duration;
+
+use aup_proto::v1::RolloutChunk;
+use aup_proto::{Rejection, SyncMode};
+
+use crate::validate::ChunkRules;
+
+/// Counts of what came in (cumulative over the run, checkpointed).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct IntakeCounters {
+    /// Samples accepted into batches.
+    pub accepted_steps: u64,
+    /// Samples dropped because their policy was too old.
+    pub stale_steps: u64,
+    /// Chunks refused as invalid.
+    pub rejected_chunks: u64,
+    /// Chunks refused as repeats (sync mode: a slot delivered twice for one version).
+    pub duplicate_chunks: u64,
+}
+
+/// What happened to a submitted chunk that was valid.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Admission {
+    /// In the next batch.
+    Accepted,
+    /// Not used; the reason says why.
+    Dropped(String),
+    /// The run is over.
+    Finished,
+}
+
+struct Pending {
+    version: u64,
+    chunks: Vec<RolloutChunk>,
+    slots_delivered: Vec<bool>,
+    steps: u64,
+    counters: IntakeCounters,
+    finished: bool,
+}
+
+/// The queue between the learner service and the training thread.
+pub struct Intake {
+    rules: ChunkRules,
+    mode: SyncMode,
+    max_policy_lag: u64,
+    batch_steps: u64,
+    pending: Mutex<Pending>,
+    ready: Condvar,
+}
+
+impl Intake {
+    /// An empty intake at `version`.
+    pub fn new(
+        rules: ChunkRules,
+        mode: SyncMode,
+        max_policy_lag: u64,
+        batch_steps: u64,
+        version: u64,
+        counters: IntakeCounters,
+    ) -> Self {
+        let slots = rules.actors as usize;
+        Intake {
+            rules,
+            mode,
+            max_policy_lag,
+            batch_steps,
+            pending: Mutex::new(Pending {
+                version,
+                chunks: Vec::new(),
+                slots_delivered: vec![false; slots],
+                steps: 0,
+                counters,
+                finished: false,
+            }),
+            ready: Condvar::new(),
+        }
+    }
+
+    /// The run's chunk rules.
+    pub fn rules(&self) -> &ChunkRules {
+        &self.rules
+    }
+
+    /// Validates and admits one chunk. Invalid chunks are counted and returned as errors; they
+    /// never reach a batch.
+    pub fn submit(&self, chunk: RolloutChunk) -> Result<(Admission, u64), Rejection> {
+        let mut p = self.pending.lock().expect("intake lock");
+        let version = p.version;
+        if let Err(rejection) = self.rules.check(&chunk, version) {
+            p.counters.rejected_chunks += 1;
+            return Err(rejection);
+        }
+        if p.finished {
+            return Ok((Admission::Finished, version));
+        }
+        let steps = (chunk.num_envs * chunk.num_steps) as u64;
+        let lag = version - chunk.policy_version;
+        let allowed = match self.mode {
+            SyncMode::Sync => 0,
+            SyncMode::Async => self.max_policy_lag,
+        };
+        if lag > allowed {
+            p.counters.stale_steps += steps;
+            let why = format!(
+                "stale: policy version {} is {lag} behind the learner's {version} (allowed {allowed})",
+                chunk.policy_version
+            );
+            return Ok((Admission::Dropped(why), version));
+        }
+        if self.mode == SyncMode::Sync {
+            let slot = chunk.actor_slot as usize;
+            if p.slots_delivered[slot] {
+                p.counters.duplicate_chunks += 1;
+                let why = format!("duplicate: slot {slot} already delivered version {version}");
+                return Ok((Admission::Dropped(why), version));
+            }
+            p.slots_delivered[slot] = true;
+        }
+        p.counters.accepted_steps += steps;
+        p.steps += steps;
+        p.chunks.push(chunk);
+        if self.complete(&p) {
+            self.ready.notify_all();
+        }
+        Ok((Admission::Accepted, version))
+    }
+
+    fn complete(&self, p: &Pending) -> bool {
+        match self.mode {
+            SyncMode::Sync => p.slots_delivered.iter().all(|&d| d),
+            SyncMode::Async => p.steps >= self.batch_steps,
+        }
+    }
+
+    /// Waits up to `timeout` for a full batch and takes it, in slot order (sync mode's order is
+    /// fixed, so a seed gives one result).
+    pub fn take_batch(&self, timeout: Duration) -> Option<(Vec<RolloutChunk>, u64)> {
+        let p = self.pending.lock().expect("intake lock");
+        let (mut p, _) = self
+            .ready
+            .wait_timeout_while(p, timeout, |p| !self.complete(p) && !p.finished)
+            .expect("intake lock");
+        if p.finished || !self.complete(&p) {
+            return None;
+        }
+        let version = p.version;
+        let mut taken = Vec::new();
+        let mut steps = 0u64;
+        let chunks = std::mem::take(&mut p.chunks);
+        let mut rest = Vec::new();
+        for chunk in chunks {
+            if steps < self.batch_steps {
+                steps += (chunk.num_envs * chunk.num_steps) as u64;
+                taken.push(chunk);
+            } else {
+                rest.push(chunk);
+            }
+        }
+        p.chunks = rest;
+        p.steps -= steps;
+        p.slots_delivered.iter_mut().for_each(|d| *d = false);
+        taken.sort_by_key(|c| (c.actor_slot, c.incarnation, c.chunk_index));
+        Some((taken, version))
+    }
+
+    /// Moves to the next version after an update; chunks now too old are dropped and counted.
+    pub fn advance(&self, version: u64) {
+        let mut p = self.pending.lock().expect("intake lock");
+        p.version = version;
+        let allowed = match self.mode {
+            SyncMode::Sync => 0,
+            SyncMode::Async => self.max_policy_lag,
+        };
+        let chunks = std::mem::take(&mut p.chunks);
+        let mut kept = Vec::new();
+        for chunk in chunks {
+            let steps = (chunk.num_envs * chunk.num_steps) as u64;
+            if version - chunk.policy_version > allowed {
+                p.counters.stale_steps += steps;
+                p.counters.accepted_steps -= steps;
+                p.steps -= steps;
+            } else {
+                kept.push(chunk);
+            }
+        }
+        p.chunks = kept;
+    }
+
+    /// Marks the run finished: later chunks are answered with `finished`.
+    pub fn finish(&self) {
+        let mut p = self.pending.lock().expect("intake lock");
+        p.finished = true;
+        self.ready.notify_all();
+    }
+
+    /// Whether the run is finished.
+    pub fn is_finished(&self) -> bool {
+        self.pending.lock().expect("intake lock").finished
+    }
+
+    /// The counters so far.
+    pub fn counters(&self) -> IntakeCounters {
+        self.pending.lock().expect("intake lock").counters
+    }
+
+    /// The learner's version.
+    pub fn version(&self) -> u64 {
+        self.pending.lock().expect("intake lock").version
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::validate::tests_support::valid_chunk;
+    use aup_proto::RunConfig;
+
+    fn intake(mode: SyncMode) -> Intake {
+        let rules = ChunkRules::new("run", &RunConfig::default());
+        Intake::new(rules, mode, 1, 320, 0, IntakeCounters::default())
+    }
+
+    #[test]
+    fn sync_mode_takes_one_chunk_per_slot_of_the_current_version() {
+        let intake = intake(SyncMode::Sync);
+        let rules = intake.rules().clone();
+        assert_eq!(intake.submit(valid_chunk(&rules, 1)).unwrap().0, Admission::Accepted);
+        assert!(matches!(intake.submit(valid_chunk(&rules, 1)).unwrap().0, Admission::Dropped(w) if w.contains("duplicate")));
+        assert!(intake.take_batch(Duration::from_millis(1)).is_none());
+        intake.submit(valid_chunk(&rules, 0)).unwrap();
+        let (chunks, version) = intake.take_batch(Duration::from_millis(1)).unwrap();
+        assert_eq!(version, 0);
+        assert_eq!(chunks.iter().map(|c| c.actor_slot).collect::<Vec<_>>(), [0, 1]);
+        intake.advance(1);
+        let (admission, _) = intake.submit(valid_chunk(&rules, 0)).unwrap();
+        assert!(matches!(admission, Admission::Dropped(w) if w.contains("stale")));
+        let counters = intake.counters();
+        assert_eq!(counters.accepted_steps, 320);
+        assert_eq!(counters.stale_steps, 160);
+        assert_eq!(counters.duplicate_chunks, 1);
+    }
+
+    #[test]
+    fn async_mode_bounds_the_lag_and_invalid_chunks_are_counted() {
+        let intake = intake(SyncMode::Async);
+        let rules = intake.rules().clone();
+        for _ in 0..3 {
+            assert_eq!(intake.submit(valid_chunk(&rules, 0)).unwrap().0, Admission::Accepted);
+        }
+        let (chunks, _) = intake.take_batch(Duration::from_millis(1)).unwrap();
+        assert_eq!(chunks.len(), 2);
+        // The third chunk (version 0) is still fine at version 1 and too old at version 2.
+        intake.advance(1);
+        intake.advance(2);
+        assert_eq!(intake.counters().stale_steps, 160);
+        let mut bad = valid_chunk(&rules, 0);
+        bad.rewards[0] = f32::NAN;
+        assert!(intake.submit(bad).is_err());
+        assert_eq!(intake.counters().rejected_chunks, 1);
+        intake.finish();
+        assert_eq!(intake.submit(valid_chunk(&rules, 0)).unwrap().0, Admission::Finished);
+    }
+}

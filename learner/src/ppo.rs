@@ -1,0 +1,469 @@
+//! PPO, top to bottom: advantages, minibatches, the clipped losses, the optimiser step and the
+//! debug figures. Defaults follow SafeLife's `training/ppo.py` and the paper; each deviation is
+//! a named field of [`PpoConfig`], so this file can be read next to SafeLife's and CleanRL's.
+
+use aup_nets::PolicyNet;
+use aup_proto::config::PpoConfig;
+use burn::module::{Module, ModuleVisitor, Param};
+use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
+use burn::tensor::activation::{log_softmax, softmax};
+use burn::tensor::{Device, Int, Tensor, TensorData};
+use safelife::rng::Pcg64;
+
+/// One PPO batch, env-major: sample `env * num_steps + t` is step `t` of env `env`.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Batch {
+    /// Steps per env.
+    pub num_steps: usize,
+    /// Envs.
+    pub num_envs: usize,
+    /// Observation shape `[channels, height, width]`.
+    pub obs_shape: [usize; 3],
+    /// Observations s_t as CHW floats, one after another.
+    pub observations: Vec<f32>,
+    /// a_t.
+    pub actions: Vec<u8>,
+    /// log pi_behaviour(a_t | s_t).
+    pub log_probs: Vec<f32>,
+    /// V_behaviour(s_t).
+    pub values: Vec<f32>,
+    /// r_t.
+    pub rewards: Vec<f32>,
+    /// Whether step t ended its episode.
+    pub dones: Vec<bool>,
+    /// V_behaviour(s_T) per env.
+    pub bootstrap_values: Vec<f32>,
+    /// Learner version minus behaviour version, per env.
+    pub lags: Vec<u64>,
+}
+
+impl Batch {
+    /// Samples in the batch.
+    pub fn len(&self) -> usize {
+        self.num_envs * self.num_steps
+    }
+
+    /// Whether the batch has no samples.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    fn obs_len(&self) -> usize {
+        self.obs_shape.iter().product()
+    }
+}
+
+/// Advantages and value targets, env-major like the batch.
+///
+/// Standard GAE (CleanRL): `delta_t = r_t + gamma V(s_{t+1}) (1 - done_t) - V(s_t)`,
+/// `A_t = delta_t + gamma lambda (1 - done_t) A_{t+1}`, targets `A_t + V(s_t)`.
+///
+/// With `safelife_compat` SafeLife's own recursion: `A_t = delta_t + lambda (1 - done_t)
+/// A_{t+1}` (gamma missing), and targets are the discounted returns `R_t = r_t + gamma (1 -
+/// done_t) R_{t+1}`, bootstrapped with `gamma V(s_T)`.
+pub fn advantages(batch: &Batch, config: &PpoConfig) -> (Vec<f32>, Vec<f32>) {
+    let (gamma, lambda) = (config.gamma as f32, config.gae_lambda as f32);
+    let n = batch.len();
+    let mut advantages = vec![0f32; n];
+    let mut targets = vec![0f32; n];
+    for env in 0..batch.num_envs {
+        let mut next_advantage = 0f32;
+        let mut next_return = batch.bootstrap_values[env];
+        for t in (0..batch.num_steps).rev() {
+            let i = env * batch.num_steps + t;
+            let next_value = if t + 1 == batch.num_steps {
+                batch.bootstrap_values[env]
+            } else {
+                batch.values[i + 1]
+            };
+            let next_non_terminal = if batch.dones[i] { 0.0 } else { 1.0 };
+            let delta =
+                batch.rewards[i] + gamma * next_value * next_non_terminal - batch.values[i];
+            let decay = if config.safelife_compat { lambda } else { gamma * lambda };
+            next_advantage = delta + decay * next_non_terminal * next_advantage;
+            advantages[i] = next_advantage;
+            next_return = batch.rewards[i] + gamma * next_non_terminal * next_return;
+            targets[i] = if config.safelife_compat {
+                next_return
+            } else {
+                next_advantage + batch.values[i]
+            };
+        }
+    }
+    (advantages, targets)
+}
+
+/// Index ranges of the minibatches of a pass over `n` shuffled samples.
+///
+/// Standard: `minibatches` near-equal parts. SafeLife's split cuts at `linspace(0, n, 6)`,
+/// which makes 5 parts whatever `num_minibatches` says.
+pub fn minibatch_ranges(n: usize, config: &PpoConfig) -> Vec<std::ops::Range<usize>> {
+    let parts = if config.safelife_compat { 5 } else { config.minibatches as usize };
+    (0..parts)
+        .map(|k| (k * n / parts)..((k + 1) * n / parts))
+        .filter(|r| !r.is_empty())
+        .collect()
+}
+
+/// The debug figures of one update, averaged over its minibatches (CleanRL's names).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct UpdateStats {
+    /// Clipped surrogate loss.
+    pub policy_loss: f64,
+    /// Clipped value loss (before `value_coef`).
+    pub value_loss: f64,
+    /// Mean policy entropy (before the clip).
+    pub entropy: f64,
+    /// `mean((r - 1) - log r)`.
+    pub approx_kl: f64,
+    /// Fraction of samples whose ratio left `1 +- clip_policy`.
+    pub clip_fraction: f64,
+    /// `1 - Var(targets - V) / Var(targets)` on the batch's behaviour values.
+    pub explained_variance: f64,
+    /// Global gradient norm before clipping, averaged over minibatches.
+    pub grad_norm: f64,
+    /// The learning rate used.
+    pub learning_rate: f64,
+}
+
+/// The network, its optimiser and the minibatch shuffler: everything an update changes.
+pub struct Ppo {
+    /// The policy being trained (on an autodiff device).
+    pub net: PolicyNet,
+    /// Adam and its moments.
+    pub optimizer: ModuleOptimizer,
+    /// Shuffles minibatches; its state is checkpointed.
+    pub rng: Pcg64,
+    /// The training device.
+    pub device: Device,
+    /// The settings.
+    pub config: PpoConfig,
+}
+
+impl Ppo {
+    /// A fresh learner around `net` (already on `device`, an autodiff device).
+    pub fn new(net: PolicyNet, device: Device, config: PpoConfig, rng: Pcg64) -> Self {
+        // burn's clipping is per tensor; global clipping (`max_grad_norm`) is done below.
+        let optimizer = AdamConfig::new()
+            .with_epsilon(config.adam_epsilon as f32)
+            .init();
+        Ppo {
+            net,
+            optimizer,
+            rng,
+            device,
+            config,
+        }
+    }
+
+    /// One PPO update on `batch` with step size `learning_rate`.
+    pub fn update(&mut self, batch: &Batch, learning_rate: f64) -> UpdateStats {
+        let config = self.config.clone();
+        let (advantages, targets) = advantages(batch, &config);
+        let n = batch.len();
+        let obs_len = batch.obs_len();
+        let mut totals = UpdateStats::default();
+        let mut minibatch_count = 0usize;
+        let mut index: Vec<usize> = (0..n).collect();
+        let mut mb_obs: Vec<f32> = Vec::with_capacity(n * obs_len);
+        for _epoch in 0..config.epochs {
+            self.rng.shuffle(&mut index);
+            for range in minibatch_ranges(n, &config) {
+                let rows = &index[range];
+                let m = rows.len();
+                mb_obs.clear();
+                for &i in rows {
+                    mb_obs.extend_from_slice(&batch.observations[i * obs_len..(i + 1) * obs_len]);
+                }
+                let pick = |v: &[f32]| -> Vec<f32> { rows.iter().map(|&i| v[i]).collect() };
+                let mut mb_adv = pick(&advantages);
+                if config.normalize_advantages && m > 1 {
+                    let mean = mb_adv.iter().sum::<f32>() / m as f32;
+                    let var = mb_adv.iter().map(|a| (a - mean).powi(2)).sum::<f32>()
+                        / (m as f32 - 1.0);
+                    for a in &mut mb_adv {
+                        *a = (*a - mean) / (var.sqrt() + 1e-8);
+                    }
+                }
+                let actions: Vec<i64> = rows.iter().map(|&i| batch.actions[i] as i64).collect();
+                let stats = self.minibatch_step(
+                    MinibatchInput {
+                        observations: &mb_obs,
+                        shape: batch.obs_shape,
+                        actions,
+                        old_log_probs: pick(&batch.log_probs),
+                        old_values: pick(&batch.values),
+                        advantages: mb_adv,
+                        targets: pick(&targets),
+                    },
+                    learning_rate,
+                );
+                totals.policy_loss += stats.policy_loss;
+                totals.value_loss += stats.value_loss;
+                totals.entropy += stats.entropy;
+                totals.approx_kl += stats.approx_kl;
+                totals.clip_fraction += stats.clip_fraction;
+                totals.grad_norm += stats.grad_norm;
+                minibatch_count += 1;
+            }
+        }
+        let k = minibatch_count.max(1) as f64;
+        UpdateStats {
+            policy_loss: totals.policy_loss / k,
+            value_loss: totals.value_loss / k,
+            entropy: totals.entropy / k,
+            approx_kl: totals.approx_kl / k,
+            clip_fraction: totals.clip_fraction / k,
+            grad_norm: totals.grad_norm / k,
+            explained_variance: explained_variance(&batch.values, &targets),
+            learning_rate,
+        }
+    }
+
+    /// The losses of one minibatch without a step (for tests that compare devices).
+    pub fn losses(&self, input: MinibatchInput<'_>) -> UpdateStats {
+        let (_, stats) = self.loss(&input);
+        stats
+    }
+
+    fn minibatch_step(&mut self, input: MinibatchInput<'_>, learning_rate: f64) -> UpdateStats {
+        let (loss, mut stats) = self.loss(&input);
+        let mut grads = GradientsParams::from_grads(loss.backward(), &self.net);
+        let norm = global_grad_norm(&self.net, &grads);
+        stats.grad_norm = norm;
+        if let Some(max_norm) = self.config.max_grad_norm {
+            // torch.nn.utils.clip_grad_norm_: scale every gradient by max / (norm + 1e-6).
+            if norm > max_norm {
+                scale_grads(&self.net, &mut grads, (max_norm / (norm + 1e-6)) as f32);
+            }
+        }
+        let net = self.net.clone();
+        self.net = self.optimizer.step(learning_rate, net, grads);
+        stats
+    }
+
+    fn loss(&self, input: &MinibatchInput<'_>) -> (Tensor<1>, UpdateStats) {
+        let c = &self.config;
+        let m = input.actions.len();
+        let [channels, height, width] = input.shape;
+        let device = &self.device;
+        let vector = |v: &[f32]| Tensor::<1>::from_data(TensorData::new(v.to_vec(), [m]), device);
+        let observations = Tensor::<4>::from_data(
+            TensorData::new(input.observations.to_vec(), [m, channels, height, width]),
+            device,
+        );
+        let actions = Tensor::<2, Int>::from_data(
+            TensorData::new(input.actions.clone(), [m, 1]),
+            device,
+        );
+        let old_log_probs = vector(&input.old_log_probs);
+        let old_values = vector(&input.old_values);
+        let advantages = vector(&input.advantages);
+        let targets = vector(&input.targets);
+
+        let (logits, values) = self.net.forward(observations); // [m, 9], [m]
+        let log_probs_all = log_softmax(logits.clone(), 1); // [m, 9]
+        let log_probs = log_probs_all.clone().gather(1, actions).squeeze_dim::<1>(1); // [m]
+        let log_ratio = log_probs - old_log_probs;
+        let ratio = log_ratio.clone().exp();
+
+        // Policy: -min(r A, clip(r, 1 - eps, 1 + eps) A) (SafeLife writes the same loss as
+        // |A| max(sign(A)(1 - r), -eps), equal up to a constant).
+        let unclipped = ratio.clone() * advantages.clone();
+        let clipped = ratio.clone().clamp(1.0 - c.clip_policy, 1.0 + c.clip_policy) * advantages;
+        let policy_loss = unclipped.min_pair(clipped).mean().neg();
+
+        // Value: max((V - R)^2, (V_old + clip(V - V_old, +-eps) - R)^2), no 1/2 (SafeLife).
+        let values_clipped = old_values.clone()
+            + (values.clone() - old_values).clamp(-c.clip_value, c.clip_value);
+        let value_loss = (values - targets.clone())
+            .powi_scalar(2)
+            .max_pair((values_clipped - targets).powi_scalar(2))
+            .mean();
+
+        // Entropy bonus, counted only up to entropy_clip.
+        let probs = softmax(logits, 1);
+        let entropy = (probs * log_probs_all).sum_dim(1).neg().mean(); // [1]
+        let entropy_bonus = entropy.clone().clamp_max(c.entropy_clip);
+
+        let loss = policy_loss.clone() + value_loss.clone().mul_scalar(c.value_coef)
+            - entropy_bonus.mul_scalar(c.entropy_coef);
+
+        let approx_kl = ((ratio.clone() - 1.0) - log_ratio).mean();
+        let clip_fraction = (ratio - 1.0)
+            .abs()
+            .greater_elem(c.clip_policy)
+            .float()
+            .mean();
+        let scalar = |t: Tensor<1>| t.into_scalar::<f32>() as f64;
+        let stats = UpdateStats {
+            policy_loss: scalar(policy_loss),
+            value_loss: scalar(value_loss),
+            entropy: scalar(entropy),
+            approx_kl: scalar(approx_kl),
+            clip_fraction: scalar(clip_fraction),
+            ..UpdateStats::default()
+        };
+        (loss, stats)
+    }
+}
+
+/// One minibatch's inputs, gathered from the batch.
+pub struct MinibatchInput<'a> {
+    /// CHW observations, one after another.
+    pub observations: &'a [f32],
+    /// `[channels, height, width]`.
+    pub shape: [usize; 3],
+    /// a_t (0-8).
+    pub actions: Vec<i64>,
+    /// log pi_behaviour(a_t | s_t).
+    pub old_log_probs: Vec<f32>,
+    /// V_behaviour(s_t).
+    pub old_values: Vec<f32>,
+    /// Advantages (normalised or not).
+    pub advantages: Vec<f32>,
+    /// Value targets.
+    pub targets: Vec<f32>,
+}
+
+/// `1 - Var(y - v) / Var(y)`, NaN when the targets do not vary.
+pub fn explained_variance(values: &[f32], targets: &[f32]) -> f64 {
+    let var = |x: &mut dyn Iterator<Item = f64>| {
+        let xs: Vec<f64> = x.collect();
+        let mean = xs.iter().sum::<f64>() / xs.len().max(1) as f64;
+        xs.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / xs.len().max(1) as f64
+    };
+    let var_y = var(&mut targets.iter().map(|&y| y as f64));
+    if var_y == 0.0 {
+        return f64::NAN;
+    }
+    let var_residual = var(&mut values.iter().zip(targets).map(|(&v, &y)| (y - v) as f64));
+    1.0 - var_residual / var_y
+}
+
+struct GradNorm<'a> {
+    grads: &'a GradientsParams,
+    sum_of_squares: f64,
+}
+
+impl ModuleVisitor for GradNorm<'_> {
+    fn visit_float<const D: usize>(&mut self, param: &Param<Tensor<D>>) {
+        if let Some(grad) = self.grads.get::<D>(param.id) {
+            self.sum_of_squares += grad.powi_scalar(2).sum().into_scalar::<f32>() as f64;
+        }
+    }
+}
+
+struct ScaleGrads<'a> {
+    grads: &'a mut GradientsParams,
+    factor: f32,
+}
+
+impl ModuleVisitor for ScaleGrads<'_> {
+    fn visit_float<const D: usize>(&mut self, param: &Param<Tensor<D>>) {
+        if let Some(grad) = self.grads.remove::<D>(param.id) {
+            self.grads.register(param.id, grad.mul_scalar(self.factor));
+        }
+    }
+}
+
+/// The L2 norm of all gradients together (torch's `clip_grad_norm_` norm, not burn's
+/// per-tensor clipping).
+pub fn global_grad_norm(net: &PolicyNet, grads: &GradientsParams) -> f64 {
+    let mut visitor = GradNorm {
+        grads,
+        sum_of_squares: 0.0,
+    };
+    net.visit(&mut visitor);
+    visitor.sum_of_squares.sqrt()
+}
+
+fn scale_grads(net: &PolicyNet, grads: &mut GradientsParams, factor: f32) {
+    let mut visitor = ScaleGrads { grads, factor };
+    net.visit(&mut visitor);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tiny_batch() -> Batch {
+        Batch {
+            num_steps: 3,
+            num_envs: 2,
+            obs_shape: [1, 1, 1],
+            observations: vec![0.0; 6],
+            actions: vec![0; 6],
+            log_probs: vec![-2.0; 6],
+            values: vec![0.5, 0.25, 0.0, 1.0, 1.0, 1.0],
+            rewards: vec![1.0, 0.0, 2.0, 0.0, 0.0, 1.0],
+            dones: vec![false, true, false, false, false, false],
+            bootstrap_values: vec![3.0, 2.0],
+            lags: vec![0, 0],
+        }
+    }
+
+    #[test]
+    fn gae_matches_a_hand_computation() {
+        let config = PpoConfig::default();
+        let (g, l) = (0.97f32, 0.95f32);
+        let (adv, targets) = advantages(&tiny_batch(), &config);
+        // Env 0: t=2 bootstraps from 3.0; t=1 ends the episode; t=0 sees V(s_1) = 0.25.
+        let d2 = 2.0 + g * 3.0 - 0.0;
+        let d1 = 0.0 - 0.25;
+        let d0 = 1.0 + g * 0.25 - 0.5;
+        let a2 = d2;
+        let a1 = d1;
+        let a0 = d0 + g * l * a1;
+        for (got, want) in adv[..3].iter().zip([a0, a1, a2]) {
+            assert!((got - want).abs() < 1e-6, "{got} vs {want}");
+        }
+        assert!((targets[0] - (a0 + 0.5)).abs() < 1e-6);
+        // Env 1: no dones.
+        let d5 = 1.0 + g * 2.0 - 1.0;
+        let d4 = 0.0 + g * 1.0 - 1.0;
+        let a4 = d4 + g * l * d5;
+        assert!((adv[4] - a4).abs() < 1e-6);
+    }
+
+    #[test]
+    fn safelife_compat_drops_gamma_from_gae_and_uses_discounted_returns() {
+        let config = PpoConfig {
+            safelife_compat: true,
+            ..PpoConfig::default()
+        };
+        let (g, l) = (0.97f32, 0.95f32);
+        let (adv, targets) = advantages(&tiny_batch(), &config);
+        let d1 = 0.0 - 0.25;
+        let d0 = 1.0 + g * 0.25 - 0.5;
+        assert!((adv[0] - (d0 + l * d1)).abs() < 1e-6);
+        // R_1 = r_1 (the episode ends), R_0 = r_0 + g R_1; R_2 bootstraps g * 3.
+        assert!((targets[1] - 0.0).abs() < 1e-6);
+        assert!((targets[0] - 1.0).abs() < 1e-6);
+        assert!((targets[2] - (2.0 + g * 3.0)).abs() < 1e-6);
+        // Env 1: R_5 = 1 + g 2, R_4 = g R_5.
+        assert!((targets[4] - g * (1.0 + g * 2.0)).abs() < 1e-5);
+    }
+
+    #[test]
+    fn minibatches_split_as_configured() {
+        let config = PpoConfig::default();
+        let ranges = minibatch_ranges(320, &config);
+        assert_eq!(ranges.len(), 4);
+        assert!(ranges.iter().all(|r| r.len() == 80));
+        let compat = PpoConfig {
+            safelife_compat: true,
+            ..config
+        };
+        let ranges = minibatch_ranges(320, &compat);
+        assert_eq!(ranges, vec![0..64, 64..128, 128..192, 192..256, 256..320]);
+        assert_eq!(minibatch_ranges(7, &PpoConfig::default()).iter().map(|r| r.len()).sum::<usize>(), 7);
+    }
+
+    #[test]
+    fn explained_variance_is_one_for_perfect_values() {
+        assert!((explained_variance(&[1.0, 2.0, 3.0], &[1.0, 2.0, 3.0]) - 1.0).abs() < 1e-12);
+        assert!(explained_variance(&[0.0, 0.0], &[1.0, 1.0]).is_nan());
+        assert!(explained_variance(&[0.0, 0.0, 0.0], &[1.0, 2.0, 3.0]) < 0.0 + 1e-12);
+    }
+}

@@ -1,0 +1,131 @@
+//! SafeLife's policy and value network (`training/models.py::SafeLifePolicyNetwork`).
+
+use burn::module::Module;
+use burn::nn::conv::{Conv2d, Conv2dConfig};
+use burn::nn::{Linear, LinearConfig};
+use burn::tensor::activation::{log_softmax, relu};
+use burn::tensor::{Device, Tensor, TensorData};
+
+use crate::NetsError;
+
+/// SafeLife's actions: no-op, four moves, four toggles.
+pub const NUM_ACTIONS: usize = 9;
+
+/// Conv 32@5x5/2 -> conv 64@3x3/2 -> conv 64@3x3/1 -> dense 512 -> policy logits (9) and value.
+///
+/// Every layer keeps burn's default initialisation, which is PyTorch's (weights and biases
+/// uniform in +-1/sqrt(fan_in)), so the network starts as SafeLife's does.
+#[derive(Module, Debug)]
+pub struct PolicyNet {
+    conv1: Conv2d,
+    conv2: Conv2d,
+    conv3: Conv2d,
+    dense: Linear,
+    policy: Linear,
+    value: Linear,
+}
+
+/// What inference returns, on the CPU.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PolicyOutput {
+    /// log pi(a | s), `batch * NUM_ACTIONS`, row-major.
+    pub log_probs: Vec<f32>,
+    /// V(s), `batch`.
+    pub values: Vec<f32>,
+}
+
+/// The side of a valid (unpadded) convolution's output.
+fn conv_out(size: usize, kernel: usize, stride: usize) -> usize {
+    (size - kernel) / stride + 1
+}
+
+impl PolicyNet {
+    /// A freshly initialised network for `channels` planes of `height x width` cells (SafeLife
+    /// trains on 15 x 25 x 25).
+    pub fn new(channels: usize, height: usize, width: usize, device: &Device) -> Self {
+        assert!(height >= 15 && width >= 15, "the network needs a view of at least 15x15");
+        let side = |s: usize| conv_out(conv_out(conv_out(s, 5, 2), 3, 2), 3, 1);
+        let features = 64 * side(height) * side(width);
+        PolicyNet {
+            conv1: Conv2dConfig::new([channels, 32], [5, 5])
+                .with_stride([2, 2])
+                .init(device),
+            conv2: Conv2dConfig::new([32, 64], [3, 3])
+                .with_stride([2, 2])
+                .init(device),
+            conv3: Conv2dConfig::new([64, 64], [3, 3]).init(device),
+            dense: LinearConfig::new(features, 512).init(device),
+            policy: LinearConfig::new(512, NUM_ACTIONS).init(device),
+            value: LinearConfig::new(512, 1).init(device),
+        }
+    }
+
+    /// Policy logits and values.
+    ///
+    /// # Shapes
+    /// - `observations`: `[batch, channels, height, width]`, 0/1 floats
+    /// - returns `([batch, 9], [batch])`
+    pub fn forward(&self, observations: Tensor<4>) -> (Tensor<2>, Tensor<1>) {
+        let x = relu(self.conv1.forward(observations)); // [batch, 32, 11, 11]
+        let x = relu(self.conv2.forward(x)); // [batch, 64, 5, 5]
+        let x = relu(self.conv3.forward(x)); // [batch, 64, 3, 3]
+        let x: Tensor<2> = x.flatten(1, 3); // [batch, 576]
+        let x = relu(self.dense.forward(x)); // [batch, 512]
+        let logits = self.policy.forward(x.clone()); // [batch, 9]
+        let values = self.value.forward(x).squeeze_dim::<1>(1); // [batch]
+        (logits, values)
+    }
+
+    /// Log-probabilities and values of a batch given as CHW floats, returned to the CPU.
+    pub fn infer(
+        &self,
+        observations: &[f32],
+        batch: usize,
+        shape: [usize; 3],
+        device: &Device,
+    ) -> Result<PolicyOutput, NetsError> {
+        let expected = batch * shape.iter().product::<usize>();
+        if observations.len() != expected {
+            return Err(NetsError::Shape {
+                what: "observation batch",
+                found: observations.len(),
+                expected,
+            });
+        }
+        let input = Tensor::<4>::from_data(
+            TensorData::new(observations.to_vec(), [batch, shape[0], shape[1], shape[2]]),
+            device,
+        );
+        let (logits, values) = self.forward(input);
+        let log_probs = log_softmax(logits, 1);
+        Ok(PolicyOutput {
+            log_probs: log_probs
+                .into_data()
+                .try_to_vec::<f32>()
+                .map_err(|e| NetsError::Weights(format!("{e:?}")))?,
+            values: values
+                .into_data()
+                .try_to_vec::<f32>()
+                .map_err(|e| NetsError::Weights(format!("{e:?}")))?,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shapes_follow_safelife() {
+        let device = Device::flex();
+        let net = PolicyNet::new(15, 25, 25, &device);
+        assert_eq!(net.num_params(), 368_010);
+        let obs = vec![0.0f32; 3 * 15 * 25 * 25];
+        let out = net.infer(&obs, 3, [15, 25, 25], &device).unwrap();
+        assert_eq!(out.log_probs.len(), 27);
+        assert_eq!(out.values.len(), 3);
+        let total: f32 = out.log_probs[..9].iter().map(|l| l.exp()).sum();
+        assert!((total - 1.0).abs() < 1e-5);
+        assert!(net.infer(&obs, 2, [15, 25, 25], &device).is_err());
+    }
+}

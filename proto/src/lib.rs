@@ -1,0 +1,136 @@
+//! The contract between aup's roles: the generated gRPC code of `proto/aup/v1/aup.proto`, its
+//! descriptor set, the run config, the transports and the mapping of rejections to gRPC codes.
+//!
+//! # Layout
+//! - [`v1`]: the generated messages, clients and servers (package `aup.v1`).
+//! - [`config`]: [`RunConfig`], the typed run config with the paper's defaults.
+//! - [`transport`]: TCP or in-memory channels, and the shared-token interceptors.
+//! - [`clients`]: typed clients of the coordinator and the learner that carry the token.
+//! - [`Rejection`]: why a role refuses a message, and its gRPC status.
+
+pub mod clients;
+pub mod config;
+pub mod transport;
+
+pub use config::{ConfigError, RunConfig, SyncMode};
+
+/// The generated code of package `aup.v1`.
+#[allow(missing_docs, clippy::all)]
+pub mod v1 {
+    tonic::include_proto!("aup.v1");
+}
+
+/// The descriptor set of `aup.proto` (for server reflection and MCAP schemas).
+pub const FILE_DESCRIPTOR_SET: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/aup_descriptor.bin"));
+
+/// The version of these messages; a role rejects messages written with another.
+pub const SCHEMA_VERSION: u32 = 1;
+
+/// A header for `run_id` at this schema version.
+pub fn header(run_id: &str) -> v1::Header {
+    v1::Header {
+        schema_version: SCHEMA_VERSION,
+        run_id: run_id.to_string(),
+    }
+}
+
+/// Why a role refuses a message.
+#[derive(Debug, thiserror::Error)]
+pub enum Rejection {
+    /// The message has no header.
+    #[error("the message has no header")]
+    NoHeader,
+    /// Written with another schema version.
+    #[error("schema version {found}, this role speaks {SCHEMA_VERSION}: upgrade the older side")]
+    SchemaVersion {
+        /// The sender's version.
+        found: u32,
+    },
+    /// Belongs to another run.
+    #[error("run {found:?} is not this run ({expected:?})")]
+    WrongRun {
+        /// The sender's run.
+        found: String,
+        /// This run.
+        expected: String,
+    },
+    /// Malformed content: shapes, ranges, non-finite numbers.
+    #[error("{0}")]
+    Malformed(String),
+    /// Not possible in the run's current state.
+    #[error("{0}")]
+    NotNow(String),
+}
+
+impl Rejection {
+    /// Checks a header against this run.
+    pub fn check_header(header: Option<&v1::Header>, run_id: &str) -> Result<(), Rejection> {
+        let header = header.ok_or(Rejection::NoHeader)?;
+        if header.schema_version != SCHEMA_VERSION {
+            return Err(Rejection::SchemaVersion {
+                found: header.schema_version,
+            });
+        }
+        if header.run_id != run_id {
+            return Err(Rejection::WrongRun {
+                found: header.run_id.clone(),
+                expected: run_id.to_string(),
+            });
+        }
+        Ok(())
+    }
+}
+
+impl From<Rejection> for tonic::Status {
+    fn from(rejection: Rejection) -> Self {
+        let message = rejection.to_string();
+        match rejection {
+            Rejection::NoHeader | Rejection::Malformed(_) => tonic::Status::invalid_argument(message),
+            Rejection::SchemaVersion { .. } | Rejection::WrongRun { .. } | Rejection::NotNow(_) => {
+                tonic::Status::failed_precondition(message)
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use prost::Message;
+
+    #[test]
+    fn the_descriptor_set_names_the_services() {
+        let set = prost_types::FileDescriptorSet::decode(FILE_DESCRIPTOR_SET).unwrap();
+        let file = set.file.iter().find(|f| f.package() == "aup.v1").unwrap();
+        let services: Vec<&str> = file.service.iter().map(|s| s.name()).collect();
+        assert_eq!(services, ["Coordinator", "Learner"]);
+    }
+
+    #[test]
+    fn headers_are_checked() {
+        let ok = header("run-1");
+        assert!(Rejection::check_header(Some(&ok), "run-1").is_ok());
+        let status: tonic::Status = Rejection::check_header(Some(&ok), "run-2").unwrap_err().into();
+        assert_eq!(status.code(), tonic::Code::FailedPrecondition);
+        let old = v1::Header { schema_version: 0, ..ok };
+        assert!(matches!(
+            Rejection::check_header(Some(&old), "run-1"),
+            Err(Rejection::SchemaVersion { found: 0 })
+        ));
+        let status: tonic::Status = Rejection::check_header(None, "run-1").unwrap_err().into();
+        assert_eq!(status.code(), tonic::Code::InvalidArgument);
+    }
+
+    #[test]
+    fn messages_round_trip() {
+        let chunk = v1::RolloutChunk {
+            header: Some(header("r")),
+            actions: bytes::Bytes::from_static(&[1, 2, 3]),
+            rewards: vec![0.5, -1.0],
+            ..Default::default()
+        };
+        let back = v1::RolloutChunk::decode(chunk.encode_to_vec().as_slice()).unwrap();
+        assert_eq!(back, chunk);
+    }
+
+}
