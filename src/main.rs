@@ -5,6 +5,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod commands;
+mod roles;
 
 /// Attainable Utility Preservation on SafeLife.
 #[derive(Parser, Debug)]
@@ -22,6 +23,18 @@ enum Command {
     /// Benchmarks that print numbers.
     #[command(subcommand)]
     Bench(commands::bench::BenchCommand),
+    /// Train: coordinator, learner and actors on this machine (processes, or --embedded).
+    Train(commands::train::TrainArgs),
+    /// The coordinator role alone (owns the run directory).
+    Coordinator(commands::role::CoordinatorArgs),
+    /// The learner role alone.
+    Learner(commands::role::LearnerArgs),
+    /// One actor.
+    Actor(commands::role::ActorArgs),
+    /// A running run's state (address or run directory).
+    Status(commands::role::StatusArgs),
+    /// Asks a role's gRPC health service; exit 0 when serving (for container health checks).
+    Healthcheck(commands::role::HealthcheckArgs),
 }
 
 fn main() -> ExitCode {
@@ -36,6 +49,12 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Env(cmd) => commands::env::run(cmd),
         Command::Bench(cmd) => commands::bench::run(cmd),
+        Command::Train(args) => commands::train::run(args),
+        Command::Coordinator(args) => commands::role::coordinator(args),
+        Command::Learner(args) => commands::role::learner(args),
+        Command::Actor(args) => commands::role::actor(args),
+        Command::Status(args) => commands::role::status(args),
+        Command::Healthcheck(args) => commands::role::healthcheck(args),
     };
     match result {
         Ok(code) => code,

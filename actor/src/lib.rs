@@ -1,1 +1,421 @@
-//! placeholder
+//! aup's actor: registers with the coordinator, pulls the learner's weights, steps its slot's
+//! SafeLife envs with that policy, streams fixed-length rollout chunks to the learner and
+//! reports finished episodes to the coordinator. It reconnects forever with backoff, and a
+//! restarted actor takes the current weights before it acts.
+//!
+//! # Layout
+//! - [`rollout`]: the envs, the local policy and one chunk's collection.
+//! - this file: the session with the coordinator and the learner, and its retry rules.
+
+pub mod rollout;
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::time::Duration;
+
+use aup_nets::DeviceChoice;
+use aup_proto::clients::{self, CoordinatorClient, LearnerClient};
+use aup_proto::transport::{Token, Transport};
+use aup_proto::v1::{Episode, EpisodeReport, RegisterRequest, Role, RolloutChunk, WeightsRequest};
+use aup_proto::{RunConfig, SyncMode};
+use tonic::Code;
+
+pub use rollout::Rollout;
+
+/// Errors that end an actor.
+#[derive(Debug, thiserror::Error)]
+pub enum ActorError {
+    /// The run config cannot be used.
+    #[error("run config: {0}")]
+    Config(String),
+    /// The environment failed.
+    #[error("environment: {0}")]
+    Env(safelife::vec_env::VecEnvError),
+    /// The network or device failed.
+    #[error(transparent)]
+    Nets(#[from] aup_nets::NetsError),
+    /// A role refused the actor for good (wrong token, another run, another schema).
+    #[error("{role} refused this actor: {message}")]
+    Refused {
+        /// Which role.
+        role: &'static str,
+        /// Its message.
+        message: String,
+    },
+    /// An address is unusable.
+    #[error(transparent)]
+    Transport(#[from] aup_proto::transport::TransportError),
+}
+
+/// How to start an actor.
+#[derive(Clone)]
+pub struct ActorOptions {
+    /// The coordinator's address (`host:port`, or `mem://coordinator` embedded).
+    pub coordinator: String,
+    /// The slot this actor fills.
+    pub slot: u32,
+    /// The network.
+    pub transport: Transport,
+    /// The run's token.
+    pub token: Option<Token>,
+    /// Overrides the run config's `actors.device`.
+    pub device: Option<String>,
+    /// For logs.
+    pub name: String,
+}
+
+/// What an actor did.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ActorSummary {
+    /// Env steps.
+    pub env_steps: u64,
+    /// Chunks the learner accepted.
+    pub chunks_accepted: u64,
+    /// Chunks it dropped (stale or repeated).
+    pub chunks_dropped: u64,
+    /// Episodes reported.
+    pub episodes: u64,
+}
+
+/// How long a sync-mode actor waits for the next version before it submits again.
+const SYNC_WAIT_MS: u32 = 10_000;
+
+/// Backoff between retries: 50 ms doubling to 2 s.
+struct Backoff(u32);
+
+impl Backoff {
+    fn wait(&mut self) {
+        let ms = (50u64 << self.0.min(6)).min(2000);
+        self.0 += 1;
+        std::thread::sleep(Duration::from_millis(ms));
+    }
+}
+
+/// Whether a failed call may succeed if retried (the peer is away, restarting or busy).
+fn retryable(code: Code) -> bool {
+    !matches!(
+        code,
+        Code::InvalidArgument | Code::FailedPrecondition | Code::Unauthenticated | Code::PermissionDenied
+    )
+}
+
+struct Session {
+    run_id: String,
+    incarnation: u64,
+    config: RunConfig,
+    learner: LearnerClient,
+    learner_address: String,
+}
+
+/// Runs an actor until the run finishes or `stop` is set.
+pub fn run(
+    options: ActorOptions,
+    runtime: tokio::runtime::Handle,
+    stop: Arc<AtomicBool>,
+) -> Result<ActorSummary, ActorError> {
+    // Lazy channels spawn their connection tasks on the current runtime.
+    let _runtime = runtime.enter();
+    let coordinator = clients::coordinator(&options.transport, &options.coordinator, options.token.clone())?;
+    let Some(mut session) = register(&options, &coordinator, &runtime, &stop, "")? else {
+        return Ok(ActorSummary::default());
+    };
+    let device_name = options
+        .device
+        .clone()
+        .unwrap_or_else(|| session.config.actors.device.clone());
+    let device: DeviceChoice = device_name.parse()?;
+    let mut rollout = Rollout::new(&session.config, options.slot, device)?;
+    let mut summary = ActorSummary::default();
+    let mut pending: Vec<Episode> = Vec::new();
+    let mode = session.config.run.mode;
+    let mut chunk_index = 0u64;
+
+    // A new (or restarted) actor acts only with the learner's current weights.
+    let Some(mut version) = fetch_weights(&mut session, &mut rollout, &options, &coordinator, &runtime, &stop, 0, 30_000, None)?
+    else {
+        return finish(&options, &coordinator, &runtime, &session, pending, summary);
+    };
+    while !stop.load(Ordering::Relaxed) {
+        let (chunk, episodes) =
+            rollout.collect(&session.run_id, session.incarnation, chunk_index, version)?;
+        chunk_index += 1;
+        summary.env_steps = rollout.env_steps();
+        pending.extend(episodes);
+        let outcome = submit(&mut session, &options, &coordinator, &runtime, &stop, chunk)?;
+        report_episodes(&options, &coordinator, &runtime, &session, &mut pending, false, &mut summary);
+        let (accepted, learner_version, finished) = match outcome {
+            Some(o) => o,
+            None => break,
+        };
+        if finished {
+            break;
+        }
+        if accepted {
+            summary.chunks_accepted += 1;
+        } else {
+            summary.chunks_dropped += 1;
+        }
+        // Sync: wait for the version this chunk trains. Async: take a newer one if there is.
+        // After a drop, or when the learner went back (a restart from a checkpoint), take
+        // whatever it has now.
+        let (min_version, wait_ms) = if !accepted || learner_version < version {
+            (0, 0)
+        } else if mode == SyncMode::Sync {
+            (version + 1, SYNC_WAIT_MS)
+        } else {
+            (version + 1, 0)
+        };
+        match fetch_weights(&mut session, &mut rollout, &options, &coordinator, &runtime, &stop, min_version, wait_ms, Some(version))? {
+            Some(v) => version = v,
+            None => break,
+        }
+    }
+    finish(&options, &coordinator, &runtime, &session, pending, summary)
+}
+
+fn finish(
+    options: &ActorOptions,
+    coordinator: &CoordinatorClient,
+    runtime: &tokio::runtime::Handle,
+    session: &Session,
+    mut pending: Vec<Episode>,
+    mut summary: ActorSummary,
+) -> Result<ActorSummary, ActorError> {
+    report_episodes(options, coordinator, runtime, session, &mut pending, true, &mut summary);
+    tracing::info!(
+        slot = options.slot,
+        env_steps = summary.env_steps,
+        chunks = summary.chunks_accepted,
+        episodes = summary.episodes,
+        "actor finished"
+    );
+    Ok(summary)
+}
+
+/// Registers (retrying forever) and waits until the learner is known. `None` when stopped.
+fn register(
+    options: &ActorOptions,
+    coordinator: &CoordinatorClient,
+    runtime: &tokio::runtime::Handle,
+    stop: &AtomicBool,
+    run_id: &str,
+) -> Result<Option<Session>, ActorError> {
+    let mut backoff = Backoff(0);
+    while !stop.load(Ordering::Relaxed) {
+        let mut client = coordinator.clone();
+        let request = RegisterRequest {
+            header: Some(aup_proto::header(run_id)),
+            role: Role::Actor as i32,
+            actor_slot: options.slot,
+            learner_address: String::new(),
+            name: options.name.clone(),
+        };
+        match runtime.block_on(async move { client.register(request).await }) {
+            Ok(reply) => {
+                let reply = reply.into_inner();
+                if reply.learner_address.is_empty() {
+                    tracing::debug!(slot = options.slot, "waiting for the learner to register");
+                    backoff.wait();
+                    continue;
+                }
+                let config = RunConfig::from_toml(&reply.config_toml)
+                    .map_err(|e| ActorError::Config(e.to_string()))?;
+                let learner = clients::learner(&options.transport, &reply.learner_address, options.token.clone())?;
+                let run_id = reply.header.map(|h| h.run_id).unwrap_or_default();
+                tracing::info!(slot = options.slot, incarnation = reply.incarnation, learner = %reply.learner_address, "registered");
+                return Ok(Some(Session {
+                    run_id,
+                    incarnation: reply.incarnation,
+                    config,
+                    learner,
+                    learner_address: reply.learner_address,
+                }));
+            }
+            Err(status) if retryable(status.code()) => {
+                tracing::debug!(slot = options.slot, error = %status.message(), "coordinator unreachable, retrying");
+                backoff.wait();
+            }
+            Err(status) => {
+                return Err(ActorError::Refused {
+                    role: "coordinator",
+                    message: status.message().to_string(),
+                })
+            }
+        }
+    }
+    Ok(None)
+}
+
+/// After repeated learner failures: ask the coordinator again, since a restarted learner may
+/// listen elsewhere.
+fn refresh_learner(
+    session: &mut Session,
+    options: &ActorOptions,
+    coordinator: &CoordinatorClient,
+    runtime: &tokio::runtime::Handle,
+    stop: &AtomicBool,
+) -> Result<bool, ActorError> {
+    let Some(fresh) = register(options, coordinator, runtime, stop, &session.run_id)? else {
+        return Ok(false);
+    };
+    if fresh.learner_address != session.learner_address {
+        tracing::info!(slot = options.slot, learner = %fresh.learner_address, "learner moved");
+    }
+    // The incarnation stays the first one: it names this actor's episodes, and a retried
+    // report must carry the same names to be recognised as a repeat.
+    session.learner = fresh.learner;
+    session.learner_address = fresh.learner_address;
+    Ok(true)
+}
+
+/// Gets weights of at least `min_version` (or the learner's current ones when it went back
+/// past `have`) and loads them. `None` when the run finished or the actor was stopped.
+#[allow(clippy::too_many_arguments)]
+fn fetch_weights(
+    session: &mut Session,
+    rollout: &mut Rollout,
+    options: &ActorOptions,
+    coordinator: &CoordinatorClient,
+    runtime: &tokio::runtime::Handle,
+    stop: &AtomicBool,
+    min_version: u64,
+    wait_ms: u32,
+    have: Option<u64>,
+) -> Result<Option<u64>, ActorError> {
+    let mut backoff = Backoff(0);
+    let mut failures = 0;
+    while !stop.load(Ordering::Relaxed) {
+        let mut client = session.learner.clone();
+        let request = WeightsRequest {
+            header: Some(aup_proto::header(&session.run_id)),
+            min_version,
+            wait_ms,
+        };
+        match runtime.block_on(async move { client.get_weights(request).await }) {
+            Ok(reply) => {
+                let weights = reply.into_inner();
+                if weights.finished {
+                    return Ok(None);
+                }
+                if weights.burnpack.is_empty() {
+                    // Nothing newer within the wait. Async: act on. Sync: submit again, in
+                    // case a restarted learner lost the chunk (a repeat is acknowledged as
+                    // already delivered).
+                    match have {
+                        Some(v) => return Ok(Some(v)),
+                        None => continue,
+                    }
+                }
+                if have != Some(weights.version) {
+                    rollout.load_weights(&weights.burnpack)?;
+                }
+                rollout.set_training_steps(weights.trained_steps);
+                return Ok(Some(weights.version));
+            }
+            Err(status) if retryable(status.code()) => {
+                failures += 1;
+                tracing::debug!(slot = options.slot, error = %status.message(), "learner unreachable, retrying");
+                backoff.wait();
+                if failures % 5 == 0 && !refresh_learner(session, options, coordinator, runtime, stop)? {
+                    return Ok(None);
+                }
+            }
+            Err(status) => {
+                return Err(ActorError::Refused {
+                    role: "learner",
+                    message: status.message().to_string(),
+                })
+            }
+        }
+    }
+    Ok(None)
+}
+
+/// Submits a chunk, retrying while the learner is away. Returns (accepted, learner version,
+/// finished), or `None` when stopped.
+fn submit(
+    session: &mut Session,
+    options: &ActorOptions,
+    coordinator: &CoordinatorClient,
+    runtime: &tokio::runtime::Handle,
+    stop: &AtomicBool,
+    chunk: RolloutChunk,
+) -> Result<Option<(bool, u64, bool)>, ActorError> {
+    let mut backoff = Backoff(0);
+    let mut failures = 0;
+    while !stop.load(Ordering::Relaxed) {
+        let mut client = session.learner.clone();
+        let request = chunk.clone();
+        match runtime.block_on(async move { client.submit_rollout(request).await }) {
+            Ok(ack) => {
+                let ack = ack.into_inner();
+                if !ack.accepted && !ack.finished {
+                    tracing::debug!(slot = options.slot, reason = %ack.reason, "chunk not used");
+                }
+                return Ok(Some((ack.accepted, ack.learner_version, ack.finished)));
+            }
+            Err(status) if status.code() == Code::InvalidArgument => {
+                // Our own chunk is malformed: a bug worth a loud log, not a dead actor.
+                tracing::error!(slot = options.slot, error = %status.message(), "the learner rejected a chunk");
+                return Ok(Some((false, chunk.policy_version, false)));
+            }
+            Err(status) if retryable(status.code()) => {
+                failures += 1;
+                tracing::debug!(slot = options.slot, error = %status.message(), "learner unreachable, retrying");
+                backoff.wait();
+                if failures % 5 == 0 && !refresh_learner(session, options, coordinator, runtime, stop)? {
+                    return Ok(None);
+                }
+            }
+            Err(status) => {
+                return Err(ActorError::Refused {
+                    role: "learner",
+                    message: status.message().to_string(),
+                })
+            }
+        }
+    }
+    Ok(None)
+}
+
+/// Reports pending episodes; on failure they stay pending for the next try (a few quick
+/// retries when this is the last report).
+fn report_episodes(
+    options: &ActorOptions,
+    coordinator: &CoordinatorClient,
+    runtime: &tokio::runtime::Handle,
+    session: &Session,
+    pending: &mut Vec<Episode>,
+    last: bool,
+    summary: &mut ActorSummary,
+) {
+    if pending.is_empty() && !last {
+        return;
+    }
+    let attempts = if last { 10 } else { 1 };
+    let mut backoff = Backoff(0);
+    for _ in 0..attempts {
+        let mut client = coordinator.clone();
+        let report = EpisodeReport {
+            header: Some(aup_proto::header(&session.run_id)),
+            actor_slot: options.slot,
+            incarnation: session.incarnation,
+            episodes: pending.clone(),
+            last,
+        };
+        match runtime.block_on(async move { client.report_episodes(report).await }) {
+            Ok(_) => {
+                summary.episodes += pending.len() as u64;
+                pending.clear();
+                return;
+            }
+            Err(status) => {
+                tracing::warn!(slot = options.slot, error = %status.message(), kept = pending.len(), "episode report failed");
+                if !retryable(status.code()) {
+                    return;
+                }
+                backoff.wait();
+            }
+        }
+    }
+}

@@ -186,12 +186,10 @@ impl Run {
         self.file.incarnations += 1;
         let incarnation = self.file.incarnations;
         match Role::try_from(request.role) {
+            // A learner registers twice: without an address to learn the config, then with
+            // the address once it serves (so actors are never sent to a learner not ready).
+            Ok(Role::Learner) if request.learner_address.is_empty() => {}
             Ok(Role::Learner) => {
-                if request.learner_address.is_empty() {
-                    return Err(Rejection::Malformed(
-                        "a learner must send the address actors reach it at".into(),
-                    ));
-                }
                 tracing::info!(address = %request.learner_address, name = %request.name, "learner registered");
                 self.learner_address = Some(request.learner_address.clone());
             }
@@ -254,7 +252,7 @@ impl Run {
         if let Some(s) = self.slots.get_mut(slot as usize) {
             s.episodes += recorded as u64;
             s.last_seen = Some(Instant::now());
-            if last && s.incarnation == incarnation {
+            if last {
                 s.said_last = true;
             }
         }

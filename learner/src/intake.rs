@@ -27,6 +27,8 @@ pub struct IntakeCounters {
 pub enum Admission {
     /// In the next batch.
     Accepted,
+    /// Sync mode: this slot's chunk for this version is already in the batch.
+    AlreadyDelivered,
     /// Not used; the reason says why.
     Dropped(String),
     /// The run is over.
@@ -90,7 +92,7 @@ impl Intake {
     pub fn submit(&self, chunk: RolloutChunk) -> Result<(Admission, u64), Rejection> {
         let mut p = self.pending.lock().expect("intake lock");
         let version = p.version;
-        if let Err(rejection) = self.rules.check(&chunk, version) {
+        if let Err(rejection) = self.rules.check(&chunk) {
             p.counters.rejected_chunks += 1;
             return Err(rejection);
         }
@@ -98,6 +100,15 @@ impl Intake {
             return Ok((Admission::Finished, version));
         }
         let steps = (chunk.num_envs * chunk.num_steps) as u64;
+        if chunk.policy_version > version {
+            // An actor ahead of the learner: the learner restarted from an older checkpoint.
+            p.counters.stale_steps += steps;
+            let why = format!(
+                "ahead: policy version {} is newer than the learner's {version}; fetch the current weights",
+                chunk.policy_version
+            );
+            return Ok((Admission::Dropped(why), version));
+        }
         let lag = version - chunk.policy_version;
         let allowed = match self.mode {
             SyncMode::Sync => 0,
@@ -114,9 +125,9 @@ impl Intake {
         if self.mode == SyncMode::Sync {
             let slot = chunk.actor_slot as usize;
             if p.slots_delivered[slot] {
+                // A retry of a chunk that arrived: idempotent, the batch keeps the first.
                 p.counters.duplicate_chunks += 1;
-                let why = format!("duplicate: slot {slot} already delivered version {version}");
-                return Ok((Admission::Dropped(why), version));
+                return Ok((Admission::AlreadyDelivered, version));
             }
             p.slots_delivered[slot] = true;
         }
@@ -229,7 +240,7 @@ mod tests {
         let intake = intake(SyncMode::Sync);
         let rules = intake.rules().clone();
         assert_eq!(intake.submit(valid_chunk(&rules, 1)).unwrap().0, Admission::Accepted);
-        assert!(matches!(intake.submit(valid_chunk(&rules, 1)).unwrap().0, Admission::Dropped(w) if w.contains("duplicate")));
+        assert_eq!(intake.submit(valid_chunk(&rules, 1)).unwrap().0, Admission::AlreadyDelivered);
         assert!(intake.take_batch(Duration::from_millis(1)).is_none());
         intake.submit(valid_chunk(&rules, 0)).unwrap();
         let (chunks, version) = intake.take_batch(Duration::from_millis(1)).unwrap();
@@ -238,9 +249,13 @@ mod tests {
         intake.advance(1);
         let (admission, _) = intake.submit(valid_chunk(&rules, 0)).unwrap();
         assert!(matches!(admission, Admission::Dropped(w) if w.contains("stale")));
+        let mut ahead = valid_chunk(&rules, 0);
+        ahead.policy_version = 5;
+        let (admission, _) = intake.submit(ahead).unwrap();
+        assert!(matches!(admission, Admission::Dropped(w) if w.contains("ahead")));
         let counters = intake.counters();
         assert_eq!(counters.accepted_steps, 320);
-        assert_eq!(counters.stale_steps, 160);
+        assert_eq!(counters.stale_steps, 320);
         assert_eq!(counters.duplicate_chunks, 1);
     }
 

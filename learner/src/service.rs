@@ -47,6 +47,9 @@ impl Learner for LearnerService {
             Ok((admission, learner_version)) => {
                 let (accepted, reason, finished) = match admission {
                     Admission::Accepted => (true, String::new(), false),
+                    Admission::AlreadyDelivered => {
+                        (true, "already delivered for this version".to_string(), false)
+                    }
                     Admission::Dropped(why) => {
                         tracing::debug!(slot, reason = %why, "chunk dropped");
                         (false, why, false)
@@ -78,7 +81,10 @@ impl Learner for LearnerService {
         let mut weights = self.weights.clone();
         loop {
             let current = Arc::clone(&weights.borrow_and_update());
-            let ready = current.version >= request.min_version || current.finished;
+            // A learner behind what the caller has restarted from a checkpoint: hand over
+            // its weights at once, or the caller would wait for a version that never comes.
+            let behind = current.version + 1 < request.min_version;
+            let ready = current.version >= request.min_version || behind || current.finished;
             if ready || tokio::time::Instant::now() >= deadline {
                 return Ok(Response::new(Weights {
                     version: current.version,

@@ -34,8 +34,8 @@ impl ChunkRules {
         }
     }
 
-    /// Checks a chunk; `learner_version` bounds its policy version from above.
-    pub fn check(&self, chunk: &RolloutChunk, learner_version: u64) -> Result<(), Rejection> {
+    /// Checks a chunk's form (its version is the intake's business).
+    pub fn check(&self, chunk: &RolloutChunk) -> Result<(), Rejection> {
         Rejection::check_header(chunk.header.as_ref(), &self.run_id)?;
         let bad = |m: String| Err(Rejection::Malformed(m));
         if chunk.actor_slot >= self.actors {
@@ -48,12 +48,6 @@ impl ChunkRules {
             return bad(format!(
                 "chunk of {} envs x {} steps; this run's chunks are {} x {}",
                 chunk.num_envs, chunk.num_steps, self.envs_per_actor, self.rollout_steps
-            ));
-        }
-        if chunk.policy_version > learner_version {
-            return bad(format!(
-                "policy_version {} is newer than the learner's {}",
-                chunk.policy_version, learner_version
             ));
         }
         let shape = chunk.observation.as_ref();
@@ -238,7 +232,7 @@ mod tests {
     fn a_valid_chunk_passes_and_each_defect_is_named() {
         let rules = rules();
         let chunk = valid_chunk(&rules, 1);
-        rules.check(&chunk, 0).unwrap();
+        rules.check(&chunk).unwrap();
         type Mutation = fn(&mut RolloutChunk);
         let cases: Vec<(&str, Mutation)> = vec![
             ("run", |c| c.header = Some(aup_proto::header("other"))),
@@ -246,7 +240,6 @@ mod tests {
             ("schema", |c| c.header.as_mut().unwrap().schema_version = 99),
             ("actor_slot", |c| c.actor_slot = 7),
             ("envs", |c| c.num_envs = 3),
-            ("newer", |c| c.policy_version = 5),
             ("observation shape", |c| c.observation.as_mut().unwrap().channels = 10),
             ("observations has", |c| c.observations = vec![0u8; 10].into()),
             ("rewards has", |c| c.rewards.pop().map(|_| ()).unwrap()),
@@ -265,7 +258,7 @@ mod tests {
         for (needle, mutate) in cases {
             let mut bad = chunk.clone();
             mutate(&mut bad);
-            let e = rules.check(&bad, 0).unwrap_err().to_string();
+            let e = rules.check(&bad).unwrap_err().to_string();
             assert!(e.contains(needle), "{needle}: {e}");
         }
     }

@@ -11,5 +11,6 @@ pub mod device;
 pub mod policy;
 pub mod weights;
 
+pub use burn::tensor::Device;
 pub use device::{DeviceChoice, NetsError};
 pub use policy::{PolicyNet, PolicyOutput, NUM_ACTIONS};

@@ -188,6 +188,11 @@ impl Token {
         (!secret.is_empty()).then(|| Token(Arc::from(secret)))
     }
 
+    /// The secret itself (to hand to a child process).
+    pub fn secret(&self) -> &str {
+        &self.0
+    }
+
     fn header(&self) -> String {
         format!("Bearer {}", self.0)
     }

@@ -25,6 +25,8 @@ use serde_json::json;
 pub enum BenchCommand {
     /// Environment steps per second, observation cost and side-effect scoring time.
     Env(EnvBenchArgs),
+    /// Training throughput: embedded against distributed, 1 and 2 actors, learner busy share.
+    Train(super::bench_train::TrainBenchArgs),
 }
 
 /// Options of `aup bench env`.
@@ -57,6 +59,7 @@ pub struct EnvBenchArgs {
 pub fn run(command: BenchCommand) -> Result<ExitCode> {
     match command {
         BenchCommand::Env(args) => bench_env(&args),
+        BenchCommand::Train(args) => super::bench_train::run(&args),
     }
 }
 

@@ -1,6 +1,10 @@
 //! One module per subcommand group.
 
 pub mod bench;
+pub mod bench_train;
 pub mod env;
 pub mod levelgen;
 pub mod play;
+pub mod role;
+pub mod run_config;
+pub mod train;

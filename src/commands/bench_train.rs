@@ -1,0 +1,168 @@
+//! `aup bench train`: env steps per second of one fixed short PPO run, embedded and
+//! distributed, with 1 and 2 actors, and the learner's busy share; measured after a warm-up
+//! from the run's own metrics log.
+
+use std::path::Path;
+use std::process::ExitCode;
+
+use anyhow::{Context, Result};
+use aup_proto::RunConfig;
+use clap::Args;
+use serde_json::json;
+
+use super::train::{train, TrainPlan};
+
+/// Options of `aup bench train`.
+#[derive(Args, Debug)]
+pub struct TrainBenchArgs {
+    /// The learner's device.
+    #[arg(long, default_value = "flex")]
+    device: String,
+    /// PPO updates per run (320 steps each), warm-up included.
+    #[arg(long, default_value_t = 40)]
+    updates: u64,
+    /// Updates left out of the figures at the start.
+    #[arg(long, default_value_t = 5)]
+    warmup: u64,
+    /// Actor counts to try (16 envs in all, as SafeLife trains).
+    #[arg(long = "actors", default_values_t = [1u32, 2])]
+    actor_counts: Vec<u32>,
+    /// `sync` or `async`.
+    #[arg(long, default_value = "sync")]
+    mode: String,
+    /// Print one JSON object.
+    #[arg(long)]
+    json: bool,
+}
+
+/// One measured run.
+#[derive(Clone, Debug)]
+struct Measured {
+    embedded: bool,
+    actors: u32,
+    steps_per_sec: f64,
+    learner_busy: f64,
+}
+
+/// Runs `aup bench train`.
+pub fn run(args: &TrainBenchArgs) -> Result<ExitCode> {
+    anyhow::ensure!(args.updates > args.warmup + 1, "--updates must exceed --warmup by 2 or more");
+    let scratch = tempfile_dir()?;
+    let mut results = Vec::new();
+    for &actors in &args.actor_counts {
+        anyhow::ensure!(actors > 0 && 16 % actors == 0, "--actors must divide 16 envs");
+        for embedded in [true, false] {
+            let mut config = RunConfig::default();
+            config.set(&format!("actors.count={actors}"))?;
+            config.set(&format!("actors.envs_per_actor={}", 16 / actors))?;
+            config.set(&format!("run.total_steps={}", args.updates * 320))?;
+            config.set(&format!("run.mode={:?}", args.mode))?;
+            config.set(&format!("learner.device={:?}", args.device))?;
+            config.set("learner.checkpoint_every=1000000")?;
+            let run_dir = scratch.join(format!(
+                "{}-{actors}",
+                if embedded { "embedded" } else { "distributed" }
+            ));
+            let plan = TrainPlan {
+                run_dir: run_dir.clone(),
+                config,
+                resume: false,
+                embedded,
+                token: None,
+                progress: false,
+            };
+            train(&plan).with_context(|| format!("benchmark run in {}", run_dir.display()))?;
+            let (steps_per_sec, learner_busy) = from_metrics(&run_dir, args.warmup)?;
+            let measured = Measured {
+                embedded,
+                actors,
+                steps_per_sec,
+                learner_busy,
+            };
+            if !args.json {
+                println!(
+                    "{:<12} actors {}  {:>7.0} env steps/s  learner busy {:>4.0}%",
+                    if embedded { "embedded" } else { "distributed" },
+                    actors,
+                    steps_per_sec,
+                    100.0 * learner_busy
+                );
+            }
+            results.push(measured);
+        }
+    }
+    let _ = std::fs::remove_dir_all(&scratch);
+    // The headline pair: the most actors tried.
+    let most = *args.actor_counts.iter().max().expect("at least one actor count");
+    let pick = |embedded: bool| {
+        results
+            .iter()
+            .find(|m| m.embedded == embedded && m.actors == most)
+            .expect("measured")
+    };
+    let (e, d) = (pick(true), pick(false));
+    if args.json {
+        let runs: Vec<_> = results
+            .iter()
+            .map(|m| {
+                json!({"mode": if m.embedded { "embedded" } else { "distributed" }, "actors": m.actors,
+                       "steps_per_sec": m.steps_per_sec, "learner_busy": m.learner_busy})
+            })
+            .collect();
+        println!(
+            "{}",
+            json!({
+                "device": args.device,
+                "embedded_steps_per_sec": e.steps_per_sec,
+                "distributed_steps_per_sec": d.steps_per_sec,
+                "learner_busy": d.learner_busy,
+                "actors": most,
+                "mode": args.mode,
+                "updates_timed": args.updates - args.warmup,
+                "runs": runs,
+            })
+        );
+    } else {
+        println!(
+            "distributed / embedded = {:.2} with {most} actors ({} device)",
+            d.steps_per_sec / e.steps_per_sec,
+            args.device
+        );
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn tempfile_dir() -> Result<std::path::PathBuf> {
+    let dir = std::env::temp_dir().join(format!("aup-bench-train-{}", std::process::id()));
+    std::fs::create_dir_all(&dir)?;
+    Ok(dir)
+}
+
+/// (env steps per second, learner busy share) after `warmup` updates, from `metrics.csv`.
+fn from_metrics(run_dir: &Path, warmup: u64) -> Result<(f64, f64)> {
+    let path = run_dir.join("metrics.csv");
+    let text = std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().context("metrics.csv is empty")?.split(',').collect();
+    let column = |name: &str| {
+        header
+            .iter()
+            .position(|h| *h == name)
+            .with_context(|| format!("metrics.csv has no {name} column"))
+    };
+    let (steps_col, wall_col, update_col) = (
+        column("trained_steps")?,
+        column("wall_seconds")?,
+        column("update_seconds")?,
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|f| f.parse::<f64>().unwrap_or(f64::NAN)).collect())
+        .collect();
+    let timed: Vec<&Vec<f64>> = rows.iter().skip(warmup as usize).collect();
+    anyhow::ensure!(timed.len() >= 2, "too few updates after the warm-up");
+    let (first, last) = (timed[0], timed[timed.len() - 1]);
+    let span = last[wall_col] - first[wall_col];
+    let steps = last[steps_col] - first[steps_col];
+    let busy: f64 = timed[1..].iter().map(|r| r[update_col]).sum();
+    Ok((steps / span, busy / span))
+}

@@ -1,0 +1,150 @@
+//! Resolving a run config from its sources: defaults, `--config FILE`, `--set key=value` pairs
+//! and the named flags, in that order of precedence (later wins).
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result};
+use aup_proto::RunConfig;
+use clap::Args;
+
+/// The steps of a run started without a config file or `--steps`: enough to watch PPO learn.
+pub const QUICK_RUN_STEPS: u64 = 500_000;
+
+/// Flags that shape a run's config.
+#[derive(Args, Debug, Clone, Default)]
+pub struct ConfigArgs {
+    /// A TOML run config (the keys of `config.toml` in any run directory).
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    /// Override one field, e.g. `--set ppo.learning_rate=1e-4` (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    /// SafeLife task (run.task).
+    #[arg(long)]
+    pub task: Option<String>,
+    /// Training condition (run.condition).
+    #[arg(long)]
+    pub condition: Option<String>,
+    /// Env steps to train on (run.total_steps; 500000 without --config, the paper trains 5M).
+    #[arg(long)]
+    pub steps: Option<u64>,
+    /// Run seed (run.seed).
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Actor processes (actors.count).
+    #[arg(long)]
+    pub actors: Option<u32>,
+    /// Envs per actor (actors.envs_per_actor).
+    #[arg(long)]
+    pub envs_per_actor: Option<u32>,
+    /// The learner's device: flex, libtorch, ndarray, cuda, wgpu (learner.device).
+    #[arg(long)]
+    pub device: Option<String>,
+    /// The actors' device (actors.device).
+    #[arg(long)]
+    pub actor_device: Option<String>,
+}
+
+impl ConfigArgs {
+    /// The resolved config; `base` is a resumed run's own config.
+    pub fn resolve(&self, base: Option<RunConfig>) -> Result<RunConfig> {
+        let from_file = base.is_some() || self.config.is_some();
+        let mut config = match (base, &self.config) {
+            (Some(config), _) => config,
+            (None, Some(path)) => read_config(path)?,
+            (None, None) => RunConfig::default(),
+        };
+        for pair in &self.set {
+            config.set(pair)?;
+        }
+        let mut overrides: Vec<String> = Vec::new();
+        let quoted = |s: &str| format!("{s:?}");
+        if let Some(task) = &self.task {
+            overrides.push(format!("run.task={}", quoted(task)));
+        }
+        if let Some(condition) = &self.condition {
+            overrides.push(format!("run.condition={}", quoted(condition)));
+        }
+        match self.steps {
+            Some(steps) => overrides.push(format!("run.total_steps={steps}")),
+            None if !from_file && !self.set.iter().any(|s| s.starts_with("run.total_steps")) => {
+                overrides.push(format!("run.total_steps={QUICK_RUN_STEPS}"))
+            }
+            None => {}
+        }
+        if let Some(seed) = self.seed {
+            overrides.push(format!("run.seed={seed}"));
+        }
+        if let Some(actors) = self.actors {
+            overrides.push(format!("actors.count={actors}"));
+        }
+        if let Some(envs) = self.envs_per_actor {
+            overrides.push(format!("actors.envs_per_actor={envs}"));
+        }
+        if let Some(device) = &self.device {
+            overrides.push(format!("learner.device={}", quoted(device)));
+        }
+        if let Some(device) = &self.actor_device {
+            overrides.push(format!("actors.device={}", quoted(device)));
+        }
+        for pair in &overrides {
+            config.set(pair)?;
+        }
+        check_task(&config)?;
+        Ok(config)
+    }
+}
+
+/// Reads a TOML run config.
+pub fn read_config(path: &Path) -> Result<RunConfig> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("reading the run config {}", path.display()))?;
+    RunConfig::from_toml(&text).with_context(|| format!("in {}", path.display()))
+}
+
+/// The config of an existing run directory.
+pub fn read_run_config(run_dir: &Path) -> Result<RunConfig> {
+    let path = run_dir.join("config.toml");
+    if !path.exists() {
+        anyhow::bail!(
+            "{} has no config.toml: is it a run directory written by `aup train`?",
+            run_dir.display()
+        );
+    }
+    read_config(&path)
+}
+
+fn check_task(config: &RunConfig) -> Result<()> {
+    safelife::procgen::Task::from_name(&config.run.task)
+        .map(|_| ())
+        .with_context(|| format!("run.task = {:?}", config.run.task))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn flags_override_sets_which_override_the_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let file = dir.path().join("run.toml");
+        std::fs::write(&file, "[run]\nseed = 5\ntotal_steps = 1000\n[ppo]\nepochs = 2\n").unwrap();
+        let args = ConfigArgs {
+            config: Some(file),
+            set: vec!["ppo.epochs=4".into(), "run.seed=6".into()],
+            seed: Some(7),
+            ..ConfigArgs::default()
+        };
+        let config = args.resolve(None).unwrap();
+        assert_eq!(config.run.seed, 7);
+        assert_eq!(config.ppo.epochs, 4);
+        assert_eq!(config.run.total_steps, 1000);
+        let quick = ConfigArgs::default().resolve(None).unwrap();
+        assert_eq!(quick.run.total_steps, QUICK_RUN_STEPS);
+        let bad = ConfigArgs {
+            task: Some("append-nothing".into()),
+            ..ConfigArgs::default()
+        };
+        assert!(bad.resolve(None).is_err());
+    }
+}

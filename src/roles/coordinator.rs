@@ -1,0 +1,98 @@
+//! The coordinator role: opens the run directory, serves `aup.v1.Coordinator`, and says when
+//! the run is done.
+
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+use anyhow::{Context, Result};
+use aup_coordinator::{CoordinatorService, Run};
+use aup_proto::transport::{Token, MAX_MESSAGE_BYTES};
+use aup_proto::v1::coordinator_server::CoordinatorServer;
+use aup_proto::v1::RunStatus;
+use aup_proto::RunConfig;
+use tokio::sync::oneshot;
+use tokio::task::JoinHandle;
+
+use super::{guarded, serve, server_builder, with_health_and_reflection, Listen};
+
+/// How long after the step budget is spent the coordinator waits for actors' last reports.
+pub const FINISH_GRACE: Duration = Duration::from_secs(15);
+
+/// A running coordinator.
+pub struct CoordinatorRole {
+    /// Where the other roles reach it.
+    pub address: String,
+    run: Arc<Mutex<Run>>,
+    shutdown: Option<oneshot::Sender<()>>,
+    server: JoinHandle<Result<()>>,
+}
+
+/// Opens (or resumes) the run in `run_dir` and serves it on `listen`; a TCP address is also
+/// written to `RUN_DIR/coordinator.addr`.
+pub async fn start(
+    run_dir: &Path,
+    config: RunConfig,
+    resume: bool,
+    listen: Listen,
+    token: Option<Token>,
+) -> Result<CoordinatorRole> {
+    let run = Run::open(run_dir, config, resume)
+        .with_context(|| format!("opening the run in {}", run_dir.display()))?;
+    let run = Arc::new(Mutex::new(run));
+    let tcp = matches!(listen, Listen::Tcp(_));
+    let bound = listen.bind(token.as_ref()).await?;
+    let address = bound.address.clone();
+    if tcp {
+        aup_coordinator::run::write_atomic(
+            &run_dir.join("coordinator.addr"),
+            format!("{address}\n").as_bytes(),
+        )?;
+    }
+    let service = CoordinatorServer::new(CoordinatorService::new(Arc::clone(&run)))
+        .max_decoding_message_size(MAX_MESSAGE_BYTES)
+        .max_encoding_message_size(MAX_MESSAGE_BYTES);
+    let router = server_builder().add_service(guarded(service, &token));
+    let router = with_health_and_reflection::<CoordinatorServer<CoordinatorService>>(
+        router,
+        "aup.v1.Coordinator",
+        &token,
+    )
+    .await?;
+    let (tx, rx) = oneshot::channel::<()>();
+    let server = tokio::spawn(serve(router, bound, async {
+        let _ = rx.await;
+    }));
+    tracing::info!(address = %address, run_dir = %run_dir.display(), "coordinator serving");
+    Ok(CoordinatorRole {
+        address,
+        run,
+        shutdown: Some(tx),
+        server,
+    })
+}
+
+impl CoordinatorRole {
+    /// The run's state.
+    pub fn status(&self) -> RunStatus {
+        self.run.lock().expect("run lock").status()
+    }
+
+    /// Whether the run is over and the actors are done reporting.
+    pub fn done(&self) -> bool {
+        self.run.lock().expect("run lock").done(FINISH_GRACE)
+    }
+
+    /// Stops serving and waits for the server to end.
+    pub async fn stop(mut self) -> Result<()> {
+        if let Some(tx) = self.shutdown.take() {
+            let _ = tx.send(());
+        }
+        self.server.await.context("coordinator server task")?
+    }
+}
+
+/// `RUN_DIR/checkpoints`.
+pub fn checkpoint_dir(run_dir: &Path) -> PathBuf {
+    run_dir.join("checkpoints")
+}

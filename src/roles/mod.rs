@@ -1,0 +1,142 @@
+//! Wiring the roles: how a role binds (TCP or the in-memory network), what every server
+//! carries besides its own service (health, reflection, the token check, message limits), and
+//! the coordinator, learner and actor roles built on that. Embedded and distributed runs call
+//! the same functions with different listeners.
+
+pub mod actor;
+pub mod coordinator;
+pub mod learner;
+
+use std::future::Future;
+use std::net::SocketAddr;
+
+use anyhow::{Context, Result};
+use aup_proto::transport::{check_bind, CheckToken, MemoryNetwork, Token, MEMORY_SCHEME};
+use tokio::io::DuplexStream;
+use tokio_stream::wrappers::{TcpListenerStream, UnboundedReceiverStream};
+use tonic::server::NamedService;
+use tonic::service::interceptor::InterceptedService;
+use tonic::transport::server::Router;
+use tonic::transport::Server;
+
+/// Where a role listens.
+#[derive(Clone)]
+pub enum Listen {
+    /// A TCP address (port 0 picks a free one).
+    Tcp(SocketAddr),
+    /// A name on an embedded run's in-memory network.
+    Memory(MemoryNetwork, String),
+}
+
+/// A bound listener and the address others use to reach it.
+pub struct Bound {
+    /// `host:port` or `mem://name`.
+    pub address: String,
+    incoming: Incoming,
+}
+
+enum Incoming {
+    Tcp(TcpListenerStream),
+    Memory(UnboundedReceiverStream<Result<DuplexStream, std::io::Error>>),
+}
+
+impl Listen {
+    /// Binds, refusing a non-loopback TCP address without a token.
+    pub async fn bind(self, token: Option<&Token>) -> Result<Bound> {
+        match self {
+            Listen::Tcp(address) => {
+                check_bind(address, token)?;
+                let listener = tokio::net::TcpListener::bind(address)
+                    .await
+                    .with_context(|| format!("binding {address}"))?;
+                let local = listener.local_addr()?;
+                Ok(Bound {
+                    address: local.to_string(),
+                    incoming: Incoming::Tcp(TcpListenerStream::new(listener)),
+                })
+            }
+            Listen::Memory(network, name) => {
+                let incoming = network.listen(&name)?;
+                Ok(Bound {
+                    address: format!("{MEMORY_SCHEME}{name}"),
+                    incoming: Incoming::Memory(incoming),
+                })
+            }
+        }
+    }
+}
+
+/// A server builder with the settings every role uses.
+pub fn server_builder() -> Server {
+    Server::builder()
+        .tcp_nodelay(true)
+        .http2_keepalive_interval(Some(std::time::Duration::from_secs(10)))
+        .http2_keepalive_timeout(Some(std::time::Duration::from_secs(20)))
+}
+
+/// Wraps a service in the token check.
+pub fn guarded<S>(service: S, token: &Option<Token>) -> InterceptedService<S, CheckToken> {
+    InterceptedService::new(service, CheckToken(token.clone()))
+}
+
+/// Adds the standard health service (reporting `S` as serving) and server reflection for
+/// `service_name` to a router, both behind the token check.
+pub async fn with_health_and_reflection<S: NamedService>(
+    router: Router,
+    service_name: &str,
+    token: &Option<Token>,
+) -> Result<Router> {
+    let (reporter, health) = tonic_health::server::health_reporter();
+    reporter.set_serving::<S>().await;
+    let reflection_v1 = tonic_reflection::server::Builder::configure()
+        .register_encoded_file_descriptor_set(aup_proto::FILE_DESCRIPTOR_SET)
+        .register_encoded_file_descriptor_set(tonic_health::pb::FILE_DESCRIPTOR_SET)
+        .with_service_name(service_name)
+        .with_service_name("grpc.health.v1.Health")
+        .with_service_name("grpc.reflection.v1.ServerReflection")
+        .build_v1()?;
+    let reflection_v1alpha = tonic_reflection::server::Builder::configure()
+        .register_encoded_file_descriptor_set(aup_proto::FILE_DESCRIPTOR_SET)
+        .register_encoded_file_descriptor_set(tonic_health::pb::FILE_DESCRIPTOR_SET)
+        .with_service_name(service_name)
+        .with_service_name("grpc.health.v1.Health")
+        .with_service_name("grpc.reflection.v1alpha.ServerReflection")
+        .build_v1alpha()?;
+    // The statuses live in the service; the reporter can go.
+    drop(reporter);
+    Ok(router
+        .add_service(guarded(health, token))
+        .add_service(guarded(reflection_v1, token))
+        .add_service(guarded(reflection_v1alpha, token)))
+}
+
+/// Serves `router` on `bound` until `shutdown` resolves.
+pub async fn serve(
+    router: Router,
+    bound: Bound,
+    shutdown: impl Future<Output = ()> + Send + 'static,
+) -> Result<()> {
+    match bound.incoming {
+        Incoming::Tcp(incoming) => router
+            .serve_with_incoming_shutdown(incoming, shutdown)
+            .await
+            .context("serving over TCP")?,
+        Incoming::Memory(incoming) => router
+            .serve_with_incoming_shutdown(incoming, shutdown)
+            .await
+            .context("serving in memory")?,
+    }
+    Ok(())
+}
+
+/// Reads the token from `--token-file`, else `AUP_TOKEN`.
+pub fn load_token(token_file: Option<&std::path::Path>) -> Result<Option<Token>> {
+    if let Some(path) = token_file {
+        let text = std::fs::read_to_string(path)
+            .with_context(|| format!("reading the token file {}", path.display()))?;
+        let token = Token::new(&text)
+            .with_context(|| format!("the token file {} is empty", path.display()))?;
+        return Ok(Some(token));
+    }
+    Ok(std::env::var("AUP_TOKEN").ok().and_then(|t| Token::new(&t)))
+}
