@@ -1,18 +1,9 @@
 //! The `aup` binary as a user runs it: trace checking, showing levels, benchmarks, bad input.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
 
-fn aup(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_aup"))
-        .args(args)
-        .output()
-        .expect("the aup binary runs")
-}
-
-fn stdout(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stdout).into_owned()
-}
+use crate::util::{aup, stdout};
 
 fn traces_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("safelife/tests/data/traces")

@@ -60,7 +60,10 @@ pub fn vec_env(config: &RunConfig, slot: u32) -> Result<VecEnv, ActorError> {
     let env_seed = SeedSequence::with_spawn_key(config.run.seed as u128, &[3, slot]);
     let vec_config = VecEnvConfig {
         num_envs: config.actors.envs_per_actor as usize,
-        env: EnvConfig::training(),
+        env: EnvConfig {
+            time_limit: config.env.time_limit,
+            ..EnvConfig::training()
+        },
         wrappers,
         seed: env_seed.generate_state_u64(1)[0],
     };
@@ -292,7 +295,7 @@ mod tests {
         let mut rollout = Rollout::new(&config, 1, DeviceChoice::Flex).unwrap();
         let (chunk, _) = rollout.collect("run", 1, 0, 0).unwrap();
         assert_eq!(chunk.actions.len(), 10);
-        assert_eq!(chunk.observations.len(), 10 * 1172);
+        assert_eq!(chunk.observations.len(), 10 * 1185);
         assert_eq!(chunk.env_ids, [2, 3]);
         assert!(chunk.behaviour_log_probs.iter().all(|&l| l <= 0.0 && l.is_finite()));
         assert_eq!(rollout.env_steps(), 10);

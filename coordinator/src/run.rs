@@ -361,6 +361,7 @@ impl Run {
             elapsed_seconds: self.started.elapsed().as_secs_f64(),
             last_checkpoint: self.file.last_checkpoint.clone(),
             run_dir: self.dir.display().to_string(),
+            learner_address: self.learner_address.clone().unwrap_or_default(),
         }
     }
 

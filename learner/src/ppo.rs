@@ -460,6 +460,120 @@ mod tests {
         assert_eq!(minibatch_ranges(7, &PpoConfig::default()).iter().map(|r| r.len()).sum::<usize>(), 7);
     }
 
+    /// A batch of random observations where action 3 pays and every other action costs.
+    fn bandit_batch(samples: usize) -> Batch {
+        let mut rng = Pcg64::from_seed(5);
+        let obs_len = 15 * 25 * 25;
+        let observations = (0..samples * obs_len)
+            .map(|_| (rng.random() < 0.1) as u8 as f32)
+            .collect();
+        let actions: Vec<u8> = (0..samples).map(|i| (i % 9) as u8).collect();
+        let rewards = actions.iter().map(|&a| if a == 3 { 1.0 } else { -0.1 }).collect();
+        Batch {
+            num_steps: 1,
+            num_envs: samples,
+            obs_shape: [15, 25, 25],
+            observations,
+            actions,
+            log_probs: vec![-(9f32.ln()); samples],
+            values: vec![0.0; samples],
+            rewards,
+            dones: vec![true; samples],
+            bootstrap_values: vec![0.0; samples],
+            lags: vec![0; samples],
+        }
+    }
+
+    fn mean_log_prob_of(ppo: &Ppo, batch: &Batch, action: usize) -> f32 {
+        let net = ppo.net.valid();
+        let out = net
+            .infer(&batch.observations, batch.len(), batch.obs_shape, &ppo.device.clone().inner())
+            .unwrap();
+        (0..batch.len()).map(|i| out.log_probs[i * 9 + action]).sum::<f32>() / batch.len() as f32
+    }
+
+    #[test]
+    fn updates_raise_the_probability_of_the_action_that_pays() {
+        let device = aup_nets::DeviceChoice::Flex.training_device().unwrap();
+        device.seed(3);
+        let net = PolicyNet::new(15, 25, 25, &device);
+        let config = PpoConfig {
+            learning_rate: 1e-3,
+            ..PpoConfig::default()
+        };
+        let mut ppo = Ppo::new(net, device, config, Pcg64::from_seed(9));
+        let mut batch = bandit_batch(72);
+        let before = mean_log_prob_of(&ppo, &batch, 3);
+        for _ in 0..4 {
+            let stats = ppo.update(&batch, 1e-3);
+            assert!(stats.policy_loss.is_finite() && stats.grad_norm > 0.0, "{stats:?}");
+            // On-policy again for the next update.
+            let net = ppo.net.valid();
+            let out = net
+                .infer(&batch.observations, batch.len(), batch.obs_shape, &ppo.device.clone().inner())
+                .unwrap();
+            for i in 0..batch.len() {
+                batch.log_probs[i] = out.log_probs[i * 9 + batch.actions[i] as usize];
+                batch.values[i] = out.values[i];
+            }
+        }
+        let after = mean_log_prob_of(&ppo, &batch, 3);
+        assert!(after > before + 0.05, "log pi(3) went from {before} to {after}");
+    }
+
+    #[test]
+    fn global_grad_clipping_bounds_the_step() {
+        let device = aup_nets::DeviceChoice::Flex.training_device().unwrap();
+        device.seed(3);
+        let net = PolicyNet::new(15, 25, 25, &device);
+        let config = PpoConfig {
+            max_grad_norm: Some(1e-3),
+            ..PpoConfig::default()
+        };
+        let mut ppo = Ppo::new(net, device, config, Pcg64::from_seed(9));
+        let batch = bandit_batch(18);
+        let stats = ppo.update(&batch, 3e-4);
+        // The reported norm is before clipping; clipping happened since it exceeds 1e-3.
+        assert!(stats.grad_norm > 1e-3);
+    }
+
+    /// The same weights and minibatch give the same losses on flex and libtorch.
+    #[cfg(feature = "libtorch")]
+    #[test]
+    fn flex_and_libtorch_give_the_same_losses() {
+        use aup_nets::{weights, DeviceChoice};
+        let batch = bandit_batch(40);
+        let (advantages, targets) = advantages(&batch, &PpoConfig::default());
+        let mut results = Vec::new();
+        let flex = DeviceChoice::Flex.training_device().unwrap();
+        flex.seed(1);
+        let bytes = weights::to_bytes(&PolicyNet::new(15, 25, 25, &flex)).unwrap();
+        for choice in [DeviceChoice::Flex, DeviceChoice::Libtorch] {
+            let device = choice.training_device().unwrap();
+            let net = weights::from_bytes(PolicyNet::new(15, 25, 25, &device), &bytes).unwrap();
+            let ppo = Ppo::new(net, device, PpoConfig::default(), Pcg64::from_seed(1));
+            let stats = ppo.losses(MinibatchInput {
+                observations: &batch.observations,
+                shape: batch.obs_shape,
+                actions: batch.actions.iter().map(|&a| a as i64).collect(),
+                old_log_probs: batch.log_probs.clone(),
+                old_values: batch.values.clone(),
+                advantages: advantages.clone(),
+                targets: targets.clone(),
+            });
+            results.push(stats);
+        }
+        let (a, b) = (&results[0], &results[1]);
+        for (name, x, y) in [
+            ("policy_loss", a.policy_loss, b.policy_loss),
+            ("value_loss", a.value_loss, b.value_loss),
+            ("entropy", a.entropy, b.entropy),
+            ("approx_kl", a.approx_kl, b.approx_kl),
+        ] {
+            assert!((x - y).abs() <= 1e-4 * (1.0 + x.abs()), "{name}: flex {x}, libtorch {y}");
+        }
+    }
+
     #[test]
     fn explained_variance_is_one_for_perfect_values() {
         assert!((explained_variance(&[1.0, 2.0, 3.0], &[1.0, 2.0, 3.0]) - 1.0).abs() < 1e-12);

@@ -186,7 +186,6 @@ impl Trainer {
             last_update = Instant::now();
 
             self.intake.advance(self.version);
-            self.publish(finished)?;
 
             let checkpoint_due = self.version % config.learner.checkpoint_every == 0;
             let checkpoint_name = if checkpoint_due || finished {
@@ -237,14 +236,16 @@ impl Trainer {
                 }),
                 checkpoint: checkpoint_name,
             };
+            // The coordinator hears of an update before the actors do, so that it knows the
+            // run is over by the time they stop.
             if report_update(&coordinator, &runtime, report) && !finished {
                 tracing::info!("the coordinator ended the run");
                 finished = true;
-                self.publish(true)?;
                 if last_checkpoint != format!("update-{:08}", self.version) {
                     last_checkpoint = self.write_checkpoint()?;
                 }
             }
+            self.publish(finished)?;
         }
         if stop.load(Ordering::Relaxed) && !finished {
             // Interrupted: keep what was learnt since the last checkpoint.

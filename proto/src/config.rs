@@ -41,6 +41,8 @@ pub struct RunConfig {
     pub run: RunSection,
     /// The levels.
     pub curriculum: CurriculumConfig,
+    /// The environment.
+    pub env: EnvSection,
     /// The rollout side.
     pub actors: ActorsConfig,
     /// PPO's hyperparameters.
@@ -117,6 +119,20 @@ impl Default for CurriculumConfig {
             levels: 8,
             seed: None,
         }
+    }
+}
+
+/// The environment (SafeLife's training view and wrappers; these are the knobs).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct EnvSection {
+    /// Steps before an episode is cut (SafeLifeEnv.time_limit, 1000).
+    pub time_limit: u64,
+}
+
+impl Default for EnvSection {
+    fn default() -> Self {
+        EnvSection { time_limit: 1000 }
     }
 }
 
@@ -369,6 +385,9 @@ impl RunConfig {
                 p.minibatches,
                 "between 1 and the batch size (actors x envs x rollout steps)",
             ));
+        }
+        if self.env.time_limit == 0 {
+            return Err(bad("env.time_limit", 0, "an episode needs at least one step"));
         }
         if self.learner.checkpoint_every == 0 {
             return Err(bad("learner.checkpoint_every", 0, "at least every update"));

@@ -245,7 +245,7 @@ pub fn status(args: StatusArgs) -> Result<ExitCode> {
             "learner_registered": status.learner_registered, "actors": actors,
             "stale_steps": status.stale_steps, "rejected_chunks": status.rejected_chunks,
             "elapsed_seconds": status.elapsed_seconds, "last_checkpoint": status.last_checkpoint,
-            "run_dir": status.run_dir,
+            "run_dir": status.run_dir, "learner_address": status.learner_address,
         });
         println!("{object}");
     } else {

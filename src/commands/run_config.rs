@@ -91,6 +91,8 @@ impl ConfigArgs {
             config.set(pair)?;
         }
         check_task(&config)?;
+        check_device("learner.device", &config.learner.device)?;
+        check_device("actors.device", &config.actors.device)?;
         Ok(config)
     }
 }
@@ -112,6 +114,13 @@ pub fn read_run_config(run_dir: &Path) -> Result<RunConfig> {
         );
     }
     read_config(&path)
+}
+
+/// A device must be known and compiled into this binary before any role starts.
+fn check_device(field: &str, name: &str) -> Result<()> {
+    let choice: aup_nets::DeviceChoice = name.parse().with_context(|| format!("{field}"))?;
+    choice.device().with_context(|| format!("{field} = {name:?}"))?;
+    Ok(())
 }
 
 fn check_task(config: &RunConfig) -> Result<()> {

@@ -208,7 +208,14 @@ async fn wait_until_done(
     mut tick: impl FnMut() -> Result<()>,
 ) -> Result<bool> {
     let mut interval = tokio::time::interval(Duration::from_millis(500));
-    let ctrl_c = tokio::signal::ctrl_c();
+    let ctrl_c = async {
+        let mut term = tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate())
+            .expect("installing a SIGTERM handler");
+        tokio::select! {
+            _ = tokio::signal::ctrl_c() => {}
+            _ = term.recv() => {}
+        }
+    };
     tokio::pin!(ctrl_c);
     loop {
         tokio::select! {

@@ -37,11 +37,12 @@ pub async fn start(
     listen: Listen,
     token: Option<Token>,
 ) -> Result<CoordinatorRole> {
+    // Bind first: a refused address must leave no run directory behind.
+    let tcp = matches!(listen, Listen::Tcp(_));
+    let bound = listen.bind(token.as_ref()).await?;
     let run = Run::open(run_dir, config, resume)
         .with_context(|| format!("opening the run in {}", run_dir.display()))?;
     let run = Arc::new(Mutex::new(run));
-    let tcp = matches!(listen, Listen::Tcp(_));
-    let bound = listen.bind(token.as_ref()).await?;
     let address = bound.address.clone();
     if tcp {
         aup_coordinator::run::write_atomic(

@@ -1,0 +1,122 @@
+//! Faults in a distributed run: an actor killed with SIGKILL is replaced, a learner killed with
+//! SIGKILL restarts from its newest checkpoint, an interrupted run resumes; in every case the
+//! run completes and no episode is counted twice.
+
+use std::time::Duration;
+
+use crate::util::{
+    check_run, column, current_version, pid_of, read_csv, serial, short_run, signal, spawn_aup,
+    wait_child, wait_for, Expect,
+};
+
+const LONG: Duration = Duration::from_secs(300);
+
+#[test]
+fn a_killed_actor_is_replaced_and_nothing_is_counted_twice() {
+    let _one = serial();
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    let mut child = spawn_aup(&short_run(&dir, 6400), &tmp.path().join("train.log"));
+    wait_for("update 4", LONG, || current_version(&dir) >= 4);
+    let victim = pid_of(&dir, "actor-1").expect("actor-1's pid");
+    signal(victim, "KILL");
+    wait_for("a replacement actor", LONG, || {
+        pid_of(&dir, "actor-1").is_some_and(|p| p != victim)
+    });
+    let status = wait_child(&mut child, LONG);
+    assert!(status.success(), "{}", std::fs::read_to_string(tmp.path().join("train.log")).unwrap());
+    check_run(
+        &dir,
+        &Expect {
+            total_steps: 6400,
+            envs: 16,
+            exact_env_steps: None,
+        },
+    );
+    let processes: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("processes.json")).unwrap()).unwrap();
+    assert_eq!(processes["actor-1"]["restarts"], 1);
+    // The replacement registered again: slot 1 has episodes under two incarnations.
+    let (header, rows) = read_csv(&dir.join("episodes.csv"));
+    let slots: Vec<u32> = column(&header, &rows, "slot");
+    let incarnations: Vec<u64> = column(&header, &rows, "incarnation");
+    let mut seen: Vec<u64> = slots
+        .iter()
+        .zip(&incarnations)
+        .filter(|(s, _)| **s == 1)
+        .map(|(_, i)| *i)
+        .collect();
+    seen.sort();
+    seen.dedup();
+    assert_eq!(seen.len(), 2, "episodes of slot 1 by incarnation: {seen:?}");
+}
+
+#[test]
+fn a_killed_learner_resumes_from_its_last_checkpoint() {
+    let _one = serial();
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    let mut child = spawn_aup(&short_run(&dir, 6400), &tmp.path().join("train.log"));
+    wait_for("update 5", LONG, || current_version(&dir) >= 5);
+    let victim = pid_of(&dir, "learner").expect("the learner's pid");
+    signal(victim, "KILL");
+    let killed_at = current_version(&dir);
+    let status = wait_child(&mut child, LONG);
+    assert!(status.success(), "{}", std::fs::read_to_string(tmp.path().join("train.log")).unwrap());
+    check_run(
+        &dir,
+        &Expect {
+            total_steps: 6400,
+            envs: 16,
+            exact_env_steps: None,
+        },
+    );
+    let log = std::fs::read_to_string(dir.join("logs/learner.log")).unwrap();
+    assert!(log.contains("resumed from checkpoint"), "{log}");
+    // It resumed from the newest checkpoint (every 2 updates) at or below the kill.
+    let line = log.lines().find(|l| l.contains("resumed from checkpoint")).unwrap();
+    let resumed: u64 = line
+        .split("version=")
+        .nth(1)
+        .and_then(|v| v.split_whitespace().next())
+        .and_then(|v| v.parse().ok())
+        .unwrap_or_else(|| panic!("no version in {line:?}"));
+    assert_eq!(resumed % 2, 0, "{line}");
+    assert!(resumed <= killed_at && resumed + 2 >= killed_at, "{resumed} vs {killed_at}");
+    let (header, rows) = read_csv(&dir.join("metrics.csv"));
+    let versions: Vec<u64> = column(&header, &rows, "policy_version");
+    assert_eq!(*versions.last().unwrap(), 20);
+}
+
+#[test]
+fn an_interrupted_run_checkpoints_and_resumes() {
+    let _one = serial();
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    let mut child = spawn_aup(&short_run(&dir, 6400), &tmp.path().join("train.log"));
+    wait_for("update 3", LONG, || current_version(&dir) >= 3);
+    signal(child.id() as i32, "TERM");
+    let status = wait_child(&mut child, LONG);
+    assert!(!status.success(), "an interrupted run exits non-zero");
+    let log = std::fs::read_to_string(tmp.path().join("train.log")).unwrap();
+    assert!(log.contains("--resume"), "{log}");
+    let stopped_at = current_version(&dir);
+    let checkpoints = std::fs::read_dir(dir.join("checkpoints")).unwrap().count();
+    assert!(checkpoints >= 1);
+    let mut args = vec!["train".to_string(), "--resume".into(), dir.display().to_string()];
+    args.push("--embedded".into());
+    let mut resumed = spawn_aup(&args, &tmp.path().join("resume.log"));
+    let status = wait_child(&mut resumed, LONG);
+    let log = std::fs::read_to_string(tmp.path().join("resume.log")).unwrap();
+    assert!(status.success(), "{log}");
+    assert!(log.contains("resumed from checkpoint"), "{log}");
+    check_run(
+        &dir,
+        &Expect {
+            total_steps: 6400,
+            envs: 16,
+            exact_env_steps: None,
+        },
+    );
+    assert!(stopped_at >= 3);
+}

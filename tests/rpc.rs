@@ -1,0 +1,197 @@
+//! The gRPC surface as outsiders see it: a hostile client cannot disturb a run, stock health
+//! and reflection clients work, and a token guards every RPC when one is set.
+
+use std::time::Duration;
+
+use aup_proto::v1::learner_client::LearnerClient;
+use aup_proto::v1::{ObservationShape, RolloutChunk};
+use tonic::Code;
+
+use crate::util::{
+    aup, both, check_run, current_version, serial, short_run, spawn_aup, wait_child, wait_for,
+    Expect,
+};
+
+fn runtime() -> tokio::runtime::Runtime {
+    tokio::runtime::Builder::new_current_thread().enable_all().build().unwrap()
+}
+
+/// A chunk that passes every check of the default run (slot 0, 8 envs x 20 steps).
+fn valid_chunk(run_id: &str) -> RolloutChunk {
+    let samples = 160;
+    RolloutChunk {
+        header: Some(aup_proto::header(run_id)),
+        actor_slot: 0,
+        incarnation: 999,
+        chunk_index: 0,
+        policy_version: 0,
+        num_envs: 8,
+        num_steps: 20,
+        observation: Some(ObservationShape {
+            height: 25,
+            width: 25,
+            channels: 15,
+            packed_len: 1185,
+        }),
+        env_ids: (0..8).collect(),
+        observations: vec![0u8; samples * 1185].into(),
+        actions: vec![0u8; samples].into(),
+        behaviour_log_probs: vec![-2.2; samples],
+        values: vec![0.0; samples],
+        rewards: vec![0.0; samples],
+        dones: vec![0u8; samples].into(),
+        bootstrap_values: vec![0.0; 8],
+    }
+}
+
+#[test]
+fn malformed_oversized_nan_and_foreign_chunks_are_rejected_and_the_run_goes_on() {
+    let _one = serial();
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    let mut child = spawn_aup(&short_run(&dir, 3840), &tmp.path().join("train.log"));
+    wait_for("update 1", Duration::from_secs(120), || current_version(&dir) >= 1);
+    let out = aup(&["status", dir.to_str().unwrap(), "--json"]);
+    let status: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let learner = status["learner_address"].as_str().unwrap().to_string();
+    let run_id = status["run_id"].as_str().unwrap().to_string();
+
+    let codes = runtime().block_on(async {
+        let channel = tonic::transport::Endpoint::from_shared(format!("http://{learner}"))
+            .unwrap()
+            .connect()
+            .await
+            .unwrap();
+        let mut client = LearnerClient::new(channel);
+        let mut cases: Vec<(&str, RolloutChunk)> = Vec::new();
+        let mut c = valid_chunk(&run_id);
+        c.actions = vec![0u8; 7].into();
+        cases.push(("wrong shape", c));
+        let mut c = valid_chunk(&run_id);
+        c.rewards = vec![f32::NAN; 160];
+        cases.push(("NaN rewards", c));
+        let mut c = valid_chunk(&run_id);
+        c.header.as_mut().unwrap().schema_version = 99;
+        cases.push(("wrong schema version", c));
+        let mut c = valid_chunk(&run_id);
+        c.header = Some(aup_proto::header("someone-elses-run"));
+        cases.push(("wrong run", c));
+        let mut c = valid_chunk(&run_id);
+        c.observations = vec![0u8; 40 << 20].into();
+        cases.push(("oversized", c));
+        let mut codes = Vec::new();
+        for (name, chunk) in cases {
+            let code = match client.submit_rollout(chunk).await {
+                Ok(ack) => panic!("{name} was accepted: {:?}", ack.into_inner()),
+                Err(status) => status.code(),
+            };
+            codes.push((name, code));
+        }
+        codes
+    });
+    let expected = [
+        ("wrong shape", Code::InvalidArgument),
+        ("NaN rewards", Code::InvalidArgument),
+        ("wrong schema version", Code::FailedPrecondition),
+        ("wrong run", Code::FailedPrecondition),
+        ("oversized", Code::OutOfRange),
+    ];
+    for ((name, code), (want_name, want)) in codes.iter().zip(expected) {
+        assert_eq!((*name, *code), (want_name, want));
+    }
+    let exit = wait_child(&mut child, Duration::from_secs(300));
+    assert!(exit.success(), "{}", std::fs::read_to_string(tmp.path().join("train.log")).unwrap());
+    check_run(
+        &dir,
+        &Expect {
+            total_steps: 3840,
+            envs: 16,
+            exact_env_steps: None,
+        },
+    );
+    let metrics = std::fs::read_to_string(dir.join("metrics.csv")).unwrap();
+    let last = metrics.lines().last().unwrap();
+    let rejected: u64 = last.split(',').nth(4).unwrap().parse().unwrap();
+    assert_eq!(rejected, 4, "the four that reached validation are counted: {last}");
+}
+
+#[test]
+fn stock_health_and_reflection_clients_work_and_a_token_guards_every_rpc() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    let dir_arg = dir.to_str().unwrap().to_string();
+
+    // Anything but loopback without a token is refused, with the way out in the message.
+    let out = aup(&["coordinator", "--run-dir", &dir_arg, "--listen", "0.0.0.0:0"]);
+    assert!(!out.status.success());
+    assert!(both(&out).contains("AUP_TOKEN"), "{}", both(&out));
+
+    let token_file = tmp.path().join("token");
+    std::fs::write(&token_file, "s3cret\n").unwrap();
+    let args: Vec<String> = [
+        "coordinator",
+        "--run-dir",
+        &dir_arg,
+        "--listen",
+        "127.0.0.1:0",
+        "--token-file",
+        token_file.to_str().unwrap(),
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    let mut coordinator = spawn_aup(&args, &tmp.path().join("coordinator.log"));
+    wait_for("coordinator.addr", Duration::from_secs(30), || {
+        dir.join("coordinator.addr").exists()
+    });
+    let addr = std::fs::read_to_string(dir.join("coordinator.addr")).unwrap().trim().to_string();
+
+    let out = aup(&["status", &addr]);
+    assert!(!out.status.success());
+    assert!(both(&out).contains("token"), "{}", both(&out));
+    let out = aup(&["healthcheck", &addr]);
+    assert!(!out.status.success(), "health needs the token too");
+    let token = ["--token-file", token_file.to_str().unwrap()];
+    let out = aup(&["status", &addr, token[0], token[1]]);
+    assert!(out.status.success(), "{}", both(&out));
+    let out = aup(&["healthcheck", &addr, "--service", "aup.v1.Coordinator", token[0], token[1]]);
+    assert!(out.status.success(), "{}", both(&out));
+
+    // Reflection lists the role's service, health and reflection itself.
+    let services = runtime().block_on(async {
+        use tonic_reflection::pb::v1::server_reflection_client::ServerReflectionClient;
+        use tonic_reflection::pb::v1::server_reflection_request::MessageRequest;
+        use tonic_reflection::pb::v1::server_reflection_response::MessageResponse;
+        use tonic_reflection::pb::v1::ServerReflectionRequest;
+        let channel = tonic::transport::Endpoint::from_shared(format!("http://{addr}"))
+            .unwrap()
+            .connect()
+            .await
+            .unwrap();
+        let auth = aup_proto::transport::AttachToken(aup_proto::transport::Token::new("s3cret"));
+        let mut client = ServerReflectionClient::with_interceptor(channel, auth);
+        let request = ServerReflectionRequest {
+            host: String::new(),
+            message_request: Some(MessageRequest::ListServices(String::new())),
+        };
+        let mut replies = client
+            .server_reflection_info(tokio_stream::once(request))
+            .await
+            .unwrap()
+            .into_inner();
+        let reply = replies.message().await.unwrap().unwrap();
+        match reply.message_response.unwrap() {
+            MessageResponse::ListServicesResponse(list) => {
+                list.service.into_iter().map(|s| s.name).collect::<Vec<_>>()
+            }
+            other => panic!("unexpected reflection reply {other:?}"),
+        }
+    });
+    for name in ["aup.v1.Coordinator", "grpc.health.v1.Health"] {
+        assert!(services.iter().any(|s| s == name), "{services:?}");
+    }
+    assert!(!services.iter().any(|s| s == "aup.v1.Learner"), "{services:?}");
+    crate::util::signal(coordinator.id() as i32, "TERM");
+    let status = wait_child(&mut coordinator, Duration::from_secs(30));
+    assert!(status.success());
+}

@@ -1,0 +1,13 @@
+//! aup's whole-flow tests: one test binary, so that it links once.
+
+// The binary as a user runs it: traces, levels, benchmarks, bad input.
+mod cli;
+// Training runs across processes and in one: the run directory's consistency, determinism,
+// resume.
+mod train;
+// Faults: killed actors and learners, interrupted runs.
+mod faults;
+// The gRPC surface: malformed and hostile clients, health, reflection, tokens.
+mod rpc;
+// Shared helpers.
+mod util;
