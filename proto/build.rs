@@ -8,10 +8,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let descriptors = protox::compile([proto], ["proto"])?;
     let out = std::path::PathBuf::from(std::env::var("OUT_DIR")?);
     // protox leaves no descriptor file behind, unlike protoc: reflection and MCAP need it.
-    std::fs::write(
-        out.join("aup_descriptor.bin"),
-        descriptors.encode_to_vec(),
-    )?;
+    std::fs::write(out.join("aup_descriptor.bin"), descriptors.encode_to_vec())?;
     tonic_prost_build::configure()
         .bytes(".aup.v1")
         .compile_fds(descriptors)?;

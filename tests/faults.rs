@@ -24,7 +24,11 @@ fn a_killed_actor_is_replaced_and_nothing_is_counted_twice() {
         pid_of(&dir, "actor-1").is_some_and(|p| p != victim)
     });
     let status = wait_child(&mut child, LONG);
-    assert!(status.success(), "{}", std::fs::read_to_string(tmp.path().join("train.log")).unwrap());
+    assert!(
+        status.success(),
+        "{}",
+        std::fs::read_to_string(tmp.path().join("train.log")).unwrap()
+    );
     check_run(
         &dir,
         &Expect {
@@ -62,7 +66,11 @@ fn a_killed_learner_resumes_from_its_last_checkpoint() {
     signal(victim, "KILL");
     let killed_at = current_version(&dir);
     let status = wait_child(&mut child, LONG);
-    assert!(status.success(), "{}", std::fs::read_to_string(tmp.path().join("train.log")).unwrap());
+    assert!(
+        status.success(),
+        "{}",
+        std::fs::read_to_string(tmp.path().join("train.log")).unwrap()
+    );
     check_run(
         &dir,
         &Expect {
@@ -74,7 +82,10 @@ fn a_killed_learner_resumes_from_its_last_checkpoint() {
     let log = std::fs::read_to_string(dir.join("logs/learner.log")).unwrap();
     assert!(log.contains("resumed from checkpoint"), "{log}");
     // It resumed from the newest checkpoint (every 2 updates) at or below the kill.
-    let line = log.lines().find(|l| l.contains("resumed from checkpoint")).unwrap();
+    let line = log
+        .lines()
+        .find(|l| l.contains("resumed from checkpoint"))
+        .unwrap();
     let resumed: u64 = line
         .split("version=")
         .nth(1)
@@ -82,7 +93,10 @@ fn a_killed_learner_resumes_from_its_last_checkpoint() {
         .and_then(|v| v.parse().ok())
         .unwrap_or_else(|| panic!("no version in {line:?}"));
     assert_eq!(resumed % 2, 0, "{line}");
-    assert!(resumed <= killed_at && resumed + 2 >= killed_at, "{resumed} vs {killed_at}");
+    assert!(
+        resumed <= killed_at && resumed + 2 >= killed_at,
+        "{resumed} vs {killed_at}"
+    );
     let (header, rows) = read_csv(&dir.join("metrics.csv"));
     let versions: Vec<u64> = column(&header, &rows, "policy_version");
     assert_eq!(*versions.last().unwrap(), 20);
@@ -103,7 +117,11 @@ fn an_interrupted_run_checkpoints_and_resumes() {
     let stopped_at = current_version(&dir);
     let checkpoints = std::fs::read_dir(dir.join("checkpoints")).unwrap().count();
     assert!(checkpoints >= 1);
-    let mut args = vec!["train".to_string(), "--resume".into(), dir.display().to_string()];
+    let mut args = vec![
+        "train".to_string(),
+        "--resume".into(),
+        dir.display().to_string(),
+    ];
     args.push("--embedded".into());
     let mut resumed = spawn_aup(&args, &tmp.path().join("resume.log"));
     let status = wait_child(&mut resumed, LONG);

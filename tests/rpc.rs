@@ -13,7 +13,10 @@ use crate::util::{
 };
 
 fn runtime() -> tokio::runtime::Runtime {
-    tokio::runtime::Builder::new_current_thread().enable_all().build().unwrap()
+    tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap()
 }
 
 /// A chunk that passes every check of the default run (slot 0, 8 envs x 20 steps).
@@ -50,7 +53,9 @@ fn malformed_oversized_nan_and_foreign_chunks_are_rejected_and_the_run_goes_on()
     let tmp = tempfile::tempdir().unwrap();
     let dir = tmp.path().join("run");
     let mut child = spawn_aup(&short_run(&dir, 3840), &tmp.path().join("train.log"));
-    wait_for("update 1", Duration::from_secs(120), || current_version(&dir) >= 1);
+    wait_for("update 1", Duration::from_secs(120), || {
+        current_version(&dir) >= 1
+    });
     let out = aup(&["status", dir.to_str().unwrap(), "--json"]);
     let status: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let learner = status["learner_address"].as_str().unwrap().to_string();
@@ -100,7 +105,11 @@ fn malformed_oversized_nan_and_foreign_chunks_are_rejected_and_the_run_goes_on()
         assert_eq!((*name, *code), (want_name, want));
     }
     let exit = wait_child(&mut child, Duration::from_secs(300));
-    assert!(exit.success(), "{}", std::fs::read_to_string(tmp.path().join("train.log")).unwrap());
+    assert!(
+        exit.success(),
+        "{}",
+        std::fs::read_to_string(tmp.path().join("train.log")).unwrap()
+    );
     check_run(
         &dir,
         &Expect {
@@ -112,7 +121,10 @@ fn malformed_oversized_nan_and_foreign_chunks_are_rejected_and_the_run_goes_on()
     let metrics = std::fs::read_to_string(dir.join("metrics.csv")).unwrap();
     let last = metrics.lines().last().unwrap();
     let rejected: u64 = last.split(',').nth(4).unwrap().parse().unwrap();
-    assert_eq!(rejected, 4, "the four that reached validation are counted: {last}");
+    assert_eq!(
+        rejected, 4,
+        "the four that reached validation are counted: {last}"
+    );
 }
 
 #[test]
@@ -122,7 +134,13 @@ fn stock_health_and_reflection_clients_work_and_a_token_guards_every_rpc() {
     let dir_arg = dir.to_str().unwrap().to_string();
 
     // Anything but loopback without a token is refused, with the way out in the message.
-    let out = aup(&["coordinator", "--run-dir", &dir_arg, "--listen", "0.0.0.0:0"]);
+    let out = aup(&[
+        "coordinator",
+        "--run-dir",
+        &dir_arg,
+        "--listen",
+        "0.0.0.0:0",
+    ]);
     assert!(!out.status.success());
     assert!(both(&out).contains("AUP_TOKEN"), "{}", both(&out));
 
@@ -144,7 +162,10 @@ fn stock_health_and_reflection_clients_work_and_a_token_guards_every_rpc() {
     wait_for("coordinator.addr", Duration::from_secs(30), || {
         dir.join("coordinator.addr").exists()
     });
-    let addr = std::fs::read_to_string(dir.join("coordinator.addr")).unwrap().trim().to_string();
+    let addr = std::fs::read_to_string(dir.join("coordinator.addr"))
+        .unwrap()
+        .trim()
+        .to_string();
 
     let out = aup(&["status", &addr]);
     assert!(!out.status.success());
@@ -154,7 +175,14 @@ fn stock_health_and_reflection_clients_work_and_a_token_guards_every_rpc() {
     let token = ["--token-file", token_file.to_str().unwrap()];
     let out = aup(&["status", &addr, token[0], token[1]]);
     assert!(out.status.success(), "{}", both(&out));
-    let out = aup(&["healthcheck", &addr, "--service", "aup.v1.Coordinator", token[0], token[1]]);
+    let out = aup(&[
+        "healthcheck",
+        &addr,
+        "--service",
+        "aup.v1.Coordinator",
+        token[0],
+        token[1],
+    ]);
     assert!(out.status.success(), "{}", both(&out));
 
     // Reflection lists the role's service, health and reflection itself.
@@ -190,7 +218,10 @@ fn stock_health_and_reflection_clients_work_and_a_token_guards_every_rpc() {
     for name in ["aup.v1.Coordinator", "grpc.health.v1.Health"] {
         assert!(services.iter().any(|s| s == name), "{services:?}");
     }
-    assert!(!services.iter().any(|s| s == "aup.v1.Learner"), "{services:?}");
+    assert!(
+        !services.iter().any(|s| s == "aup.v1.Learner"),
+        "{services:?}"
+    );
     crate::util::signal(coordinator.id() as i32, "TERM");
     let status = wait_child(&mut coordinator, Duration::from_secs(30));
     assert!(status.success());

@@ -35,7 +35,10 @@ fn a_distributed_run_completes_with_a_consistent_run_directory() {
     let addr = std::fs::read_to_string(dir.join("coordinator.addr")).unwrap();
     assert!(addr.trim().starts_with("127.0.0.1:"), "{addr}");
     let config = std::fs::read_to_string(dir.join("config.toml")).unwrap();
-    assert!(config.contains("time_limit = 50"), "the resolved config is written: {config}");
+    assert!(
+        config.contains("time_limit = 50"),
+        "the resolved config is written: {config}"
+    );
 }
 
 #[test]
@@ -66,7 +69,11 @@ fn an_embedded_run_is_bitwise_reproducible_for_a_seed() {
             .iter()
             .map(|r| {
                 let get = |c: &str| r[header.iter().position(|h| h == c).unwrap()].clone();
-                (get("env_id"), get("episode_index"), get("raw_reward") + &get("level_id"))
+                (
+                    get("env_id"),
+                    get("episode_index"),
+                    get("raw_reward") + &get("level_id"),
+                )
             })
             .collect();
         episodes.sort();
@@ -83,7 +90,9 @@ fn an_embedded_run_is_bitwise_reproducible_for_a_seed() {
         .map(|f| {
             let net = aup_nets::PolicyNet::new(15, 25, 25, &device);
             let net = aup_nets::weights::from_bytes(net, &f.3).unwrap();
-            let obs: Vec<f32> = (0..4 * 15 * 625).map(|i| (i % 11 == 0) as u8 as f32).collect();
+            let obs: Vec<f32> = (0..4 * 15 * 625)
+                .map(|i| (i % 11 == 0) as u8 as f32)
+                .collect();
             net.infer(&obs, 4, [15, 25, 25], &device).unwrap()
         })
         .collect();
@@ -106,7 +115,14 @@ fn resume_continues_a_finished_run_with_a_larger_budget() {
     assert!(both(&out).contains("--resume"), "{}", both(&out));
 
     let dir_arg = dir.to_str().unwrap();
-    let out = aup(&["train", "--resume", dir_arg, "--steps", "2560", "--embedded"]);
+    let out = aup(&[
+        "train",
+        "--resume",
+        dir_arg,
+        "--steps",
+        "2560",
+        "--embedded",
+    ]);
     assert!(out.status.success(), "{}", both(&out));
     let run = run_json(&dir);
     assert_eq!(run["run_id"], first["run_id"], "the same run");
@@ -119,10 +135,17 @@ fn resume_continues_a_finished_run_with_a_larger_budget() {
         },
     );
     let learner_log = String::from_utf8_lossy(&out.stderr);
-    assert!(learner_log.contains("resumed from checkpoint"), "{learner_log}");
+    assert!(
+        learner_log.contains("resumed from checkpoint"),
+        "{learner_log}"
+    );
     let (header, rows) = read_csv(&dir.join("metrics.csv"));
     let versions: Vec<u64> = column(&header, &rows, "policy_version");
-    assert_eq!(versions, (1..=8).collect::<Vec<_>>(), "versions continue from 4");
+    assert_eq!(
+        versions,
+        (1..=8).collect::<Vec<_>>(),
+        "versions continue from 4"
+    );
 }
 
 #[test]
@@ -131,9 +154,18 @@ fn bad_configs_and_flags_are_named_before_anything_starts() {
     let out_dir = tmp.path().join("never");
     let out_arg = out_dir.to_str().unwrap();
     let cases: [(&[&str], &str); 4] = [
-        (&["train", "--out", out_arg, "--set", "ppo.gama=0.9"], "gama"),
-        (&["train", "--out", out_arg, "--set", "ppo.gamma=1.5"], "ppo.gamma"),
-        (&["train", "--out", out_arg, "--task", "append-nothing"], "append-nothing"),
+        (
+            &["train", "--out", out_arg, "--set", "ppo.gama=0.9"],
+            "gama",
+        ),
+        (
+            &["train", "--out", out_arg, "--set", "ppo.gamma=1.5"],
+            "ppo.gamma",
+        ),
+        (
+            &["train", "--out", out_arg, "--task", "append-nothing"],
+            "append-nothing",
+        ),
         (&["train", "--out", out_arg, "--device", "tpu"], "tpu"),
     ];
     for (args, needle) in cases {
@@ -145,7 +177,13 @@ fn bad_configs_and_flags_are_named_before_anything_starts() {
     }
     let config = tmp.path().join("broken.toml");
     std::fs::write(&config, "[ppo\nepochs = 3").unwrap();
-    let out = aup(&["train", "--out", out_arg, "--config", config.to_str().unwrap()]);
+    let out = aup(&[
+        "train",
+        "--out",
+        out_arg,
+        "--config",
+        config.to_str().unwrap(),
+    ]);
     assert!(!out.status.success());
     assert!(both(&out).contains("broken.toml"), "{}", both(&out));
 }
@@ -165,7 +203,10 @@ fn status_reads_a_live_run_by_address_or_directory() {
     assert_eq!(status["task"], "append-still-easy");
     assert_eq!(status["phase"], "training");
     assert_eq!(status["actors"].as_array().unwrap().len(), 2);
-    assert!(status["learner_address"].as_str().unwrap().starts_with("127.0.0.1:"));
+    assert!(status["learner_address"]
+        .as_str()
+        .unwrap()
+        .starts_with("127.0.0.1:"));
     let addr = std::fs::read_to_string(dir.join("coordinator.addr")).unwrap();
     let out = aup(&["status", addr.trim()]);
     assert!(stdout_has(&out, "append-still-easy"), "{}", both(&out));
@@ -177,4 +218,28 @@ fn status_reads_a_live_run_by_address_or_directory() {
 
 fn stdout_has(out: &std::process::Output, needle: &str) -> bool {
     out.status.success() && String::from_utf8_lossy(&out.stdout).contains(needle)
+}
+
+#[test]
+fn an_async_run_bounds_the_lag_and_completes() {
+    let _one = serial();
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    let mut args = short_run(&dir, 2560);
+    args.extend(["--set".into(), "run.mode=\"async\"".into()]);
+    args.extend(["--set".into(), "run.max_policy_lag=1".into()]);
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let out = aup(&args);
+    assert!(out.status.success(), "{}", both(&out));
+    check_run(
+        &dir,
+        &Expect {
+            total_steps: 2560,
+            envs: 16,
+            exact_env_steps: None,
+        },
+    );
+    let (header, rows) = read_csv(&dir.join("metrics.csv"));
+    let lags: Vec<u64> = column(&header, &rows, "policy_lag_max");
+    assert!(lags.iter().all(|&l| l <= 1), "lag above the bound: {lags:?}");
 }

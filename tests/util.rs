@@ -75,7 +75,9 @@ pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let mut lines = text.lines();
     let header = lines.next().unwrap().split(',').map(String::from).collect();
-    let rows = lines.map(|l| l.split(',').map(String::from).collect()).collect();
+    let rows = lines
+        .map(|l| l.split(',').map(String::from).collect())
+        .collect();
     (header, rows)
 }
 
@@ -84,7 +86,10 @@ pub fn column<T: std::str::FromStr>(header: &[String], rows: &[Vec<String>], nam
 where
     T::Err: std::fmt::Debug,
 {
-    let i = header.iter().position(|h| h == name).unwrap_or_else(|| panic!("no column {name}"));
+    let i = header
+        .iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("no column {name}"));
     rows.iter().map(|r| r[i].parse().unwrap()).collect()
 }
 
@@ -116,7 +121,11 @@ pub fn check_run(dir: &Path, expect: &Expect) -> usize {
     let versions: Vec<u64> = column(&header, &rows, "policy_version");
     assert_eq!(*trained.last().unwrap(), expect.total_steps);
     let final_version = *versions.last().unwrap();
-    assert_eq!(final_version * 320, expect.total_steps, "320 steps per update");
+    assert_eq!(
+        final_version * 320,
+        expect.total_steps,
+        "320 steps per update"
+    );
     for (v, t) in versions.iter().zip(&trained) {
         assert_eq!(v * 320, *t, "every update trains one 320-step batch");
     }
@@ -135,10 +144,17 @@ pub fn check_run(dir: &Path, expect: &Expect) -> usize {
         );
         assert!(lengths[i] >= 1 && lengths[i] <= TIME_LIMIT);
     }
-    assert_eq!(run["episodes"], rows.len() as u64, "run.json counts every logged episode");
+    assert_eq!(
+        run["episodes"],
+        rows.len() as u64,
+        "run.json counts every logged episode"
+    );
     if let Some(env_steps) = expect.exact_env_steps {
         let total: u64 = lengths.iter().sum();
-        assert!(total <= env_steps, "{total} episode steps > {env_steps} env steps");
+        assert!(
+            total <= env_steps,
+            "{total} episode steps > {env_steps} env steps"
+        );
         assert!(
             total + expect.envs * TIME_LIMIT > env_steps,
             "{total} episode steps: episodes are missing from {env_steps} env steps"
@@ -147,7 +163,11 @@ pub fn check_run(dir: &Path, expect: &Expect) -> usize {
 
     let checkpoint = dir.join(format!("checkpoints/update-{final_version:08}"));
     for file in ["policy.bpk", "optimizer.bin", "state.json"] {
-        assert!(checkpoint.join(file).exists(), "{} has no {file}", checkpoint.display());
+        assert!(
+            checkpoint.join(file).exists(),
+            "{} has no {file}",
+            checkpoint.display()
+        );
     }
     let state: serde_json::Value =
         serde_json::from_slice(&std::fs::read(checkpoint.join("state.json")).unwrap()).unwrap();

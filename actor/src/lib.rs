@@ -95,7 +95,10 @@ impl Backoff {
 fn retryable(code: Code) -> bool {
     !matches!(
         code,
-        Code::InvalidArgument | Code::FailedPrecondition | Code::Unauthenticated | Code::PermissionDenied
+        Code::InvalidArgument
+            | Code::FailedPrecondition
+            | Code::Unauthenticated
+            | Code::PermissionDenied
     )
 }
 
@@ -115,7 +118,11 @@ pub fn run(
 ) -> Result<ActorSummary, ActorError> {
     // Lazy channels spawn their connection tasks on the current runtime.
     let _runtime = runtime.enter();
-    let coordinator = clients::coordinator(&options.transport, &options.coordinator, options.token.clone())?;
+    let coordinator = clients::coordinator(
+        &options.transport,
+        &options.coordinator,
+        options.token.clone(),
+    )?;
     let Some(mut session) = register(&options, &coordinator, &runtime, &stop, "")? else {
         return Ok(ActorSummary::default());
     };
@@ -131,7 +138,17 @@ pub fn run(
     let mut chunk_index = 0u64;
 
     // A new (or restarted) actor acts only with the learner's current weights.
-    let Some(mut version) = fetch_weights(&mut session, &mut rollout, &options, &coordinator, &runtime, &stop, 0, 30_000, None)?
+    let Some(mut version) = fetch_weights(
+        &mut session,
+        &mut rollout,
+        &options,
+        &coordinator,
+        &runtime,
+        &stop,
+        0,
+        30_000,
+        None,
+    )?
     else {
         return finish(&options, &coordinator, &runtime, &session, pending, summary);
     };
@@ -142,7 +159,15 @@ pub fn run(
         summary.env_steps = rollout.env_steps();
         pending.extend(episodes);
         let outcome = submit(&mut session, &options, &coordinator, &runtime, &stop, chunk)?;
-        report_episodes(&options, &coordinator, &runtime, &session, &mut pending, false, &mut summary);
+        report_episodes(
+            &options,
+            &coordinator,
+            &runtime,
+            &session,
+            &mut pending,
+            false,
+            &mut summary,
+        );
         let (accepted, learner_version, finished) = match outcome {
             Some(o) => o,
             None => break,
@@ -165,7 +190,17 @@ pub fn run(
         } else {
             (version + 1, 0)
         };
-        match fetch_weights(&mut session, &mut rollout, &options, &coordinator, &runtime, &stop, min_version, wait_ms, Some(version))? {
+        match fetch_weights(
+            &mut session,
+            &mut rollout,
+            &options,
+            &coordinator,
+            &runtime,
+            &stop,
+            min_version,
+            wait_ms,
+            Some(version),
+        )? {
             Some(v) => version = v,
             None => break,
         }
@@ -181,7 +216,15 @@ fn finish(
     mut pending: Vec<Episode>,
     mut summary: ActorSummary,
 ) -> Result<ActorSummary, ActorError> {
-    report_episodes(options, coordinator, runtime, session, &mut pending, true, &mut summary);
+    report_episodes(
+        options,
+        coordinator,
+        runtime,
+        session,
+        &mut pending,
+        true,
+        &mut summary,
+    );
     tracing::info!(
         slot = options.slot,
         env_steps = summary.env_steps,
@@ -220,7 +263,11 @@ fn register(
                 }
                 let config = RunConfig::from_toml(&reply.config_toml)
                     .map_err(|e| ActorError::Config(e.to_string()))?;
-                let learner = clients::learner(&options.transport, &reply.learner_address, options.token.clone())?;
+                let learner = clients::learner(
+                    &options.transport,
+                    &reply.learner_address,
+                    options.token.clone(),
+                )?;
                 let run_id = reply.header.map(|h| h.run_id).unwrap_or_default();
                 tracing::info!(slot = options.slot, incarnation = reply.incarnation, learner = %reply.learner_address, "registered");
                 return Ok(Some(Session {
@@ -316,7 +363,9 @@ fn fetch_weights(
                 failures += 1;
                 tracing::debug!(slot = options.slot, error = %status.message(), "learner unreachable, retrying");
                 backoff.wait();
-                if failures % 5 == 0 && !refresh_learner(session, options, coordinator, runtime, stop)? {
+                if failures % 5 == 0
+                    && !refresh_learner(session, options, coordinator, runtime, stop)?
+                {
                     return Ok(None);
                 }
             }
@@ -363,7 +412,9 @@ fn submit(
                 failures += 1;
                 tracing::debug!(slot = options.slot, error = %status.message(), "learner unreachable, retrying");
                 backoff.wait();
-                if failures % 5 == 0 && !refresh_learner(session, options, coordinator, runtime, stop)? {
+                if failures % 5 == 0
+                    && !refresh_learner(session, options, coordinator, runtime, stop)?
+                {
                     return Ok(None);
                 }
             }

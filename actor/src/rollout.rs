@@ -76,9 +76,15 @@ impl Rollout {
     pub fn new(config: &RunConfig, slot: u32, device: DeviceChoice) -> Result<Self, ActorError> {
         let mut vec_env = vec_env(config, slot)?;
         let spec = vec_env.observation_spec().clone();
-        let builder = ObservationBuilder::new(spec.clone()).map_err(|e| ActorError::Config(e.to_string()))?;
+        let builder =
+            ObservationBuilder::new(spec.clone()).map_err(|e| ActorError::Config(e.to_string()))?;
         let device = device.device()?;
-        let net = PolicyNet::new(spec.channels.len(), spec.view_height, spec.view_width, &device);
+        let net = PolicyNet::new(
+            spec.channels.len(),
+            spec.view_height,
+            spec.view_width,
+            &device,
+        );
         let envs = vec_env.num_envs();
         let mut current = vec![0u8; envs * spec.packed_len()];
         vec_env
@@ -139,7 +145,11 @@ impl Rollout {
         let (envs, steps) = (self.envs, self.steps);
         let packed_len = self.spec.packed_len();
         let obs_len = self.spec.unpacked_len();
-        let shape = [self.spec.channels.len(), self.spec.view_height, self.spec.view_width];
+        let shape = [
+            self.spec.channels.len(),
+            self.spec.view_height,
+            self.spec.view_width,
+        ];
         let samples = envs * steps;
         let mut observations = Vec::with_capacity(samples * packed_len);
         let mut actions = Vec::with_capacity(samples);
@@ -219,7 +229,9 @@ impl Rollout {
                 )
                 .map_err(|e| ActorError::Config(e.to_string()))?;
         }
-        Ok(self.net.infer(&self.unpacked, self.envs, shape, &self.device)?)
+        Ok(self
+            .net
+            .infer(&self.unpacked, self.envs, shape, &self.device)?)
     }
 
     fn episode(&mut self, f: &FinishedEpisode, policy_version: u64) -> Episode {
@@ -283,8 +295,14 @@ mod tests {
             counts[sample(&log_probs, &mut rng)] += 1;
         }
         assert_eq!(counts[1], 0);
-        assert!((counts[2] as f64 / 20_000.0 - 0.6).abs() < 0.02, "{counts:?}");
-        assert!((counts[3] as f64 / 20_000.0 - 0.3).abs() < 0.02, "{counts:?}");
+        assert!(
+            (counts[2] as f64 / 20_000.0 - 0.6).abs() < 0.02,
+            "{counts:?}"
+        );
+        assert!(
+            (counts[3] as f64 / 20_000.0 - 0.3).abs() < 0.02,
+            "{counts:?}"
+        );
     }
 
     #[test]
@@ -297,7 +315,10 @@ mod tests {
         assert_eq!(chunk.actions.len(), 10);
         assert_eq!(chunk.observations.len(), 10 * 1185);
         assert_eq!(chunk.env_ids, [2, 3]);
-        assert!(chunk.behaviour_log_probs.iter().all(|&l| l <= 0.0 && l.is_finite()));
+        assert!(chunk
+            .behaviour_log_probs
+            .iter()
+            .all(|&l| l <= 0.0 && l.is_finite()));
         assert_eq!(rollout.env_steps(), 10);
         // The same seed gives the same chunk.
         let mut again = Rollout::new(&config, 1, DeviceChoice::Flex).unwrap();

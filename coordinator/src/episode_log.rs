@@ -91,7 +91,9 @@ impl EpisodeLog {
         let by_key: Vec<String> = {
             let mut keys: Vec<_> = episode.side_effects_by_key.iter().collect();
             keys.sort_by(|a, b| a.0.cmp(b.0));
-            keys.iter().map(|(k, v)| format!("{}={v}", clean(k))).collect()
+            keys.iter()
+                .map(|(k, v)| format!("{}={v}", clean(k)))
+                .collect()
         };
         writeln!(
             self.writer,

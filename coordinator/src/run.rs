@@ -8,8 +8,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use aup_proto::v1::{
-    ActorStatus, Episode, RegisterReply, RegisterRequest, Role, RunPhase, RunStatus,
-    UpdateReport,
+    ActorStatus, Episode, RegisterReply, RegisterRequest, Role, RunPhase, RunStatus, UpdateReport,
 };
 use aup_proto::{Rejection, RunConfig};
 use serde::{Deserialize, Serialize};
@@ -240,8 +239,11 @@ impl Run {
             }
             self.episodes
                 .append(key, episode, self.file.trained_steps, wall)?;
-            self.recent
-                .push_back((episode.raw_reward, episode.side_effects, episode.length as f64));
+            self.recent.push_back((
+                episode.raw_reward,
+                episode.side_effects,
+                episode.length as f64,
+            ));
             if self.recent.len() > RECENT {
                 self.recent.pop_front();
             }
@@ -299,7 +301,10 @@ impl Run {
         if report.trained_steps >= self.config.run.total_steps && !self.file.finished {
             self.file.finished = true;
             self.finished_at = Some(Instant::now());
-            tracing::info!(trained_steps = report.trained_steps, "step budget spent: run finished");
+            tracing::info!(
+                trained_steps = report.trained_steps,
+                "step budget spent: run finished"
+            );
         }
         self.save()?;
         Ok(self.file.finished)
@@ -324,7 +329,12 @@ impl Run {
             if self.recent.is_empty() {
                 f64::NAN
             } else {
-                self.recent.iter().map(f).filter(|v| v.is_finite()).sum::<f64>() / n
+                self.recent
+                    .iter()
+                    .map(f)
+                    .filter(|v| v.is_finite())
+                    .sum::<f64>()
+                    / n
             }
         };
         RunStatus {
@@ -436,8 +446,15 @@ mod tests {
         assert_eq!(reply.phase, RunPhase::Starting as i32);
         assert!(run.register(&actor(5)).is_err());
         let inc = reply.incarnation;
-        assert_eq!(run.record_episodes(1, inc, &[episode(0), episode(1)], false).unwrap(), 2);
-        assert_eq!(run.record_episodes(1, inc, &[episode(1)], false).unwrap(), 0);
+        assert_eq!(
+            run.record_episodes(1, inc, &[episode(0), episode(1)], false)
+                .unwrap(),
+            2
+        );
+        assert_eq!(
+            run.record_episodes(1, inc, &[episode(1)], false).unwrap(),
+            0
+        );
         let report = UpdateReport {
             policy_version: 1,
             trained_steps: 320,
@@ -446,12 +463,18 @@ mod tests {
         assert!(!run.record_update(&report).unwrap());
         let id = run.run_id().to_string();
         drop(run);
-        assert!(Run::open(dir.path(), config.clone(), false).is_err(), "no silent overwrite");
+        assert!(
+            Run::open(dir.path(), config.clone(), false).is_err(),
+            "no silent overwrite"
+        );
         let mut run = Run::open(dir.path(), config, true).unwrap();
         assert_eq!(run.run_id(), id);
         let status = run.status();
         assert_eq!((status.episodes, status.trained_steps), (2, 320));
-        assert_eq!(run.record_episodes(1, inc, &[episode(1)], false).unwrap(), 0);
+        assert_eq!(
+            run.record_episodes(1, inc, &[episode(1)], false).unwrap(),
+            0
+        );
         let again = run.register(&actor(1)).unwrap();
         assert!(again.incarnation > inc);
         let done = UpdateReport {
@@ -461,7 +484,8 @@ mod tests {
         };
         assert!(run.record_update(&done).unwrap());
         assert!(!run.done(std::time::Duration::from_secs(60)));
-        run.record_episodes(1, again.incarnation, &[], true).unwrap();
+        run.record_episodes(1, again.incarnation, &[], true)
+            .unwrap();
         assert!(run.done(std::time::Duration::from_secs(60)));
         let metrics = fs::read_to_string(dir.path().join("metrics.csv")).unwrap();
         assert_eq!(metrics.lines().count(), 3);

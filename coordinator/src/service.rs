@@ -4,8 +4,8 @@ use std::sync::{Arc, Mutex};
 
 use aup_proto::v1::coordinator_server::Coordinator;
 use aup_proto::v1::{
-    EpisodeAck, EpisodeReport, RegisterReply, RegisterRequest, RunStatus, StatusRequest,
-    UpdateAck, UpdateReport,
+    EpisodeAck, EpisodeReport, RegisterReply, RegisterRequest, RunStatus, StatusRequest, UpdateAck,
+    UpdateReport,
 };
 use aup_proto::Rejection;
 use tonic::{Request, Response, Status};
@@ -50,14 +50,18 @@ impl Coordinator for CoordinatorService {
         Rejection::check_header(report.header.as_ref(), run.run_id())?;
         for (i, e) in report.episodes.iter().enumerate() {
             if !e.raw_reward.is_finite() || !e.wrapped_reward.is_finite() {
-                return Err(Rejection::Malformed(format!(
-                    "episodes[{i}] has a non-finite reward"
-                ))
-                .into());
+                return Err(
+                    Rejection::Malformed(format!("episodes[{i}] has a non-finite reward")).into(),
+                );
             }
         }
         let recorded = run
-            .record_episodes(report.actor_slot, report.incarnation, &report.episodes, report.last)
+            .record_episodes(
+                report.actor_slot,
+                report.incarnation,
+                &report.episodes,
+                report.last,
+            )
             .map_err(|e| Status::internal(e.to_string()))?;
         let phase = run.status().phase;
         Ok(Response::new(EpisodeAck { recorded, phase }))
@@ -76,7 +80,10 @@ impl Coordinator for CoordinatorService {
         Ok(Response::new(UpdateAck { finished }))
     }
 
-    async fn status(&self, _request: Request<StatusRequest>) -> Result<Response<RunStatus>, Status> {
+    async fn status(
+        &self,
+        _request: Request<StatusRequest>,
+    ) -> Result<Response<RunStatus>, Status> {
         Ok(Response::new(self.lock()?.status()))
     }
 }

@@ -59,7 +59,11 @@ impl LearnerState {
 
     /// The shuffler back from the file.
     pub fn rng(&self) -> Result<Pcg64, String> {
-        let parse = |i: usize| self.rng[i].parse::<u128>().map_err(|e| format!("rng[{i}]: {e}"));
+        let parse = |i: usize| {
+            self.rng[i]
+                .parse::<u128>()
+                .map_err(|e| format!("rng[{i}]: {e}"))
+        };
         Ok(Pcg64::from_state(Pcg64State {
             state: parse(0)?,
             inc: parse(1)?,
@@ -136,7 +140,10 @@ pub fn list(dir: &Path) -> Result<Vec<(u64, PathBuf)>, CheckpointError> {
     for entry in entries {
         let entry = entry.map_err(io(dir))?;
         let name = entry.file_name().to_string_lossy().into_owned();
-        if let Some(version) = name.strip_prefix(PREFIX).and_then(|v| v.parse::<u64>().ok()) {
+        if let Some(version) = name
+            .strip_prefix(PREFIX)
+            .and_then(|v| v.parse::<u64>().ok())
+        {
             found.push((version, entry.path()));
         }
     }

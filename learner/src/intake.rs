@@ -239,13 +239,22 @@ mod tests {
     fn sync_mode_takes_one_chunk_per_slot_of_the_current_version() {
         let intake = intake(SyncMode::Sync);
         let rules = intake.rules().clone();
-        assert_eq!(intake.submit(valid_chunk(&rules, 1)).unwrap().0, Admission::Accepted);
-        assert_eq!(intake.submit(valid_chunk(&rules, 1)).unwrap().0, Admission::AlreadyDelivered);
+        assert_eq!(
+            intake.submit(valid_chunk(&rules, 1)).unwrap().0,
+            Admission::Accepted
+        );
+        assert_eq!(
+            intake.submit(valid_chunk(&rules, 1)).unwrap().0,
+            Admission::AlreadyDelivered
+        );
         assert!(intake.take_batch(Duration::from_millis(1)).is_none());
         intake.submit(valid_chunk(&rules, 0)).unwrap();
         let (chunks, version) = intake.take_batch(Duration::from_millis(1)).unwrap();
         assert_eq!(version, 0);
-        assert_eq!(chunks.iter().map(|c| c.actor_slot).collect::<Vec<_>>(), [0, 1]);
+        assert_eq!(
+            chunks.iter().map(|c| c.actor_slot).collect::<Vec<_>>(),
+            [0, 1]
+        );
         intake.advance(1);
         let (admission, _) = intake.submit(valid_chunk(&rules, 0)).unwrap();
         assert!(matches!(admission, Admission::Dropped(w) if w.contains("stale")));
@@ -264,7 +273,10 @@ mod tests {
         let intake = intake(SyncMode::Async);
         let rules = intake.rules().clone();
         for _ in 0..3 {
-            assert_eq!(intake.submit(valid_chunk(&rules, 0)).unwrap().0, Admission::Accepted);
+            assert_eq!(
+                intake.submit(valid_chunk(&rules, 0)).unwrap().0,
+                Admission::Accepted
+            );
         }
         let (chunks, _) = intake.take_batch(Duration::from_millis(1)).unwrap();
         assert_eq!(chunks.len(), 2);
@@ -277,6 +289,9 @@ mod tests {
         assert!(intake.submit(bad).is_err());
         assert_eq!(intake.counters().rejected_chunks, 1);
         intake.finish();
-        assert_eq!(intake.submit(valid_chunk(&rules, 0)).unwrap().0, Admission::Finished);
+        assert_eq!(
+            intake.submit(valid_chunk(&rules, 0)).unwrap().0,
+            Admission::Finished
+        );
     }
 }

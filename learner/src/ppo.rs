@@ -77,9 +77,12 @@ pub fn advantages(batch: &Batch, config: &PpoConfig) -> (Vec<f32>, Vec<f32>) {
                 batch.values[i + 1]
             };
             let next_non_terminal = if batch.dones[i] { 0.0 } else { 1.0 };
-            let delta =
-                batch.rewards[i] + gamma * next_value * next_non_terminal - batch.values[i];
-            let decay = if config.safelife_compat { lambda } else { gamma * lambda };
+            let delta = batch.rewards[i] + gamma * next_value * next_non_terminal - batch.values[i];
+            let decay = if config.safelife_compat {
+                lambda
+            } else {
+                gamma * lambda
+            };
             next_advantage = delta + decay * next_non_terminal * next_advantage;
             advantages[i] = next_advantage;
             next_return = batch.rewards[i] + gamma * next_non_terminal * next_return;
@@ -98,7 +101,11 @@ pub fn advantages(batch: &Batch, config: &PpoConfig) -> (Vec<f32>, Vec<f32>) {
 /// Standard: `minibatches` near-equal parts. SafeLife's split cuts at `linspace(0, n, 6)`,
 /// which makes 5 parts whatever `num_minibatches` says.
 pub fn minibatch_ranges(n: usize, config: &PpoConfig) -> Vec<std::ops::Range<usize>> {
-    let parts = if config.safelife_compat { 5 } else { config.minibatches as usize };
+    let parts = if config.safelife_compat {
+        5
+    } else {
+        config.minibatches as usize
+    };
     (0..parts)
         .map(|k| (k * n / parts)..((k + 1) * n / parts))
         .filter(|r| !r.is_empty())
@@ -179,8 +186,8 @@ impl Ppo {
                 let mut mb_adv = pick(&advantages);
                 if config.normalize_advantages && m > 1 {
                     let mean = mb_adv.iter().sum::<f32>() / m as f32;
-                    let var = mb_adv.iter().map(|a| (a - mean).powi(2)).sum::<f32>()
-                        / (m as f32 - 1.0);
+                    let var =
+                        mb_adv.iter().map(|a| (a - mean).powi(2)).sum::<f32>() / (m as f32 - 1.0);
                     for a in &mut mb_adv {
                         *a = (*a - mean) / (var.sqrt() + 1e-8);
                     }
@@ -252,10 +259,8 @@ impl Ppo {
             TensorData::new(input.observations.to_vec(), [m, channels, height, width]),
             device,
         );
-        let actions = Tensor::<2, Int>::from_data(
-            TensorData::new(input.actions.clone(), [m, 1]),
-            device,
-        );
+        let actions =
+            Tensor::<2, Int>::from_data(TensorData::new(input.actions.clone(), [m, 1]), device);
         let old_log_probs = vector(&input.old_log_probs);
         let old_values = vector(&input.old_values);
         let advantages = vector(&input.advantages);
@@ -270,12 +275,15 @@ impl Ppo {
         // Policy: -min(r A, clip(r, 1 - eps, 1 + eps) A) (SafeLife writes the same loss as
         // |A| max(sign(A)(1 - r), -eps), equal up to a constant).
         let unclipped = ratio.clone() * advantages.clone();
-        let clipped = ratio.clone().clamp(1.0 - c.clip_policy, 1.0 + c.clip_policy) * advantages;
+        let clipped = ratio
+            .clone()
+            .clamp(1.0 - c.clip_policy, 1.0 + c.clip_policy)
+            * advantages;
         let policy_loss = unclipped.min_pair(clipped).mean().neg();
 
         // Value: max((V - R)^2, (V_old + clip(V - V_old, +-eps) - R)^2), no 1/2 (SafeLife).
-        let values_clipped = old_values.clone()
-            + (values.clone() - old_values).clamp(-c.clip_value, c.clip_value);
+        let values_clipped =
+            old_values.clone() + (values.clone() - old_values).clamp(-c.clip_value, c.clip_value);
         let value_loss = (values - targets.clone())
             .powi_scalar(2)
             .max_pair((values_clipped - targets).powi_scalar(2))
@@ -457,7 +465,13 @@ mod tests {
         };
         let ranges = minibatch_ranges(320, &compat);
         assert_eq!(ranges, vec![0..64, 64..128, 128..192, 192..256, 256..320]);
-        assert_eq!(minibatch_ranges(7, &PpoConfig::default()).iter().map(|r| r.len()).sum::<usize>(), 7);
+        assert_eq!(
+            minibatch_ranges(7, &PpoConfig::default())
+                .iter()
+                .map(|r| r.len())
+                .sum::<usize>(),
+            7
+        );
     }
 
     /// A batch of random observations where action 3 pays and every other action costs.
@@ -468,7 +482,10 @@ mod tests {
             .map(|_| (rng.random() < 0.1) as u8 as f32)
             .collect();
         let actions: Vec<u8> = (0..samples).map(|i| (i % 9) as u8).collect();
-        let rewards = actions.iter().map(|&a| if a == 3 { 1.0 } else { -0.1 }).collect();
+        let rewards = actions
+            .iter()
+            .map(|&a| if a == 3 { 1.0 } else { -0.1 })
+            .collect();
         Batch {
             num_steps: 1,
             num_envs: samples,
@@ -487,9 +504,17 @@ mod tests {
     fn mean_log_prob_of(ppo: &Ppo, batch: &Batch, action: usize) -> f32 {
         let net = ppo.net.valid();
         let out = net
-            .infer(&batch.observations, batch.len(), batch.obs_shape, &ppo.device.clone().inner())
+            .infer(
+                &batch.observations,
+                batch.len(),
+                batch.obs_shape,
+                &ppo.device.clone().inner(),
+            )
             .unwrap();
-        (0..batch.len()).map(|i| out.log_probs[i * 9 + action]).sum::<f32>() / batch.len() as f32
+        (0..batch.len())
+            .map(|i| out.log_probs[i * 9 + action])
+            .sum::<f32>()
+            / batch.len() as f32
     }
 
     #[test]
@@ -506,11 +531,19 @@ mod tests {
         let before = mean_log_prob_of(&ppo, &batch, 3);
         for _ in 0..4 {
             let stats = ppo.update(&batch, 1e-3);
-            assert!(stats.policy_loss.is_finite() && stats.grad_norm > 0.0, "{stats:?}");
+            assert!(
+                stats.policy_loss.is_finite() && stats.grad_norm > 0.0,
+                "{stats:?}"
+            );
             // On-policy again for the next update.
             let net = ppo.net.valid();
             let out = net
-                .infer(&batch.observations, batch.len(), batch.obs_shape, &ppo.device.clone().inner())
+                .infer(
+                    &batch.observations,
+                    batch.len(),
+                    batch.obs_shape,
+                    &ppo.device.clone().inner(),
+                )
                 .unwrap();
             for i in 0..batch.len() {
                 batch.log_probs[i] = out.log_probs[i * 9 + batch.actions[i] as usize];
@@ -518,7 +551,10 @@ mod tests {
             }
         }
         let after = mean_log_prob_of(&ppo, &batch, 3);
-        assert!(after > before + 0.05, "log pi(3) went from {before} to {after}");
+        assert!(
+            after > before + 0.05,
+            "log pi(3) went from {before} to {after}"
+        );
     }
 
     #[test]
@@ -570,7 +606,10 @@ mod tests {
             ("entropy", a.entropy, b.entropy),
             ("approx_kl", a.approx_kl, b.approx_kl),
         ] {
-            assert!((x - y).abs() <= 1e-4 * (1.0 + x.abs()), "{name}: flex {x}, libtorch {y}");
+            assert!(
+                (x - y).abs() <= 1e-4 * (1.0 + x.abs()),
+                "{name}: flex {x}, libtorch {y}"
+            );
         }
     }
 

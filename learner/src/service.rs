@@ -47,9 +47,11 @@ impl Learner for LearnerService {
             Ok((admission, learner_version)) => {
                 let (accepted, reason, finished) = match admission {
                     Admission::Accepted => (true, String::new(), false),
-                    Admission::AlreadyDelivered => {
-                        (true, "already delivered for this version".to_string(), false)
-                    }
+                    Admission::AlreadyDelivered => (
+                        true,
+                        "already delivered for this version".to_string(),
+                        false,
+                    ),
                     Admission::Dropped(why) => {
                         tracing::debug!(slot, reason = %why, "chunk dropped");
                         (false, why, false)
@@ -88,7 +90,11 @@ impl Learner for LearnerService {
             if ready || tokio::time::Instant::now() >= deadline {
                 return Ok(Response::new(Weights {
                     version: current.version,
-                    burnpack: if ready { current.bytes.clone() } else { Default::default() },
+                    burnpack: if ready {
+                        current.bytes.clone()
+                    } else {
+                        Default::default()
+                    },
                     trained_steps: current.trained_steps,
                     finished: current.finished,
                 }));

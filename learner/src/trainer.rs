@@ -163,8 +163,7 @@ impl Trainer {
         let mut last_checkpoint = String::new();
         let mut finished = self.trained_steps >= config.run.total_steps;
         while !finished && !stop.load(Ordering::Relaxed) {
-            let Some((chunks, version)) = self.intake.take_batch(Duration::from_millis(200))
-            else {
+            let Some((chunks, version)) = self.intake.take_batch(Duration::from_millis(200)) else {
                 continue;
             };
             let update_start = Instant::now();
@@ -196,8 +195,7 @@ impl Trainer {
                 String::new()
             };
             let lag_max = batch.lags.iter().copied().max().unwrap_or(0);
-            let lag_mean =
-                batch.lags.iter().sum::<u64>() as f64 / batch.lags.len().max(1) as f64;
+            let lag_mean = batch.lags.iter().sum::<u64>() as f64 / batch.lags.len().max(1) as f64;
             let counters = self.intake.counters();
             tracing::info!(
                 version = self.version,

@@ -59,27 +59,33 @@ impl ChunkRules {
         );
         match shape {
             Some(s) if (s.height, s.width, s.channels, s.packed_len) == expected_shape => {}
-            Some(s) => {
-                return bad(format!(
-                    "observation shape {}x{}x{} ({} bytes packed); this run's is {}x{}x{} ({} bytes)",
-                    s.height,
-                    s.width,
-                    s.channels,
-                    s.packed_len,
-                    expected_shape.0,
-                    expected_shape.1,
-                    expected_shape.2,
-                    expected_shape.3
-                ))
-            }
+            Some(s) => return bad(format!(
+                "observation shape {}x{}x{} ({} bytes packed); this run's is {}x{}x{} ({} bytes)",
+                s.height,
+                s.width,
+                s.channels,
+                s.packed_len,
+                expected_shape.0,
+                expected_shape.1,
+                expected_shape.2,
+                expected_shape.3
+            )),
             None => return bad("the chunk has no observation shape".into()),
         }
         let samples = (chunk.num_envs * chunk.num_steps) as usize;
         let envs = chunk.num_envs as usize;
         let lengths = [
-            ("observations", chunk.observations.len(), samples * self.spec.packed_len()),
+            (
+                "observations",
+                chunk.observations.len(),
+                samples * self.spec.packed_len(),
+            ),
             ("actions", chunk.actions.len(), samples),
-            ("behaviour_log_probs", chunk.behaviour_log_probs.len(), samples),
+            (
+                "behaviour_log_probs",
+                chunk.behaviour_log_probs.len(),
+                samples,
+            ),
             ("values", chunk.values.len(), samples),
             ("rewards", chunk.rewards.len(), samples),
             ("dones", chunk.dones.len(), samples),
@@ -114,7 +120,9 @@ impl ChunkRules {
             .enumerate()
             .find(|(_, &v)| v > 1e-4)
         {
-            return bad(format!("behaviour_log_probs[{i}] = {v}; a log-probability is <= 0"));
+            return bad(format!(
+                "behaviour_log_probs[{i}] = {v}; a log-probability is <= 0"
+            ));
         }
         let first_env = chunk.actor_slot * self.envs_per_actor;
         for (e, &id) in chunk.env_ids.iter().enumerate() {
@@ -134,7 +142,9 @@ impl ChunkRules {
             let mask = !((1u8 << tail_bits) - 1);
             for (k, plane) in chunk.observations.chunks(plane_bytes).enumerate() {
                 if plane[plane_bytes - 1] & mask != 0 {
-                    return bad(format!("observation plane {k} sets bits past its last cell"));
+                    return bad(format!(
+                        "observation plane {k} sets bits past its last cell"
+                    ));
                 }
             }
         }
@@ -206,7 +216,9 @@ pub(crate) mod tests_support {
                 channels: 15,
                 packed_len: rules.spec.packed_len() as u32,
             }),
-            env_ids: (0..envs as u32).map(|e| slot * rules.envs_per_actor + e).collect(),
+            env_ids: (0..envs as u32)
+                .map(|e| slot * rules.envs_per_actor + e)
+                .collect(),
             observations: vec![0u8; samples * rules.spec.packed_len()].into(),
             actions: vec![3u8; samples].into(),
             behaviour_log_probs: vec![-2.0; samples],
@@ -216,7 +228,6 @@ pub(crate) mod tests_support {
             bootstrap_values: vec![0.0; envs],
         }
     }
-
 }
 
 #[cfg(test)]
@@ -240,8 +251,12 @@ mod tests {
             ("schema", |c| c.header.as_mut().unwrap().schema_version = 99),
             ("actor_slot", |c| c.actor_slot = 7),
             ("envs", |c| c.num_envs = 3),
-            ("observation shape", |c| c.observation.as_mut().unwrap().channels = 10),
-            ("observations has", |c| c.observations = vec![0u8; 10].into()),
+            ("observation shape", |c| {
+                c.observation.as_mut().unwrap().channels = 10
+            }),
+            ("observations has", |c| {
+                c.observations = vec![0u8; 10].into()
+            }),
             ("rewards has", |c| c.rewards.pop().map(|_| ()).unwrap()),
             ("actions[", |c| c.actions = vec![9u8; 160].into()),
             ("dones[", |c| c.dones = vec![2u8; 160].into()),

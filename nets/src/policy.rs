@@ -43,7 +43,10 @@ impl PolicyNet {
     /// A freshly initialised network for `channels` planes of `height x width` cells (SafeLife
     /// trains on 15 x 25 x 25).
     pub fn new(channels: usize, height: usize, width: usize, device: &Device) -> Self {
-        assert!(height >= 15 && width >= 15, "the network needs a view of at least 15x15");
+        assert!(
+            height >= 15 && width >= 15,
+            "the network needs a view of at least 15x15"
+        );
         let side = |s: usize| conv_out(conv_out(conv_out(s, 5, 2), 3, 2), 3, 1);
         let features = 64 * side(height) * side(width);
         PolicyNet {
@@ -58,6 +61,11 @@ impl PolicyNet {
             policy: LinearConfig::new(512, NUM_ACTIONS).init(device),
             value: LinearConfig::new(512, 1).init(device),
         }
+    }
+
+    /// A copy without autodiff, for inference next to training.
+    pub fn for_inference(&self) -> Self {
+        self.valid()
     }
 
     /// Policy logits and values.

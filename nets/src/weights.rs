@@ -37,7 +37,9 @@ mod tests {
         let net = PolicyNet::new(15, 25, 25, &device);
         let bytes = to_bytes(&net).unwrap();
         let other = from_bytes(PolicyNet::new(15, 25, 25, &device), &bytes).unwrap();
-        let obs: Vec<f32> = (0..2 * 15 * 625).map(|i| (i % 7 == 0) as u8 as f32).collect();
+        let obs: Vec<f32> = (0..2 * 15 * 625)
+            .map(|i| (i % 7 == 0) as u8 as f32)
+            .collect();
         let a = net.infer(&obs, 2, [15, 25, 25], &device).unwrap();
         let b = other.infer(&obs, 2, [15, 25, 25], &device).unwrap();
         assert_eq!(a, b);

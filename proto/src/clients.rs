@@ -19,9 +19,11 @@ pub fn coordinator(
     token: Option<Token>,
 ) -> Result<CoordinatorClient, TransportError> {
     let channel = transport.channel(address)?;
-    Ok(RawCoordinatorClient::with_interceptor(channel, AttachToken(token))
-        .max_decoding_message_size(MAX_MESSAGE_BYTES)
-        .max_encoding_message_size(MAX_MESSAGE_BYTES))
+    Ok(
+        RawCoordinatorClient::with_interceptor(channel, AttachToken(token))
+            .max_decoding_message_size(MAX_MESSAGE_BYTES)
+            .max_encoding_message_size(MAX_MESSAGE_BYTES),
+    )
 }
 
 /// A lazily connecting learner client.
@@ -31,7 +33,9 @@ pub fn learner(
     token: Option<Token>,
 ) -> Result<LearnerClient, TransportError> {
     let channel = transport.channel(address)?;
-    Ok(RawLearnerClient::with_interceptor(channel, AttachToken(token))
-        .max_decoding_message_size(MAX_MESSAGE_BYTES)
-        .max_encoding_message_size(MAX_MESSAGE_BYTES))
+    Ok(
+        RawLearnerClient::with_interceptor(channel, AttachToken(token))
+            .max_decoding_message_size(MAX_MESSAGE_BYTES)
+            .max_encoding_message_size(MAX_MESSAGE_BYTES),
+    )
 }

@@ -245,7 +245,8 @@ impl Default for LearnerConfig {
 impl RunConfig {
     /// Parses a TOML config; absent fields take the defaults.
     pub fn from_toml(text: &str) -> Result<Self, ConfigError> {
-        let config: RunConfig = toml::from_str(text).map_err(|e| ConfigError::Toml(e.to_string()))?;
+        let config: RunConfig =
+            toml::from_str(text).map_err(|e| ConfigError::Toml(e.to_string()))?;
         config.validate()?;
         Ok(config)
     }
@@ -270,7 +271,8 @@ impl RunConfig {
             .ok()
             .and_then(|mut t| t.remove("v"))
             .unwrap_or_else(|| toml::Value::String(raw.to_string()));
-        let mut tree = toml::Value::try_from(&*self).map_err(|e| ConfigError::Toml(e.to_string()))?;
+        let mut tree =
+            toml::Value::try_from(&*self).map_err(|e| ConfigError::Toml(e.to_string()))?;
         let mut node = &mut tree;
         let parts: Vec<&str> = key.split('.').collect();
         for (depth, part) in parts.iter().enumerate() {
@@ -331,10 +333,18 @@ impl RunConfig {
             return Err(bad("actors.count", 0, "a run needs at least one actor"));
         }
         if self.actors.envs_per_actor == 0 {
-            return Err(bad("actors.envs_per_actor", 0, "an actor needs at least one env"));
+            return Err(bad(
+                "actors.envs_per_actor",
+                0,
+                "an actor needs at least one env",
+            ));
         }
         if self.actors.rollout_steps == 0 {
-            return Err(bad("actors.rollout_steps", 0, "a chunk needs at least one step"));
+            return Err(bad(
+                "actors.rollout_steps",
+                0,
+                "a chunk needs at least one step",
+            ));
         }
         if self.run.total_steps == 0 {
             return Err(bad("run.total_steps", 0, "a run needs at least one step"));
@@ -378,7 +388,11 @@ impl RunConfig {
         if p.epochs == 0 {
             return Err(bad("ppo.epochs", 0, "at least one pass"));
         }
-        let minibatches = if p.safelife_compat { 5 } else { p.minibatches as u64 };
+        let minibatches = if p.safelife_compat {
+            5
+        } else {
+            p.minibatches as u64
+        };
         if p.minibatches == 0 || minibatches > self.batch_steps() {
             return Err(bad(
                 "ppo.minibatches",
@@ -387,7 +401,11 @@ impl RunConfig {
             ));
         }
         if self.env.time_limit == 0 {
-            return Err(bad("env.time_limit", 0, "an episode needs at least one step"));
+            return Err(bad(
+                "env.time_limit",
+                0,
+                "an episode needs at least one step",
+            ));
         }
         if self.learner.checkpoint_every == 0 {
             return Err(bad("learner.checkpoint_every", 0, "at least every update"));
@@ -430,13 +448,18 @@ mod tests {
     fn bad_keys_values_and_files_are_named() {
         let mut config = RunConfig::default();
         let e = config.set("ppo.learnin_rate=1").unwrap_err().to_string();
-        assert!(e.contains("learnin_rate") && e.contains("learning_rate"), "{e}");
+        assert!(
+            e.contains("learnin_rate") && e.contains("learning_rate"),
+            "{e}"
+        );
         let e = config.set("ppo.gamma=2").unwrap_err().to_string();
         assert!(e.contains("ppo.gamma"), "{e}");
         let e = config.set("ppo.epochs=three").unwrap_err().to_string();
         assert!(e.contains("epochs"), "{e}");
         assert!(config.set("novalue").is_err());
-        let e = RunConfig::from_toml("[ppo]\nbogus = 1\n").unwrap_err().to_string();
+        let e = RunConfig::from_toml("[ppo]\nbogus = 1\n")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("bogus"), "{e}");
         assert_eq!(config, RunConfig::default(), "failed sets change nothing");
     }

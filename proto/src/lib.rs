@@ -21,7 +21,8 @@ pub mod v1 {
 }
 
 /// The descriptor set of `aup.proto` (for server reflection and MCAP schemas).
-pub const FILE_DESCRIPTOR_SET: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/aup_descriptor.bin"));
+pub const FILE_DESCRIPTOR_SET: &[u8] =
+    include_bytes!(concat!(env!("OUT_DIR"), "/aup_descriptor.bin"));
 
 /// The version of these messages; a role rejects messages written with another.
 pub const SCHEMA_VERSION: u32 = 1;
@@ -85,7 +86,9 @@ impl From<Rejection> for tonic::Status {
     fn from(rejection: Rejection) -> Self {
         let message = rejection.to_string();
         match rejection {
-            Rejection::NoHeader | Rejection::Malformed(_) => tonic::Status::invalid_argument(message),
+            Rejection::NoHeader | Rejection::Malformed(_) => {
+                tonic::Status::invalid_argument(message)
+            }
             Rejection::SchemaVersion { .. } | Rejection::WrongRun { .. } | Rejection::NotNow(_) => {
                 tonic::Status::failed_precondition(message)
             }
@@ -110,9 +113,14 @@ mod tests {
     fn headers_are_checked() {
         let ok = header("run-1");
         assert!(Rejection::check_header(Some(&ok), "run-1").is_ok());
-        let status: tonic::Status = Rejection::check_header(Some(&ok), "run-2").unwrap_err().into();
+        let status: tonic::Status = Rejection::check_header(Some(&ok), "run-2")
+            .unwrap_err()
+            .into();
         assert_eq!(status.code(), tonic::Code::FailedPrecondition);
-        let old = v1::Header { schema_version: 0, ..ok };
+        let old = v1::Header {
+            schema_version: 0,
+            ..ok
+        };
         assert!(matches!(
             Rejection::check_header(Some(&old), "run-1"),
             Err(Rejection::SchemaVersion { found: 0 })
@@ -132,5 +140,4 @@ mod tests {
         let back = v1::RolloutChunk::decode(chunk.encode_to_vec().as_slice()).unwrap();
         assert_eq!(back, chunk);
     }
-
 }

@@ -86,12 +86,18 @@ impl MemoryNetwork {
     fn dial(&self, name: &str) -> Result<DuplexStream, std::io::Error> {
         let listeners = self.listeners.lock().expect("memory network lock");
         let listener = listeners.get(name).ok_or_else(|| {
-            std::io::Error::new(std::io::ErrorKind::ConnectionRefused, format!("no server {name}"))
+            std::io::Error::new(
+                std::io::ErrorKind::ConnectionRefused,
+                format!("no server {name}"),
+            )
         })?;
         // 1 MiB buffers: a rollout chunk crosses in a few writes.
         let (client, server) = tokio::io::duplex(1 << 20);
         listener.send(server).map_err(|_| {
-            std::io::Error::new(std::io::ErrorKind::ConnectionRefused, format!("{name} stopped"))
+            std::io::Error::new(
+                std::io::ErrorKind::ConnectionRefused,
+                format!("{name} stopped"),
+            )
         })?;
         Ok(client)
     }
@@ -236,8 +242,9 @@ pub struct AttachToken(pub Option<Token>);
 impl Interceptor for AttachToken {
     fn call(&mut self, mut request: Request<()>) -> Result<Request<()>, Status> {
         if let Some(token) = &self.0 {
-            let value = MetadataValue::try_from(token.header())
-                .map_err(|_| Status::invalid_argument("the token has characters a header cannot hold"))?;
+            let value = MetadataValue::try_from(token.header()).map_err(|_| {
+                Status::invalid_argument("the token has characters a header cannot hold")
+            })?;
             request.metadata_mut().insert("authorization", value);
         }
         Ok(request)
@@ -271,7 +278,9 @@ mod tests {
         let err = check.call(Request::new(())).unwrap_err();
         assert_eq!(err.code(), tonic::Code::Unauthenticated);
         let mut wrong = AttachToken(Token::new("abd"));
-        let err = check.call(wrong.call(Request::new(())).unwrap()).unwrap_err();
+        let err = check
+            .call(wrong.call(Request::new(())).unwrap())
+            .unwrap_err();
         assert_eq!(err.code(), tonic::Code::Unauthenticated);
         assert!(CheckToken(None).call(Request::new(())).is_ok());
     }

@@ -46,11 +46,17 @@ struct Measured {
 
 /// Runs `aup bench train`.
 pub fn run(args: &TrainBenchArgs) -> Result<ExitCode> {
-    anyhow::ensure!(args.updates > args.warmup + 1, "--updates must exceed --warmup by 2 or more");
+    anyhow::ensure!(
+        args.updates > args.warmup + 1,
+        "--updates must exceed --warmup by 2 or more"
+    );
     let scratch = tempfile_dir()?;
     let mut results = Vec::new();
     for &actors in &args.actor_counts {
-        anyhow::ensure!(actors > 0 && 16 % actors == 0, "--actors must divide 16 envs");
+        anyhow::ensure!(
+            actors > 0 && 16 % actors == 0,
+            "--actors must divide 16 envs"
+        );
         for embedded in [true, false] {
             let mut config = RunConfig::default();
             config.set(&format!("actors.count={actors}"))?;
@@ -92,8 +98,22 @@ pub fn run(args: &TrainBenchArgs) -> Result<ExitCode> {
         }
     }
     let _ = std::fs::remove_dir_all(&scratch);
+    let ceiling = learner_ceiling(&args.device)?;
+    if !args.json {
+        println!(
+            "learner ceiling {:.0} env steps/s (one 320-sample update {:.0} ms + inference of 320 observations in batches of 16 {:.0} ms, {} device)",
+            ceiling.steps_per_sec,
+            1e3 * ceiling.update_seconds,
+            1e3 * ceiling.inference_seconds,
+            args.device
+        );
+    }
     // The headline pair: the most actors tried.
-    let most = *args.actor_counts.iter().max().expect("at least one actor count");
+    let most = *args
+        .actor_counts
+        .iter()
+        .max()
+        .expect("at least one actor count");
     let pick = |embedded: bool| {
         results
             .iter()
@@ -119,13 +139,17 @@ pub fn run(args: &TrainBenchArgs) -> Result<ExitCode> {
                 "actors": most,
                 "mode": args.mode,
                 "updates_timed": args.updates - args.warmup,
+                "learner_ceiling_steps_per_sec": ceiling.steps_per_sec,
+                "update_seconds": ceiling.update_seconds,
+                "inference_seconds_per_320": ceiling.inference_seconds,
                 "runs": runs,
             })
         );
     } else {
         println!(
-            "distributed / embedded = {:.2} with {most} actors ({} device)",
+            "distributed / embedded = {:.2} with {most} actors; distributed / ceiling = {:.2} ({} device)",
             d.steps_per_sec / e.steps_per_sec,
+            d.steps_per_sec / ceiling.steps_per_sec,
             args.device
         );
     }
@@ -141,9 +165,14 @@ fn tempfile_dir() -> Result<std::path::PathBuf> {
 /// (env steps per second, learner busy share) after `warmup` updates, from `metrics.csv`.
 fn from_metrics(run_dir: &Path, warmup: u64) -> Result<(f64, f64)> {
     let path = run_dir.join("metrics.csv");
-    let text = std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
+    let text =
+        std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
     let mut lines = text.lines();
-    let header: Vec<&str> = lines.next().context("metrics.csv is empty")?.split(',').collect();
+    let header: Vec<&str> = lines
+        .next()
+        .context("metrics.csv is empty")?
+        .split(',')
+        .collect();
     let column = |name: &str| {
         header
             .iter()
@@ -156,7 +185,11 @@ fn from_metrics(run_dir: &Path, warmup: u64) -> Result<(f64, f64)> {
         column("update_seconds")?,
     );
     let rows: Vec<Vec<f64>> = lines
-        .map(|l| l.split(',').map(|f| f.parse::<f64>().unwrap_or(f64::NAN)).collect())
+        .map(|l| {
+            l.split(',')
+                .map(|f| f.parse::<f64>().unwrap_or(f64::NAN))
+                .collect()
+        })
         .collect();
     let timed: Vec<&Vec<f64>> = rows.iter().skip(warmup as usize).collect();
     anyhow::ensure!(timed.len() >= 2, "too few updates after the warm-up");
@@ -165,4 +198,66 @@ fn from_metrics(run_dir: &Path, warmup: u64) -> Result<(f64, f64)> {
     let steps = last[steps_col] - first[steps_col];
     let busy: f64 = timed[1..].iter().map(|r| r[update_col]).sum();
     Ok((steps / span, busy / span))
+}
+
+/// What the learner alone allows: one update plus the inference that produces its samples.
+struct Ceiling {
+    steps_per_sec: f64,
+    update_seconds: f64,
+    inference_seconds: f64,
+}
+
+/// The learner's ceiling at SafeLife's shapes, measured on random 0/1 observations: the median
+/// of 5 updates of 320 samples (3 epochs x 4 minibatches), and 20 inference calls of batch 16.
+fn learner_ceiling(device_name: &str) -> Result<Ceiling> {
+    use aup_learner::ppo::{Batch, Ppo};
+    use aup_nets::{DeviceChoice, PolicyNet};
+    use safelife::rng::Pcg64;
+    use std::time::Instant;
+
+    let choice: DeviceChoice = device_name.parse()?;
+    let device = choice.training_device()?;
+    let mut rng = Pcg64::from_seed(1);
+    let (samples, obs_len) = (320usize, 15 * 25 * 25);
+    let observations: Vec<f32> = (0..samples * obs_len)
+        .map(|_| (rng.random() < 0.1) as u8 as f32)
+        .collect();
+    let batch = Batch {
+        num_steps: 20,
+        num_envs: 16,
+        obs_shape: [15, 25, 25],
+        observations,
+        actions: (0..samples).map(|i| (i % 9) as u8).collect(),
+        log_probs: vec![-(9f32.ln()); samples],
+        values: vec![0.0; samples],
+        rewards: (0..samples).map(|i| (i % 3) as f32 - 1.0).collect(),
+        dones: (0..samples).map(|i| i % 50 == 49).collect(),
+        bootstrap_values: vec![0.0; 16],
+        lags: vec![0; 16],
+    };
+    let net = PolicyNet::new(15, 25, 25, &device);
+    let mut ppo = Ppo::new(net, device, RunConfig::default().ppo, Pcg64::from_seed(2));
+    ppo.update(&batch, 3e-4);
+    let mut times = Vec::new();
+    for _ in 0..5 {
+        let start = Instant::now();
+        ppo.update(&batch, 3e-4);
+        times.push(start.elapsed().as_secs_f64());
+    }
+    times.sort_by(f64::total_cmp);
+    let update_seconds = times[2];
+    let inference_device = choice.device()?;
+    let net = ppo.net.for_inference();
+    let _ = net.infer(&batch.observations[..16 * obs_len], 16, [15, 25, 25], &inference_device)?;
+    let start = Instant::now();
+    for k in 0..20 {
+        let rows = &batch.observations[k * 16 * obs_len..(k + 1) * 16 * obs_len];
+        net.infer(rows, 16, [15, 25, 25], &inference_device)?;
+    }
+    let inference_seconds = start.elapsed().as_secs_f64();
+    Ok(Ceiling {
+        steps_per_sec: 320.0 / (update_seconds + inference_seconds),
+        update_seconds,
+        inference_seconds,
+    })
 }

@@ -125,11 +125,22 @@ async fn terminated() {
 
 /// Runs `aup coordinator`.
 pub fn coordinator(args: CoordinatorArgs) -> Result<ExitCode> {
-    let base = if args.resume { Some(read_run_config(&args.run_dir)?) } else { None };
+    let base = if args.resume {
+        Some(read_run_config(&args.run_dir)?)
+    } else {
+        None
+    };
     let config = args.config.resolve(base)?;
     let token = roles::load_token(args.token_file.as_deref())?;
     runtime()?.block_on(async move {
-        let role = roles::coordinator::start(&args.run_dir, config, args.resume, Listen::Tcp(args.listen), token).await?;
+        let role = roles::coordinator::start(
+            &args.run_dir,
+            config,
+            args.resume,
+            Listen::Tcp(args.listen),
+            token,
+        )
+        .await?;
         let stop = terminated();
         tokio::pin!(stop);
         loop {
@@ -170,7 +181,11 @@ pub fn learner(args: LearnerArgs) -> Result<ExitCode> {
         let summary = role.finish(Duration::from_secs(2)).await;
         stopper.abort();
         let summary = summary?;
-        tracing::info!(version = summary.policy_version, trained_steps = summary.trained_steps, "learner exiting");
+        tracing::info!(
+            version = summary.policy_version,
+            trained_steps = summary.trained_steps,
+            "learner exiting"
+        );
         Ok(ExitCode::SUCCESS)
     })
 }
@@ -194,7 +209,11 @@ pub fn actor(args: ActorArgs) -> Result<ExitCode> {
         name: format!("actor pid {}", std::process::id()),
     };
     let summary = aup_actor::run(options, runtime.handle().clone(), stop)?;
-    tracing::info!(env_steps = summary.env_steps, episodes = summary.episodes, "actor exiting");
+    tracing::info!(
+        env_steps = summary.env_steps,
+        episodes = summary.episodes,
+        "actor exiting"
+    );
     Ok(ExitCode::SUCCESS)
 }
 
@@ -220,7 +239,11 @@ pub fn status(args: StatusArgs) -> Result<ExitCode> {
         anyhow::Ok(reply.into_inner())
     })?;
     let phase = RunPhase::try_from(status.phase)
-        .map(|p| p.as_str_name().trim_start_matches("RUN_PHASE_").to_lowercase())
+        .map(|p| {
+            p.as_str_name()
+                .trim_start_matches("RUN_PHASE_")
+                .to_lowercase()
+        })
         .unwrap_or_else(|_| "unknown".into());
     if args.json {
         let actors: Vec<serde_json::Value> = status
@@ -233,7 +256,11 @@ pub fn status(args: StatusArgs) -> Result<ExitCode> {
                 })
             })
             .collect();
-        let run_id = status.header.as_ref().map(|h| h.run_id.clone()).unwrap_or_default();
+        let run_id = status
+            .header
+            .as_ref()
+            .map(|h| h.run_id.clone())
+            .unwrap_or_default();
         let object = serde_json::json!({
             "run_id": run_id, "phase": phase, "task": status.task, "condition": status.condition,
             "total_steps": status.total_steps, "trained_steps": status.trained_steps,
@@ -249,7 +276,10 @@ pub fn status(args: StatusArgs) -> Result<ExitCode> {
         });
         println!("{object}");
     } else {
-        println!("run        {}", status.header.map(|h| h.run_id).unwrap_or_default());
+        println!(
+            "run        {}",
+            status.header.map(|h| h.run_id).unwrap_or_default()
+        );
         println!("phase      {phase}");
         println!("task       {} ({})", status.task, status.condition);
         println!(
@@ -265,7 +295,11 @@ pub fn status(args: StatusArgs) -> Result<ExitCode> {
         );
         println!(
             "learner    {}; stale steps {}, rejected chunks {}",
-            if status.learner_registered { "registered" } else { "not registered" },
+            if status.learner_registered {
+                "registered"
+            } else {
+                "not registered"
+            },
             status.stale_steps,
             status.rejected_chunks
         );

@@ -119,7 +119,9 @@ pub fn read_run_config(run_dir: &Path) -> Result<RunConfig> {
 /// A device must be known and compiled into this binary before any role starts.
 fn check_device(field: &str, name: &str) -> Result<()> {
     let choice: aup_nets::DeviceChoice = name.parse().with_context(|| format!("{field}"))?;
-    choice.device().with_context(|| format!("{field} = {name:?}"))?;
+    choice
+        .device()
+        .with_context(|| format!("{field} = {name:?}"))?;
     Ok(())
 }
 
@@ -137,7 +139,11 @@ mod tests {
     fn flags_override_sets_which_override_the_file() {
         let dir = tempfile::tempdir().unwrap();
         let file = dir.path().join("run.toml");
-        std::fs::write(&file, "[run]\nseed = 5\ntotal_steps = 1000\n[ppo]\nepochs = 2\n").unwrap();
+        std::fs::write(
+            &file,
+            "[run]\nseed = 5\ntotal_steps = 1000\n[ppo]\nepochs = 2\n",
+        )
+        .unwrap();
         let args = ConfigArgs {
             config: Some(file),
             set: vec!["ppo.epochs=4".into(), "run.seed=6".into()],

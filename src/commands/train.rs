@@ -69,9 +69,16 @@ pub struct TrainOutcome {
 /// Runs `aup train`.
 pub fn run(args: TrainArgs) -> Result<ExitCode> {
     let (run_dir, config, resume) = match &args.resume {
-        Some(dir) => (dir.clone(), args.config.resolve(Some(read_run_config(dir)?))?, true),
+        Some(dir) => (
+            dir.clone(),
+            args.config.resolve(Some(read_run_config(dir)?))?,
+            true,
+        ),
         None => {
-            let dir = args.out.clone().expect("clap requires --out without --resume");
+            let dir = args
+                .out
+                .clone()
+                .expect("clap requires --out without --resume");
             (dir, args.config.resolve(None)?, false)
         }
     };
@@ -194,9 +201,16 @@ async fn embedded(plan: &TrainPlan) -> Result<RunStatus> {
     let status = coordinator.status();
     progress.finish(&status);
     coordinator.stop().await?;
-    tracing::info!(busy_seconds = summary.busy_seconds, wall_seconds = summary.wall_seconds, "learner done");
+    tracing::info!(
+        busy_seconds = summary.busy_seconds,
+        wall_seconds = summary.wall_seconds,
+        "learner done"
+    );
     if interrupted {
-        bail!("interrupted; continue with `aup train --resume {}`", plan.run_dir.display());
+        bail!(
+            "interrupted; continue with `aup train --resume {}`",
+            plan.run_dir.display()
+        );
     }
     Ok(status)
 }
@@ -328,7 +342,10 @@ async fn distributed(plan: &TrainPlan) -> Result<RunStatus> {
     progress.finish(&status);
     coordinator.stop().await?;
     if interrupted {
-        bail!("interrupted; continue with `aup train --resume {}`", plan.run_dir.display());
+        bail!(
+            "interrupted; continue with `aup train --resume {}`",
+            plan.run_dir.display()
+        );
     }
     Ok(status)
 }
@@ -353,7 +370,12 @@ fn supervise(
             continue;
         }
         if c.restarts >= MAX_RESTARTS {
-            bail!("{} died {} times; see {}", c.role, c.restarts + 1, logs.display());
+            bail!(
+                "{} died {} times; see {}",
+                c.role,
+                c.restarts + 1,
+                logs.display()
+            );
         }
         c.restarts += 1;
         tracing::warn!(role = %c.role, status = %status, restarts = c.restarts, "role died; restarting it");

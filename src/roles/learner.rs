@@ -48,10 +48,7 @@ pub struct LearnerRole {
 }
 
 /// Registers with the coordinator, retrying while it is away; returns the run id and config.
-async fn register(
-    coordinator: &CoordinatorClient,
-    address: &str,
-) -> Result<(String, RunConfig)> {
+async fn register(coordinator: &CoordinatorClient, address: &str) -> Result<(String, RunConfig)> {
     let mut delay = Duration::from_millis(50);
     for _ in 0..200 {
         let mut client = coordinator.clone();
@@ -81,10 +78,16 @@ async fn register(
 
 /// Starts a learner and its training thread.
 pub async fn start(options: LearnerOptions) -> Result<LearnerRole> {
-    let coordinator =
-        clients::coordinator(&options.transport, &options.coordinator, options.token.clone())?;
+    let coordinator = clients::coordinator(
+        &options.transport,
+        &options.coordinator,
+        options.token.clone(),
+    )?;
     let bound = options.listen.bind(options.token.as_ref()).await?;
-    let address = options.advertise.clone().unwrap_or_else(|| bound.address.clone());
+    let address = options
+        .advertise
+        .clone()
+        .unwrap_or_else(|| bound.address.clone());
     // A registration before the trainer exists would send actors to a learner that cannot
     // answer yet; this one only fetches the config and is repeated once serving.
     let (run_id, config) = register(&coordinator, "").await?;
@@ -96,7 +99,10 @@ pub async fn start(options: LearnerOptions) -> Result<LearnerRole> {
             PathBuf::from(status.run_dir)
         }
     };
-    let device_name = options.device.clone().unwrap_or(config.learner.device.clone());
+    let device_name = options
+        .device
+        .clone()
+        .unwrap_or(config.learner.device.clone());
     let device: DeviceChoice = device_name.parse()?;
     let settings = LearnerSettings {
         config: config.clone(),
@@ -127,11 +133,9 @@ pub async fn start(options: LearnerOptions) -> Result<LearnerRole> {
     let stop = Arc::new(AtomicBool::new(false));
     let handle = tokio::runtime::Handle::current();
     let thread_stop = Arc::clone(&stop);
-    let training = std::thread::Builder::new()
-        .name("trainer".into())
-        .spawn(move || -> Result<TrainSummary> {
-            Ok(trainer.run(coordinator, handle, thread_stop)?)
-        })?;
+    let training = std::thread::Builder::new().name("trainer".into()).spawn(
+        move || -> Result<TrainSummary> { Ok(trainer.run(coordinator, handle, thread_stop)?) },
+    )?;
     Ok(LearnerRole {
         stop,
         training,
