@@ -97,8 +97,8 @@ fn malformed_oversized_nan_and_foreign_chunks_are_rejected_and_the_run_goes_on()
     let expected = [
         ("wrong shape", Code::InvalidArgument),
         ("NaN rewards", Code::InvalidArgument),
-        ("wrong schema version", Code::FailedPrecondition),
-        ("wrong run", Code::FailedPrecondition),
+        ("wrong schema version", Code::InvalidArgument),
+        ("wrong run", Code::InvalidArgument),
         ("oversized", Code::OutOfRange),
     ];
     for ((name, code), (want_name, want)) in codes.iter().zip(expected) {

@@ -241,5 +241,8 @@ fn an_async_run_bounds_the_lag_and_completes() {
     );
     let (header, rows) = read_csv(&dir.join("metrics.csv"));
     let lags: Vec<u64> = column(&header, &rows, "policy_lag_max");
-    assert!(lags.iter().all(|&l| l <= 1), "lag above the bound: {lags:?}");
+    assert!(
+        lags.iter().all(|&l| l <= 1),
+        "lag above the bound: {lags:?}"
+    );
 }

@@ -153,12 +153,15 @@ pub fn run(
         return finish(&options, &coordinator, &runtime, &session, pending, summary);
     };
     while !stop.load(Ordering::Relaxed) {
+        let started = std::time::Instant::now();
         let (chunk, episodes) =
             rollout.collect(&session.run_id, session.incarnation, chunk_index, version)?;
+        let collected = started.elapsed();
         chunk_index += 1;
         summary.env_steps = rollout.env_steps();
         pending.extend(episodes);
         let outcome = submit(&mut session, &options, &coordinator, &runtime, &stop, chunk)?;
+        let submitted = started.elapsed();
         report_episodes(
             &options,
             &coordinator,
@@ -204,6 +207,13 @@ pub fn run(
             Some(v) => version = v,
             None => break,
         }
+        tracing::debug!(
+            slot = options.slot,
+            collect_ms = collected.as_secs_f64() * 1e3,
+            submit_ms = (submitted - collected).as_secs_f64() * 1e3,
+            wait_and_load_ms = (started.elapsed() - submitted).as_secs_f64() * 1e3,
+            "chunk cycle"
+        );
     }
     finish(&options, &coordinator, &runtime, &session, pending, summary)
 }
@@ -403,7 +413,10 @@ fn submit(
                 }
                 return Ok(Some((ack.accepted, ack.learner_version, ack.finished)));
             }
-            Err(status) if status.code() == Code::InvalidArgument => {
+            Err(status)
+                if status.code() == Code::InvalidArgument
+                    && aup_proto::rejection_kind(&status) == Some("malformed") =>
+            {
                 // Our own chunk is malformed: a bug worth a loud log, not a dead actor.
                 tracing::error!(slot = options.slot, error = %status.message(), "the learner rejected a chunk");
                 return Ok(Some((false, chunk.policy_version, false)));

@@ -270,7 +270,7 @@ impl Run {
         if !report.checkpoint.is_empty() {
             self.file.last_checkpoint = report.checkpoint.clone();
         }
-        let m = report.metrics.clone().unwrap_or_default();
+        let m = report.metrics.unwrap_or_default();
         let line = format!(
             "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.3},{}",
             report.policy_version,

@@ -186,7 +186,7 @@ impl Trainer {
 
             self.intake.advance(self.version);
 
-            let checkpoint_due = self.version % config.learner.checkpoint_every == 0;
+            let checkpoint_due = self.version.is_multiple_of(config.learner.checkpoint_every);
             let checkpoint_name = if checkpoint_due || finished {
                 let name = self.write_checkpoint()?;
                 last_checkpoint = name.clone();

@@ -59,7 +59,8 @@ impl ChunkRules {
         );
         match shape {
             Some(s) if (s.height, s.width, s.channels, s.packed_len) == expected_shape => {}
-            Some(s) => return bad(format!(
+            Some(s) => {
+                return bad(format!(
                 "observation shape {}x{}x{} ({} bytes packed); this run's is {}x{}x{} ({} bytes)",
                 s.height,
                 s.width,
@@ -69,7 +70,8 @@ impl ChunkRules {
                 expected_shape.1,
                 expected_shape.2,
                 expected_shape.3
-            )),
+            ))
+            }
             None => return bad("the chunk has no observation shape".into()),
         }
         let samples = (chunk.num_envs * chunk.num_steps) as usize;

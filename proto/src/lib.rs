@@ -82,18 +82,47 @@ impl Rejection {
     }
 }
 
-impl From<Rejection> for tonic::Status {
-    fn from(rejection: Rejection) -> Self {
-        let message = rejection.to_string();
-        match rejection {
-            Rejection::NoHeader | Rejection::Malformed(_) => {
-                tonic::Status::invalid_argument(message)
-            }
-            Rejection::SchemaVersion { .. } | Rejection::WrongRun { .. } | Rejection::NotNow(_) => {
-                tonic::Status::failed_precondition(message)
-            }
+/// The metadata key naming a rejection's kind (`malformed`, `schema-version`, `wrong-run`,
+/// `no-header`, `not-now`), so that clients can tell them apart without parsing messages.
+pub const REJECTION_KEY: &str = "aup-rejection";
+
+impl Rejection {
+    /// The kind, as sent under [`REJECTION_KEY`].
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Rejection::NoHeader => "no-header",
+            Rejection::SchemaVersion { .. } => "schema-version",
+            Rejection::WrongRun { .. } => "wrong-run",
+            Rejection::Malformed(_) => "malformed",
+            Rejection::NotNow(_) => "not-now",
         }
     }
+}
+
+impl From<Rejection> for tonic::Status {
+    /// Content a role will never accept (malformed, another schema, another run) is
+    /// INVALID_ARGUMENT; a request the run's state refuses for now is FAILED_PRECONDITION.
+    fn from(rejection: Rejection) -> Self {
+        let message = rejection.to_string();
+        let kind = rejection.kind();
+        let mut status = match rejection {
+            Rejection::NotNow(_) => tonic::Status::failed_precondition(message),
+            _ => tonic::Status::invalid_argument(message),
+        };
+        status.metadata_mut().insert(
+            REJECTION_KEY,
+            tonic::metadata::MetadataValue::from_static(kind),
+        );
+        status
+    }
+}
+
+/// The rejection kind a status carries, if a role sent it.
+pub fn rejection_kind(status: &tonic::Status) -> Option<&str> {
+    status
+        .metadata()
+        .get(REJECTION_KEY)
+        .and_then(|v| v.to_str().ok())
 }
 
 #[cfg(test)]
@@ -116,7 +145,8 @@ mod tests {
         let status: tonic::Status = Rejection::check_header(Some(&ok), "run-2")
             .unwrap_err()
             .into();
-        assert_eq!(status.code(), tonic::Code::FailedPrecondition);
+        assert_eq!(status.code(), tonic::Code::InvalidArgument);
+        assert_eq!(rejection_kind(&status), Some("wrong-run"));
         let old = v1::Header {
             schema_version: 0,
             ..ok

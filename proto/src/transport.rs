@@ -22,6 +22,9 @@ pub const MEMORY_SCHEME: &str = "mem://";
 /// observations is about 19 MiB, weights about 1.5 MiB.
 pub const MAX_MESSAGE_BYTES: usize = 32 << 20;
 
+/// HTTP/2 flow-control window per stream (both directions): a whole chunk or set of weights.
+pub const WINDOW_BYTES: u32 = 8 << 20;
+
 /// Errors of setting up a transport.
 #[derive(Debug, thiserror::Error)]
 pub enum TransportError {
@@ -167,6 +170,8 @@ impl Transport {
 
 fn tune(endpoint: Endpoint) -> Endpoint {
     endpoint
+        .initial_stream_window_size(Some(WINDOW_BYTES))
+        .initial_connection_window_size(Some(2 * WINDOW_BYTES))
         .connect_timeout(Duration::from_secs(5))
         .tcp_nodelay(true)
         .http2_keep_alive_interval(Duration::from_secs(10))

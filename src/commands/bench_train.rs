@@ -18,6 +18,9 @@ pub struct TrainBenchArgs {
     /// The learner's device.
     #[arg(long, default_value = "flex")]
     device: String,
+    /// The actors' device (the learner's by default).
+    #[arg(long)]
+    actor_device: Option<String>,
     /// PPO updates per run (320 steps each), warm-up included.
     #[arg(long, default_value_t = 40)]
     updates: u64,
@@ -64,6 +67,8 @@ pub fn run(args: &TrainBenchArgs) -> Result<ExitCode> {
             config.set(&format!("run.total_steps={}", args.updates * 320))?;
             config.set(&format!("run.mode={:?}", args.mode))?;
             config.set(&format!("learner.device={:?}", args.device))?;
+            let actor_device = args.actor_device.as_deref().unwrap_or(&args.device);
+            config.set(&format!("actors.device={actor_device:?}"))?;
             config.set("learner.checkpoint_every=1000000")?;
             let run_dir = scratch.join(format!(
                 "{}-{actors}",
@@ -133,6 +138,7 @@ pub fn run(args: &TrainBenchArgs) -> Result<ExitCode> {
             "{}",
             json!({
                 "device": args.device,
+                "actor_device": args.actor_device.as_deref().unwrap_or(&args.device),
                 "embedded_steps_per_sec": e.steps_per_sec,
                 "distributed_steps_per_sec": d.steps_per_sec,
                 "learner_busy": d.learner_busy,
@@ -248,7 +254,12 @@ fn learner_ceiling(device_name: &str) -> Result<Ceiling> {
     let update_seconds = times[2];
     let inference_device = choice.device()?;
     let net = ppo.net.for_inference();
-    let _ = net.infer(&batch.observations[..16 * obs_len], 16, [15, 25, 25], &inference_device)?;
+    let _ = net.infer(
+        &batch.observations[..16 * obs_len],
+        16,
+        [15, 25, 25],
+        &inference_device,
+    )?;
     let start = Instant::now();
     for k in 0..20 {
         let rows = &batch.observations[k * 16 * obs_len..(k + 1) * 16 * obs_len];

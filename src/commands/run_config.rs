@@ -118,7 +118,7 @@ pub fn read_run_config(run_dir: &Path) -> Result<RunConfig> {
 
 /// A device must be known and compiled into this binary before any role starts.
 fn check_device(field: &str, name: &str) -> Result<()> {
-    let choice: aup_nets::DeviceChoice = name.parse().with_context(|| format!("{field}"))?;
+    let choice: aup_nets::DeviceChoice = name.parse().with_context(|| field.to_string())?;
     choice
         .device()
         .with_context(|| format!("{field} = {name:?}"))?;

@@ -405,6 +405,14 @@ fn spawn_role(args: &[String], log: &Path, token: &Option<Token>) -> Result<Chil
     if let Some(token) = token {
         command.env("AUP_TOKEN", token.secret());
     }
+    // libtorch's OpenMP threads spin while they wait: several processes with a thread per
+    // core each would spin against each other. An actor's batch of 8-16 needs one thread.
+    if args.first().map(String::as_str) == Some("actor")
+        && std::env::var_os("OMP_NUM_THREADS").is_none()
+    {
+        command.env("OMP_NUM_THREADS", "1");
+    }
+
     command
         .spawn()
         .with_context(|| format!("starting `aup {}`", args.join(" ")))

@@ -66,9 +66,16 @@ impl Listen {
     }
 }
 
+/// HTTP/2 flow-control window of every stream.
+pub const WINDOW_BYTES: u32 = aup_proto::transport::WINDOW_BYTES;
+
 /// A server builder with the settings every role uses.
 pub fn server_builder() -> Server {
+    // HTTP/2's default 64 KiB windows make a 190 KB chunk or 1.5 MB of weights wait for
+    // window updates (tens of milliseconds each); windows that hold whole messages do not.
     Server::builder()
+        .initial_stream_window_size(Some(WINDOW_BYTES))
+        .initial_connection_window_size(Some(2 * WINDOW_BYTES))
         .tcp_nodelay(true)
         .http2_keepalive_interval(Some(std::time::Duration::from_secs(10)))
         .http2_keepalive_timeout(Some(std::time::Duration::from_secs(20)))
