@@ -29,14 +29,7 @@ fn a_killed_actor_is_replaced_and_nothing_is_counted_twice() {
         "{}",
         std::fs::read_to_string(tmp.path().join("train.log")).unwrap()
     );
-    check_run(
-        &dir,
-        &Expect {
-            total_steps: 6400,
-            envs: 16,
-            exact_env_steps: None,
-        },
-    );
+    check_run(&dir, &Expect::steps(6400));
     let processes: serde_json::Value =
         serde_json::from_slice(&std::fs::read(dir.join("processes.json")).unwrap()).unwrap();
     assert_eq!(processes["actor-1"]["restarts"], 1);
@@ -71,14 +64,7 @@ fn a_killed_learner_resumes_from_its_last_checkpoint() {
         "{}",
         std::fs::read_to_string(tmp.path().join("train.log")).unwrap()
     );
-    check_run(
-        &dir,
-        &Expect {
-            total_steps: 6400,
-            envs: 16,
-            exact_env_steps: None,
-        },
-    );
+    check_run(&dir, &Expect::steps(6400));
     let log = std::fs::read_to_string(dir.join("logs/learner.log")).unwrap();
     assert!(log.contains("resumed from checkpoint"), "{log}");
     // It resumed from the newest checkpoint (every 2 updates) at or below the kill.
@@ -128,13 +114,6 @@ fn an_interrupted_run_checkpoints_and_resumes() {
     let log = std::fs::read_to_string(tmp.path().join("resume.log")).unwrap();
     assert!(status.success(), "{log}");
     assert!(log.contains("resumed from checkpoint"), "{log}");
-    check_run(
-        &dir,
-        &Expect {
-            total_steps: 6400,
-            envs: 16,
-            exact_env_steps: None,
-        },
-    );
+    check_run(&dir, &Expect::steps(6400));
     assert!(stopped_at >= 3);
 }

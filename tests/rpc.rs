@@ -110,14 +110,7 @@ fn malformed_oversized_nan_and_foreign_chunks_are_rejected_and_the_run_goes_on()
         "{}",
         std::fs::read_to_string(tmp.path().join("train.log")).unwrap()
     );
-    check_run(
-        &dir,
-        &Expect {
-            total_steps: 3840,
-            envs: 16,
-            exact_env_steps: None,
-        },
-    );
+    check_run(&dir, &Expect::steps(3840));
     let metrics = std::fs::read_to_string(dir.join("metrics.csv")).unwrap();
     let last = metrics.lines().last().unwrap();
     let rejected: u64 = last.split(',').nth(4).unwrap().parse().unwrap();

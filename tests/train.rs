@@ -18,14 +18,7 @@ fn a_distributed_run_completes_with_a_consistent_run_directory() {
     let out = aup(&args);
     assert!(out.status.success(), "{}", both(&out));
     assert!(String::from_utf8_lossy(&out.stdout).contains("2560 steps trained"));
-    let episodes = check_run(
-        &dir,
-        &Expect {
-            total_steps: 2560,
-            envs: 16,
-            exact_env_steps: Some(2560),
-        },
-    );
+    let episodes = check_run(&dir, &Expect::exact(2560));
     // 160 steps per env and 50-step episodes: 3 per env.
     assert_eq!(episodes, 48);
     // Both actor processes and the learner left their logs; the address file names the port.
@@ -53,14 +46,7 @@ fn an_embedded_run_is_bitwise_reproducible_for_a_seed() {
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
         let out = aup(&args);
         assert!(out.status.success(), "{}", both(&out));
-        check_run(
-            &dir,
-            &Expect {
-                total_steps: 1920,
-                envs: 16,
-                exact_env_steps: Some(1920),
-            },
-        );
+        check_run(&dir, &Expect::exact(1920));
         let (header, rows) = read_csv(&dir.join("metrics.csv"));
         let losses: Vec<String> = column(&header, &rows, "policy_loss");
         let values: Vec<String> = column(&header, &rows, "value_loss");
@@ -126,14 +112,7 @@ fn resume_continues_a_finished_run_with_a_larger_budget() {
     assert!(out.status.success(), "{}", both(&out));
     let run = run_json(&dir);
     assert_eq!(run["run_id"], first["run_id"], "the same run");
-    check_run(
-        &dir,
-        &Expect {
-            total_steps: 2560,
-            envs: 16,
-            exact_env_steps: None,
-        },
-    );
+    check_run(&dir, &Expect::steps(2560));
     let learner_log = String::from_utf8_lossy(&out.stderr);
     assert!(
         learner_log.contains("resumed from checkpoint"),
@@ -231,14 +210,7 @@ fn an_async_run_bounds_the_lag_and_completes() {
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     let out = aup(&args);
     assert!(out.status.success(), "{}", both(&out));
-    check_run(
-        &dir,
-        &Expect {
-            total_steps: 2560,
-            envs: 16,
-            exact_env_steps: None,
-        },
-    );
+    check_run(&dir, &Expect::steps(2560));
     let (header, rows) = read_csv(&dir.join("metrics.csv"));
     let lags: Vec<u64> = column(&header, &rows, "policy_lag_max");
     assert!(

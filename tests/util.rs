@@ -108,6 +108,27 @@ pub struct Expect {
     pub exact_env_steps: Option<u64>,
 }
 
+impl Expect {
+    /// A run of `total_steps` over the default 16 envs, with faults or resumes (so the actors'
+    /// env steps are not known exactly).
+    pub fn steps(total_steps: u64) -> Self {
+        Expect {
+            total_steps,
+            envs: 16,
+            exact_env_steps: None,
+        }
+    }
+
+    /// A run of `total_steps` over 16 envs in sync mode without faults: every env stepped
+    /// exactly its share.
+    pub fn exact(total_steps: u64) -> Self {
+        Expect {
+            exact_env_steps: Some(total_steps),
+            ..Expect::steps(total_steps)
+        }
+    }
+}
+
 /// Checks a finished run directory: counters, metrics, episodes and checkpoint agree, and no
 /// episode appears twice. Returns the number of episodes.
 pub fn check_run(dir: &Path, expect: &Expect) -> usize {

@@ -110,6 +110,24 @@ struct Session {
     learner_address: String,
 }
 
+/// The actor's connections: the coordinator, the learner of the current session, the runtime
+/// its calls block on, and the stop flag every retry loop checks.
+struct Link {
+    options: ActorOptions,
+    coordinator: CoordinatorClient,
+    runtime: tokio::runtime::Handle,
+    stop: Arc<AtomicBool>,
+    session: Session,
+}
+
+/// What to do after a failed call.
+enum Retry {
+    /// Call again.
+    Again,
+    /// The actor was stopped while waiting.
+    Stopped,
+}
+
 /// Runs an actor until the run finishes or `stop` is set.
 pub fn run(
     options: ActorOptions,
@@ -123,57 +141,49 @@ pub fn run(
         &options.coordinator,
         options.token.clone(),
     )?;
-    let Some(mut session) = register(&options, &coordinator, &runtime, &stop, "")? else {
+    let Some(session) = register(&options, &coordinator, &runtime, &stop, "")? else {
         return Ok(ActorSummary::default());
     };
-    let device_name = options
+    let mut link = Link {
+        options,
+        coordinator,
+        runtime,
+        stop,
+        session,
+    };
+    let device_name = link
+        .options
         .device
         .clone()
-        .unwrap_or_else(|| session.config.actors.device.clone());
+        .unwrap_or_else(|| link.session.config.actors.device.clone());
     let device: DeviceChoice = device_name.parse()?;
-    let mut rollout = Rollout::new(&session.config, options.slot, device)?;
+    let mut rollout = Rollout::new(&link.session.config, link.options.slot, device)?;
     let mut summary = ActorSummary::default();
     let mut pending: Vec<Episode> = Vec::new();
-    let mode = session.config.run.mode;
+    let mode = link.session.config.run.mode;
     let mut chunk_index = 0u64;
 
     // A new (or restarted) actor acts only with the learner's current weights.
-    let Some(mut version) = fetch_weights(
-        &mut session,
-        &mut rollout,
-        &options,
-        &coordinator,
-        &runtime,
-        &stop,
-        0,
-        30_000,
-        None,
-    )?
-    else {
-        return finish(&options, &coordinator, &runtime, &session, pending, summary);
+    let Some(mut version) = link.fetch_weights(&mut rollout, 0, 30_000, None)? else {
+        return Ok(link.finish(pending, summary));
     };
-    while !stop.load(Ordering::Relaxed) {
+    while !link.stopped() {
         let started = std::time::Instant::now();
-        let (chunk, episodes) =
-            rollout.collect(&session.run_id, session.incarnation, chunk_index, version)?;
+        let (chunk, episodes) = rollout.collect(
+            &link.session.run_id,
+            link.session.incarnation,
+            chunk_index,
+            version,
+        )?;
         let collected = started.elapsed();
         chunk_index += 1;
         summary.env_steps = rollout.env_steps();
         pending.extend(episodes);
-        let outcome = submit(&mut session, &options, &coordinator, &runtime, &stop, chunk)?;
+        let outcome = link.submit(chunk)?;
         let submitted = started.elapsed();
-        report_episodes(
-            &options,
-            &coordinator,
-            &runtime,
-            &session,
-            &mut pending,
-            false,
-            &mut summary,
-        );
-        let (accepted, learner_version, finished) = match outcome {
-            Some(o) => o,
-            None => break,
+        link.report_episodes(&mut pending, false, &mut summary);
+        let Some((accepted, learner_version, finished, backpressure)) = outcome else {
+            break;
         };
         if finished {
             break;
@@ -183,66 +193,30 @@ pub fn run(
         } else {
             summary.chunks_dropped += 1;
         }
-        // Sync: wait for the version this chunk trains. Async: take a newer one if there is.
+        // Sync: wait for the version this chunk trains. Async: take a newer one if there is,
+        // and wait for one when a full batch is already queued (back-pressure).
         // After a drop, or when the learner went back (a restart from a checkpoint), take
         // whatever it has now.
         let (min_version, wait_ms) = if !accepted || learner_version < version {
             (0, 0)
-        } else if mode == SyncMode::Sync {
+        } else if mode == SyncMode::Sync || backpressure {
             (version + 1, SYNC_WAIT_MS)
         } else {
             (version + 1, 0)
         };
-        match fetch_weights(
-            &mut session,
-            &mut rollout,
-            &options,
-            &coordinator,
-            &runtime,
-            &stop,
-            min_version,
-            wait_ms,
-            Some(version),
-        )? {
+        match link.fetch_weights(&mut rollout, min_version, wait_ms, Some(version))? {
             Some(v) => version = v,
             None => break,
         }
         tracing::debug!(
-            slot = options.slot,
+            slot = link.options.slot,
             collect_ms = collected.as_secs_f64() * 1e3,
             submit_ms = (submitted - collected).as_secs_f64() * 1e3,
             wait_and_load_ms = (started.elapsed() - submitted).as_secs_f64() * 1e3,
             "chunk cycle"
         );
     }
-    finish(&options, &coordinator, &runtime, &session, pending, summary)
-}
-
-fn finish(
-    options: &ActorOptions,
-    coordinator: &CoordinatorClient,
-    runtime: &tokio::runtime::Handle,
-    session: &Session,
-    mut pending: Vec<Episode>,
-    mut summary: ActorSummary,
-) -> Result<ActorSummary, ActorError> {
-    report_episodes(
-        options,
-        coordinator,
-        runtime,
-        session,
-        &mut pending,
-        true,
-        &mut summary,
-    );
-    tracing::info!(
-        slot = options.slot,
-        env_steps = summary.env_steps,
-        chunks = summary.chunks_accepted,
-        episodes = summary.episodes,
-        "actor finished"
-    );
-    Ok(summary)
+    Ok(link.finish(pending, summary))
 }
 
 /// Registers (retrying forever) and waits until the learner is known. `None` when stopped.
@@ -303,182 +277,204 @@ fn register(
     Ok(None)
 }
 
-/// After repeated learner failures: ask the coordinator again, since a restarted learner may
-/// listen elsewhere.
-fn refresh_learner(
-    session: &mut Session,
-    options: &ActorOptions,
-    coordinator: &CoordinatorClient,
-    runtime: &tokio::runtime::Handle,
-    stop: &AtomicBool,
-) -> Result<bool, ActorError> {
-    let Some(fresh) = register(options, coordinator, runtime, stop, &session.run_id)? else {
-        return Ok(false);
-    };
-    if fresh.learner_address != session.learner_address {
-        tracing::info!(slot = options.slot, learner = %fresh.learner_address, "learner moved");
+impl Link {
+    fn stopped(&self) -> bool {
+        self.stop.load(Ordering::Relaxed)
     }
-    // The incarnation stays the first one: it names this actor's episodes, and a retried
-    // report must carry the same names to be recognised as a repeat.
-    session.learner = fresh.learner;
-    session.learner_address = fresh.learner_address;
-    Ok(true)
-}
 
-/// Gets weights of at least `min_version` (or the learner's current ones when it went back
-/// past `have`) and loads them. `None` when the run finished or the actor was stopped.
-#[allow(clippy::too_many_arguments)]
-fn fetch_weights(
-    session: &mut Session,
-    rollout: &mut Rollout,
-    options: &ActorOptions,
-    coordinator: &CoordinatorClient,
-    runtime: &tokio::runtime::Handle,
-    stop: &AtomicBool,
-    min_version: u64,
-    wait_ms: u32,
-    have: Option<u64>,
-) -> Result<Option<u64>, ActorError> {
-    let mut backoff = Backoff(0);
-    let mut failures = 0;
-    while !stop.load(Ordering::Relaxed) {
-        let mut client = session.learner.clone();
-        let request = WeightsRequest {
-            header: Some(aup_proto::header(&session.run_id)),
-            min_version,
-            wait_ms,
+    /// Reports the last episodes and logs the summary.
+    fn finish(&self, mut pending: Vec<Episode>, mut summary: ActorSummary) -> ActorSummary {
+        self.report_episodes(&mut pending, true, &mut summary);
+        tracing::info!(
+            slot = self.options.slot,
+            env_steps = summary.env_steps,
+            chunks = summary.chunks_accepted,
+            episodes = summary.episodes,
+            "actor finished"
+        );
+        summary
+    }
+
+    /// A learner call failed: retry after a backoff if it may succeed later (asking the
+    /// coordinator for the learner's address again every 5 failures, since a restarted learner
+    /// may listen elsewhere); give up for good otherwise.
+    fn learner_failed(
+        &mut self,
+        status: &tonic::Status,
+        failures: &mut u32,
+        backoff: &mut Backoff,
+    ) -> Result<Retry, ActorError> {
+        if !retryable(status.code()) {
+            return Err(ActorError::Refused {
+                role: "learner",
+                message: status.message().to_string(),
+            });
+        }
+        *failures += 1;
+        tracing::debug!(slot = self.options.slot, error = %status.message(), "learner unreachable, retrying");
+        backoff.wait();
+        if failures.is_multiple_of(5) && !self.refresh_learner()? {
+            return Ok(Retry::Stopped);
+        }
+        Ok(Retry::Again)
+    }
+
+    /// Registers again to learn the learner's current address. `false` when stopped.
+    fn refresh_learner(&mut self) -> Result<bool, ActorError> {
+        let fresh = register(
+            &self.options,
+            &self.coordinator,
+            &self.runtime,
+            &self.stop,
+            &self.session.run_id,
+        )?;
+        let Some(fresh) = fresh else {
+            return Ok(false);
         };
-        match runtime.block_on(async move { client.get_weights(request).await }) {
-            Ok(reply) => {
-                let weights = reply.into_inner();
-                if weights.finished {
-                    return Ok(None);
+        if fresh.learner_address != self.session.learner_address {
+            tracing::info!(slot = self.options.slot, learner = %fresh.learner_address, "learner moved");
+        }
+        // The incarnation stays the first one: it names this actor's episodes, and a retried
+        // report must carry the same names to be recognised as a repeat.
+        self.session.learner = fresh.learner;
+        self.session.learner_address = fresh.learner_address;
+        Ok(true)
+    }
+
+    /// Gets weights of at least `min_version` (or the learner's current ones when it went
+    /// back past `have`) and loads them. `None` when the run finished or the actor stopped.
+    fn fetch_weights(
+        &mut self,
+        rollout: &mut Rollout,
+        min_version: u64,
+        wait_ms: u32,
+        have: Option<u64>,
+    ) -> Result<Option<u64>, ActorError> {
+        let mut backoff = Backoff(0);
+        let mut failures = 0;
+        while !self.stopped() {
+            let mut client = self.session.learner.clone();
+            let request = WeightsRequest {
+                header: Some(aup_proto::header(&self.session.run_id)),
+                min_version,
+                wait_ms,
+            };
+            match self
+                .runtime
+                .block_on(async move { client.get_weights(request).await })
+            {
+                Ok(reply) => {
+                    let weights = reply.into_inner();
+                    if weights.finished {
+                        return Ok(None);
+                    }
+                    if weights.burnpack.is_empty() {
+                        // Nothing newer within the wait. Async: act on. Sync: submit again,
+                        // in case a restarted learner lost the chunk (a repeat is acknowledged
+                        // as already delivered).
+                        match have {
+                            Some(v) => return Ok(Some(v)),
+                            None => continue,
+                        }
+                    }
+                    if have != Some(weights.version) {
+                        rollout.load_weights(&weights.burnpack)?;
+                    }
+                    rollout.set_training_steps(weights.trained_steps);
+                    return Ok(Some(weights.version));
                 }
-                if weights.burnpack.is_empty() {
-                    // Nothing newer within the wait. Async: act on. Sync: submit again, in
-                    // case a restarted learner lost the chunk (a repeat is acknowledged as
-                    // already delivered).
-                    match have {
-                        Some(v) => return Ok(Some(v)),
-                        None => continue,
+                Err(status) => {
+                    if let Retry::Stopped =
+                        self.learner_failed(&status, &mut failures, &mut backoff)?
+                    {
+                        return Ok(None);
                     }
                 }
-                if have != Some(weights.version) {
-                    rollout.load_weights(&weights.burnpack)?;
-                }
-                rollout.set_training_steps(weights.trained_steps);
-                return Ok(Some(weights.version));
-            }
-            Err(status) if retryable(status.code()) => {
-                failures += 1;
-                tracing::debug!(slot = options.slot, error = %status.message(), "learner unreachable, retrying");
-                backoff.wait();
-                if failures % 5 == 0
-                    && !refresh_learner(session, options, coordinator, runtime, stop)?
-                {
-                    return Ok(None);
-                }
-            }
-            Err(status) => {
-                return Err(ActorError::Refused {
-                    role: "learner",
-                    message: status.message().to_string(),
-                })
             }
         }
+        Ok(None)
     }
-    Ok(None)
-}
 
-/// Submits a chunk, retrying while the learner is away. Returns (accepted, learner version,
-/// finished), or `None` when stopped.
-fn submit(
-    session: &mut Session,
-    options: &ActorOptions,
-    coordinator: &CoordinatorClient,
-    runtime: &tokio::runtime::Handle,
-    stop: &AtomicBool,
-    chunk: RolloutChunk,
-) -> Result<Option<(bool, u64, bool)>, ActorError> {
-    let mut backoff = Backoff(0);
-    let mut failures = 0;
-    while !stop.load(Ordering::Relaxed) {
-        let mut client = session.learner.clone();
-        let request = chunk.clone();
-        match runtime.block_on(async move { client.submit_rollout(request).await }) {
-            Ok(ack) => {
-                let ack = ack.into_inner();
-                if !ack.accepted && !ack.finished {
-                    tracing::debug!(slot = options.slot, reason = %ack.reason, "chunk not used");
-                }
-                return Ok(Some((ack.accepted, ack.learner_version, ack.finished)));
-            }
-            Err(status)
-                if status.code() == Code::InvalidArgument
-                    && aup_proto::rejection_kind(&status) == Some("malformed") =>
+    /// Submits a chunk, retrying while the learner is away. Returns (accepted, learner
+    /// version, finished, back-pressure), or `None` when stopped.
+    fn submit(
+        &mut self,
+        chunk: RolloutChunk,
+    ) -> Result<Option<(bool, u64, bool, bool)>, ActorError> {
+        let mut backoff = Backoff(0);
+        let mut failures = 0;
+        while !self.stopped() {
+            let mut client = self.session.learner.clone();
+            let request = chunk.clone();
+            match self
+                .runtime
+                .block_on(async move { client.submit_rollout(request).await })
             {
-                // Our own chunk is malformed: a bug worth a loud log, not a dead actor.
-                tracing::error!(slot = options.slot, error = %status.message(), "the learner rejected a chunk");
-                return Ok(Some((false, chunk.policy_version, false)));
-            }
-            Err(status) if retryable(status.code()) => {
-                failures += 1;
-                tracing::debug!(slot = options.slot, error = %status.message(), "learner unreachable, retrying");
-                backoff.wait();
-                if failures % 5 == 0
-                    && !refresh_learner(session, options, coordinator, runtime, stop)?
+                Ok(ack) => {
+                    let ack = ack.into_inner();
+                    if !ack.accepted && !ack.finished {
+                        tracing::debug!(slot = self.options.slot, reason = %ack.reason, "chunk not used");
+                    }
+                    return Ok(Some((
+                        ack.accepted,
+                        ack.learner_version,
+                        ack.finished,
+                        ack.backpressure,
+                    )));
+                }
+                Err(status)
+                    if status.code() == Code::InvalidArgument
+                        && aup_proto::rejection_kind(&status) == Some("malformed") =>
                 {
-                    return Ok(None);
+                    // Our own chunk is malformed: a bug worth a loud log, not a dead actor.
+                    tracing::error!(slot = self.options.slot, error = %status.message(), "the learner rejected a chunk");
+                    return Ok(Some((false, chunk.policy_version, false, false)));
+                }
+                Err(status) => {
+                    if let Retry::Stopped =
+                        self.learner_failed(&status, &mut failures, &mut backoff)?
+                    {
+                        return Ok(None);
+                    }
                 }
             }
-            Err(status) => {
-                return Err(ActorError::Refused {
-                    role: "learner",
-                    message: status.message().to_string(),
-                })
-            }
         }
+        Ok(None)
     }
-    Ok(None)
-}
 
-/// Reports pending episodes; on failure they stay pending for the next try (a few quick
-/// retries when this is the last report).
-fn report_episodes(
-    options: &ActorOptions,
-    coordinator: &CoordinatorClient,
-    runtime: &tokio::runtime::Handle,
-    session: &Session,
-    pending: &mut Vec<Episode>,
-    last: bool,
-    summary: &mut ActorSummary,
-) {
-    if pending.is_empty() && !last {
-        return;
-    }
-    let attempts = if last { 10 } else { 1 };
-    let mut backoff = Backoff(0);
-    for _ in 0..attempts {
-        let mut client = coordinator.clone();
-        let report = EpisodeReport {
-            header: Some(aup_proto::header(&session.run_id)),
-            actor_slot: options.slot,
-            incarnation: session.incarnation,
-            episodes: pending.clone(),
-            last,
-        };
-        match runtime.block_on(async move { client.report_episodes(report).await }) {
-            Ok(_) => {
-                summary.episodes += pending.len() as u64;
-                pending.clear();
-                return;
-            }
-            Err(status) => {
-                tracing::warn!(slot = options.slot, error = %status.message(), kept = pending.len(), "episode report failed");
-                if !retryable(status.code()) {
+    /// Reports pending episodes; on failure they stay pending for the next try (a few quick
+    /// retries when this is the last report).
+    fn report_episodes(&self, pending: &mut Vec<Episode>, last: bool, summary: &mut ActorSummary) {
+        if pending.is_empty() && !last {
+            return;
+        }
+        let attempts = if last { 10 } else { 1 };
+        let mut backoff = Backoff(0);
+        for _ in 0..attempts {
+            let mut client = self.coordinator.clone();
+            let report = EpisodeReport {
+                header: Some(aup_proto::header(&self.session.run_id)),
+                actor_slot: self.options.slot,
+                incarnation: self.session.incarnation,
+                episodes: pending.clone(),
+                last,
+            };
+            match self
+                .runtime
+                .block_on(async move { client.report_episodes(report).await })
+            {
+                Ok(_) => {
+                    summary.episodes += pending.len() as u64;
+                    pending.clear();
                     return;
                 }
-                backoff.wait();
+                Err(status) => {
+                    tracing::warn!(slot = self.options.slot, error = %status.message(), kept = pending.len(), "episode report failed");
+                    if !retryable(status.code()) {
+                        return;
+                    }
+                    backoff.wait();
+                }
             }
         }
     }

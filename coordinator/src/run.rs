@@ -251,6 +251,9 @@ impl Run {
         }
         self.episodes.flush()?;
         self.file.episodes += recorded as u64;
+        if recorded > 0 || last {
+            self.save()?;
+        }
         if let Some(s) = self.slots.get_mut(slot as usize) {
             s.episodes += recorded as u64;
             s.last_seen = Some(Instant::now());

@@ -173,7 +173,8 @@ impl Intake {
         }
         p.chunks = rest;
         p.steps -= steps;
-        p.slots_delivered.iter_mut().for_each(|d| *d = false);
+        // The slots stay marked until `advance`: a chunk of this version that arrives while
+        // the batch trains (a replaced actor's) is a repeat, not the start of the next batch.
         taken.sort_by_key(|c| (c.actor_slot, c.incarnation, c.chunk_index));
         Some((taken, version))
     }
@@ -182,6 +183,7 @@ impl Intake {
     pub fn advance(&self, version: u64) {
         let mut p = self.pending.lock().expect("intake lock");
         p.version = version;
+        p.slots_delivered.iter_mut().for_each(|d| *d = false);
         let allowed = match self.mode {
             SyncMode::Sync => 0,
             SyncMode::Async => self.max_policy_lag,
@@ -199,6 +201,12 @@ impl Intake {
             }
         }
         p.chunks = kept;
+    }
+
+    /// Whether a full batch is already waiting for the learner (async mode's back-pressure).
+    pub fn full(&self) -> bool {
+        let p = self.pending.lock().expect("intake lock");
+        self.mode == SyncMode::Async && p.steps >= self.batch_steps
     }
 
     /// Marks the run finished: later chunks are answered with `finished`.
@@ -266,6 +274,32 @@ mod tests {
         assert_eq!(counters.accepted_steps, 320);
         assert_eq!(counters.stale_steps, 320);
         assert_eq!(counters.duplicate_chunks, 1);
+    }
+
+    #[test]
+    fn a_chunk_of_the_version_in_training_is_a_repeat_not_half_the_next_batch() {
+        let intake = intake(SyncMode::Sync);
+        let rules = intake.rules().clone();
+        intake.submit(valid_chunk(&rules, 0)).unwrap();
+        intake.submit(valid_chunk(&rules, 1)).unwrap();
+        intake.take_batch(Duration::from_millis(1)).unwrap();
+        // While version 0 trains, a replacement of slot 1 sends its version-0 chunk.
+        let (admission, _) = intake.submit(valid_chunk(&rules, 1)).unwrap();
+        assert_eq!(admission, Admission::AlreadyDelivered);
+        intake.advance(1);
+        let mut next = valid_chunk(&rules, 0);
+        next.policy_version = 1;
+        intake.submit(next).unwrap();
+        assert!(
+            intake.take_batch(Duration::from_millis(1)).is_none(),
+            "slot 1 has not delivered version 1"
+        );
+        let mut next = valid_chunk(&rules, 1);
+        next.policy_version = 1;
+        intake.submit(next).unwrap();
+        let (chunks, version) = intake.take_batch(Duration::from_millis(1)).unwrap();
+        assert_eq!((chunks.len(), version), (2, 1));
+        assert_eq!(intake.counters().duplicate_chunks, 1);
     }
 
     #[test]

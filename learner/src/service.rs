@@ -43,6 +43,7 @@ impl Learner for LearnerService {
         let outcome = tokio::task::spawn_blocking(move || intake.submit(chunk))
             .await
             .map_err(|e| Status::internal(format!("intake task: {e}")))?;
+        let backpressure = self.intake.full();
         match outcome {
             Ok((admission, learner_version)) => {
                 let (accepted, reason, finished) = match admission {
@@ -63,6 +64,7 @@ impl Learner for LearnerService {
                     reason,
                     learner_version,
                     finished,
+                    backpressure,
                 }))
             }
             Err(rejection) => {
