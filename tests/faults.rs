@@ -5,8 +5,8 @@
 use std::time::Duration;
 
 use crate::util::{
-    check_run, column, current_version, pid_of, read_csv, serial, short_run, signal, spawn_aup,
-    wait_child, wait_for, Expect,
+    check_run, column, current_version, pid_of, read_csv, serial, signal, spawn_aup, wait_child,
+    wait_for, Background, Expect,
 };
 
 const LONG: Duration = Duration::from_secs(300);
@@ -14,21 +14,14 @@ const LONG: Duration = Duration::from_secs(300);
 #[test]
 fn a_killed_actor_is_replaced_and_nothing_is_counted_twice() {
     let _one = serial();
-    let tmp = tempfile::tempdir().unwrap();
-    let dir = tmp.path().join("run");
-    let mut child = spawn_aup(&short_run(&dir, 6400), &tmp.path().join("train.log"));
-    wait_for("update 4", LONG, || current_version(&dir) >= 4);
+    let mut run = Background::start(6400, 4);
+    let dir = run.dir.clone();
     let victim = pid_of(&dir, "actor-1").expect("actor-1's pid");
     signal(victim, "KILL");
     wait_for("a replacement actor", LONG, || {
         pid_of(&dir, "actor-1").is_some_and(|p| p != victim)
     });
-    let status = wait_child(&mut child, LONG);
-    assert!(
-        status.success(),
-        "{}",
-        std::fs::read_to_string(tmp.path().join("train.log")).unwrap()
-    );
+    run.finish();
     check_run(&dir, &Expect::steps(6400));
     let processes: serde_json::Value =
         serde_json::from_slice(&std::fs::read(dir.join("processes.json")).unwrap()).unwrap();
@@ -51,19 +44,12 @@ fn a_killed_actor_is_replaced_and_nothing_is_counted_twice() {
 #[test]
 fn a_killed_learner_resumes_from_its_last_checkpoint() {
     let _one = serial();
-    let tmp = tempfile::tempdir().unwrap();
-    let dir = tmp.path().join("run");
-    let mut child = spawn_aup(&short_run(&dir, 6400), &tmp.path().join("train.log"));
-    wait_for("update 5", LONG, || current_version(&dir) >= 5);
+    let mut run = Background::start(6400, 5);
+    let dir = run.dir.clone();
     let victim = pid_of(&dir, "learner").expect("the learner's pid");
     signal(victim, "KILL");
     let killed_at = current_version(&dir);
-    let status = wait_child(&mut child, LONG);
-    assert!(
-        status.success(),
-        "{}",
-        std::fs::read_to_string(tmp.path().join("train.log")).unwrap()
-    );
+    run.finish();
     check_run(&dir, &Expect::steps(6400));
     let log = std::fs::read_to_string(dir.join("logs/learner.log")).unwrap();
     assert!(log.contains("resumed from checkpoint"), "{log}");
@@ -91,14 +77,12 @@ fn a_killed_learner_resumes_from_its_last_checkpoint() {
 #[test]
 fn an_interrupted_run_checkpoints_and_resumes() {
     let _one = serial();
-    let tmp = tempfile::tempdir().unwrap();
-    let dir = tmp.path().join("run");
-    let mut child = spawn_aup(&short_run(&dir, 6400), &tmp.path().join("train.log"));
-    wait_for("update 3", LONG, || current_version(&dir) >= 3);
-    signal(child.id() as i32, "TERM");
-    let status = wait_child(&mut child, LONG);
+    let mut run = Background::start(6400, 3);
+    let dir = run.dir.clone();
+    signal(run.child.id() as i32, "TERM");
+    let status = wait_child(&mut run.child, LONG);
     assert!(!status.success(), "an interrupted run exits non-zero");
-    let log = std::fs::read_to_string(tmp.path().join("train.log")).unwrap();
+    let log = run.log();
     assert!(log.contains("--resume"), "{log}");
     let stopped_at = current_version(&dir);
     let checkpoints = std::fs::read_dir(dir.join("checkpoints")).unwrap().count();
@@ -109,9 +93,10 @@ fn an_interrupted_run_checkpoints_and_resumes() {
         dir.display().to_string(),
     ];
     args.push("--embedded".into());
-    let mut resumed = spawn_aup(&args, &tmp.path().join("resume.log"));
+    let resume_log = run.tmp.path().join("resume.log");
+    let mut resumed = spawn_aup(&args, &resume_log);
     let status = wait_child(&mut resumed, LONG);
-    let log = std::fs::read_to_string(tmp.path().join("resume.log")).unwrap();
+    let log = std::fs::read_to_string(&resume_log).unwrap();
     assert!(status.success(), "{log}");
     assert!(log.contains("resumed from checkpoint"), "{log}");
     check_run(&dir, &Expect::steps(6400));

@@ -8,8 +8,7 @@ use aup_proto::v1::{ObservationShape, RolloutChunk};
 use tonic::Code;
 
 use crate::util::{
-    aup, both, check_run, current_version, serial, short_run, spawn_aup, wait_child, wait_for,
-    Expect,
+    aup, both, check_run, serial, spawn_aup, wait_child, wait_for, Background, Expect,
 };
 
 fn runtime() -> tokio::runtime::Runtime {
@@ -50,12 +49,8 @@ fn valid_chunk(run_id: &str) -> RolloutChunk {
 #[test]
 fn malformed_oversized_nan_and_foreign_chunks_are_rejected_and_the_run_goes_on() {
     let _one = serial();
-    let tmp = tempfile::tempdir().unwrap();
-    let dir = tmp.path().join("run");
-    let mut child = spawn_aup(&short_run(&dir, 3840), &tmp.path().join("train.log"));
-    wait_for("update 1", Duration::from_secs(120), || {
-        current_version(&dir) >= 1
-    });
+    let mut run = Background::start(3840, 1);
+    let dir = run.dir.clone();
     let out = aup(&["status", dir.to_str().unwrap(), "--json"]);
     let status: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let learner = status["learner_address"].as_str().unwrap().to_string();
@@ -104,12 +99,7 @@ fn malformed_oversized_nan_and_foreign_chunks_are_rejected_and_the_run_goes_on()
     for ((name, code), (want_name, want)) in codes.iter().zip(expected) {
         assert_eq!((*name, *code), (want_name, want));
     }
-    let exit = wait_child(&mut child, Duration::from_secs(300));
-    assert!(
-        exit.success(),
-        "{}",
-        std::fs::read_to_string(tmp.path().join("train.log")).unwrap()
-    );
+    run.finish();
     check_run(&dir, &Expect::steps(3840));
     let metrics = std::fs::read_to_string(dir.join("metrics.csv")).unwrap();
     let last = metrics.lines().last().unwrap();

@@ -1,11 +1,8 @@
 //! Training runs as a user starts them: coordinator, learner and two actor processes over
 //! loopback; the same embedded; a seed's reproducibility; resume; config errors.
 
-use std::time::Duration;
-
 use crate::util::{
-    aup, both, check_run, column, read_csv, run_json, serial, short_run, spawn_aup, wait_child,
-    Expect,
+    aup, both, check_run, column, read_csv, run_json, serial, short_run, Background, Expect,
 };
 
 #[test]
@@ -170,12 +167,8 @@ fn bad_configs_and_flags_are_named_before_anything_starts() {
 #[test]
 fn status_reads_a_live_run_by_address_or_directory() {
     let _one = serial();
-    let tmp = tempfile::tempdir().unwrap();
-    let dir = tmp.path().join("run");
-    let mut child = spawn_aup(&short_run(&dir, 3200), &tmp.path().join("train.log"));
-    crate::util::wait_for("the first update", Duration::from_secs(120), || {
-        crate::util::current_version(&dir) >= 1
-    });
+    let mut run = Background::start(3200, 1);
+    let dir = run.dir.clone();
     let out = aup(&["status", dir.to_str().unwrap(), "--json"]);
     assert!(out.status.success(), "{}", both(&out));
     let status: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
@@ -191,8 +184,7 @@ fn status_reads_a_live_run_by_address_or_directory() {
     assert!(stdout_has(&out, "append-still-easy"), "{}", both(&out));
     let out = aup(&["healthcheck", addr.trim()]);
     assert!(out.status.success(), "{}", both(&out));
-    let status = wait_child(&mut child, Duration::from_secs(300));
-    assert!(status.success());
+    run.finish();
 }
 
 fn stdout_has(out: &std::process::Output, needle: &str) -> bool {

@@ -70,6 +70,43 @@ pub fn short_run(out: &Path, steps: u64) -> Vec<String> {
     .collect()
 }
 
+/// A short run started in the background, with its directory and log.
+pub struct Background {
+    /// Holds the run directory.
+    pub tmp: tempfile::TempDir,
+    /// The run directory.
+    pub dir: std::path::PathBuf,
+    /// `aup train`.
+    pub child: Child,
+}
+
+impl Background {
+    /// Starts `aup train` on a short run of `steps` in a fresh directory, and waits until the
+    /// learner has made `version`.
+    pub fn start(steps: u64, version: u64) -> Self {
+        let tmp = tempfile::tempdir().unwrap();
+        let dir = tmp.path().join("run");
+        let child = spawn_aup(&short_run(&dir, steps), &tmp.path().join("train.log"));
+        wait_for(
+            &format!("update {version}"),
+            Duration::from_secs(300),
+            || current_version(&dir) >= version,
+        );
+        Background { tmp, dir, child }
+    }
+
+    /// What `aup train` printed.
+    pub fn log(&self) -> String {
+        std::fs::read_to_string(self.tmp.path().join("train.log")).unwrap()
+    }
+
+    /// Waits for `aup train` to finish and asserts that it succeeded.
+    pub fn finish(&mut self) {
+        let status = wait_child(&mut self.child, Duration::from_secs(300));
+        assert!(status.success(), "{}", self.log());
+    }
+}
+
 /// A CSV file as its header and rows.
 pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
