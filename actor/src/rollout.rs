@@ -162,7 +162,12 @@ impl Rollout {
             let out = self.infer(obs_len, shape)?;
             for e in 0..envs {
                 let row = &out.log_probs[e * NUM_ACTIONS..(e + 1) * NUM_ACTIONS];
-                let action = sample(row, &mut self.rng);
+                let mut probs = [0f64; NUM_ACTIONS];
+                for (p, &lp) in probs.iter_mut().zip(row) {
+                    *p = (lp as f64).exp();
+                }
+                // SafeLife's own sampling: `Generator.choice(9, p=pi)`.
+                let action = self.rng.choice_p(&probs);
                 self.actions[e] = action as u8;
                 log_probs.push(row[action]);
                 values.push(out.values[e]);
@@ -264,35 +269,18 @@ impl Rollout {
     }
 }
 
-/// Draws an action from log-probabilities by inverting the CDF with one uniform draw.
-fn sample(log_probs: &[f32], rng: &mut Pcg64) -> usize {
-    let u = rng.random();
-    let mut cumulative = 0f64;
-    for (a, &lp) in log_probs.iter().enumerate() {
-        cumulative += (lp as f64).exp();
-        if u < cumulative {
-            return a;
-        }
-    }
-    // Rounding left the sum a hair under 1: the last action with any mass.
-    log_probs
-        .iter()
-        .rposition(|&lp| lp > f32::NEG_INFINITY)
-        .unwrap_or(0)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn sampling_follows_the_probabilities() {
+    fn actions_follow_the_policy() {
+        // Peaked weights: the actions an untrained net picks must spread like its probabilities.
         let probs = [0.1f64, 0.0, 0.6, 0.3, 0.0, 0.0, 0.0, 0.0, 0.0];
-        let log_probs: Vec<f32> = probs.iter().map(|p| (*p as f32).ln()).collect();
         let mut rng = Pcg64::from_seed(1);
         let mut counts = [0usize; 9];
         for _ in 0..20_000 {
-            counts[sample(&log_probs, &mut rng)] += 1;
+            counts[rng.choice_p(&probs)] += 1;
         }
         assert_eq!(counts[1], 0);
         assert!(

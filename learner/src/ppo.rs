@@ -6,7 +6,7 @@ use aup_nets::PolicyNet;
 use aup_proto::config::PpoConfig;
 use burn::module::{Module, ModuleVisitor, Param};
 use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
-use burn::tensor::activation::{log_softmax, softmax};
+use burn::tensor::activation::log_softmax;
 use burn::tensor::{Device, Int, Tensor, TensorData};
 use safelife::rng::Pcg64;
 
@@ -267,7 +267,7 @@ impl Ppo {
         let targets = vector(&input.targets);
 
         let (logits, values) = self.net.forward(observations); // [m, 9], [m]
-        let log_probs_all = log_softmax(logits.clone(), 1); // [m, 9]
+        let log_probs_all = log_softmax(logits, 1); // [m, 9]
         let log_probs = log_probs_all.clone().gather(1, actions).squeeze_dim::<1>(1); // [m]
         let log_ratio = log_probs - old_log_probs;
         let ratio = log_ratio.clone().exp();
@@ -290,7 +290,7 @@ impl Ppo {
             .mean();
 
         // Entropy bonus, counted only up to entropy_clip.
-        let probs = softmax(logits, 1);
+        let probs = log_probs_all.clone().exp();
         let entropy = (probs * log_probs_all).sum_dim(1).neg().mean(); // [1]
         let entropy_bonus = entropy.clone().clamp_max(c.entropy_clip);
 

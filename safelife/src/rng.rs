@@ -325,22 +325,21 @@ impl Pcg64 {
     }
 
     /// `Generator.choice(n, p=p)`: one `random()`, then a right search in the normalised cumsum.
+    ///
+    /// The cumsum is recomputed in the same order rather than stored, so a caller on a hot path
+    /// (an actor sampling every step) allocates nothing; every value compared is the same float.
     pub fn choice_p(&mut self, p: &[f64]) -> usize {
-        let mut cdf = Vec::with_capacity(p.len());
-        let mut total = 0.0;
-        for &w in p {
-            total += w;
-            cdf.push(total);
-        }
-        let last = total;
-        for c in cdf.iter_mut() {
-            *c /= last;
-        }
+        let total: f64 = p.iter().fold(0.0, |acc, &w| acc + w);
         let u = self.random();
         // searchsorted(side='right'): the first index whose value is > u.
-        cdf.iter()
-            .position(|&c| c > u)
-            .unwrap_or(p.len().saturating_sub(1))
+        let mut cumulative = 0.0;
+        for (i, &w) in p.iter().enumerate() {
+            cumulative += w;
+            if cumulative / total > u {
+                return i;
+            }
+        }
+        p.len().saturating_sub(1)
     }
 
     /// `Generator.permutation(n)`: Fisher-Yates from the top with masked rejection.

@@ -192,6 +192,12 @@ pub fn learner(args: LearnerArgs) -> Result<ExitCode> {
 
 /// Runs `aup actor`.
 pub fn actor(args: ActorArgs) -> Result<ExitCode> {
+    // libtorch's OpenMP threads spin while they wait: several processes with a thread per core
+    // each spin against each other. An actor's batch of 8-16 needs one thread. Set before any
+    // thread starts and before libtorch reads it.
+    if std::env::var_os("OMP_NUM_THREADS").is_none() {
+        std::env::set_var("OMP_NUM_THREADS", "1");
+    }
     let token = roles::load_token(args.token_file.as_deref())?;
     let runtime = runtime()?;
     let stop = Arc::new(AtomicBool::new(false));
