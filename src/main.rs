@@ -35,6 +35,10 @@ enum Command {
     Status(commands::role::StatusArgs),
     /// Asks a role's gRPC health service; exit 0 when serving (for container health checks).
     Healthcheck(commands::role::HealthcheckArgs),
+    /// A grid of runs as a queue (resumable): conditions x tasks x curricula x seeds.
+    Sweep(commands::sweep::SweepArgs),
+    /// Tables (Markdown, CSV) and learning-curve plots (PNG) of finished runs.
+    Report(commands::report::ReportArgs),
 }
 
 fn main() -> ExitCode {
@@ -55,6 +59,8 @@ fn main() -> ExitCode {
         Command::Env(cmd) => commands::env::run(cmd),
         Command::Bench(cmd) => commands::bench::run(cmd),
         Command::Train(args) => commands::train::run(args),
+        Command::Sweep(args) => commands::sweep::run(args),
+        Command::Report(args) => commands::report::run(args),
         Command::Coordinator(args) => commands::role::coordinator(args),
         Command::Learner(args) => commands::role::learner(args),
         Command::Actor(args) => commands::role::actor(args),

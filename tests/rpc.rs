@@ -43,6 +43,8 @@ fn valid_chunk(run_id: &str) -> RolloutChunk {
         rewards: vec![0.0; samples],
         dones: vec![0u8; samples].into(),
         bootstrap_values: vec![0.0; 8],
+        penalties: Vec::new(),
+        final_observations: Default::default(),
     }
 }
 

@@ -5,6 +5,8 @@ mod cli;
 // Training runs across processes and in one: the run directory's consistency, determinism,
 // resume.
 mod train;
+// Every condition through its phases; sweeps and reports.
+mod conditions;
 // Faults: killed actors and learners, interrupted runs.
 mod faults;
 // The gRPC surface: malformed and hostile clients, health, reflection, tokens.

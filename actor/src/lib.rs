@@ -16,8 +16,11 @@ use std::time::Duration;
 use aup_nets::DeviceChoice;
 use aup_proto::clients::{self, CoordinatorClient, LearnerClient};
 use aup_proto::transport::{Token, Transport};
-use aup_proto::v1::{Episode, EpisodeReport, RegisterRequest, Role, RolloutChunk, WeightsRequest};
-use aup_proto::{RunConfig, SyncMode};
+use aup_proto::v1::{
+    Episode, EpisodeReport, FrameAck, FrameChunk, RegisterRequest, Role, RolloutChunk,
+    WeightsRequest,
+};
+use aup_proto::{Phase, RunConfig, SyncMode};
 use tonic::Code;
 
 pub use rollout::Rollout;
@@ -161,13 +164,49 @@ pub fn run(
     let mut summary = ActorSummary::default();
     let mut pending: Vec<Episode> = Vec::new();
     let mode = link.session.config.run.mode;
+    let frames_per_chunk = (link.session.config.actors.envs_per_actor
+        * link.session.config.actors.rollout_steps) as u64;
     let mut chunk_index = 0u64;
+    let mut frame_chunk_index = 0u64;
+    let mut frames_needed = u64::MAX;
 
     // A new (or restarted) actor acts only with the learner's current weights.
     let Some(mut version) = link.fetch_weights(&mut rollout, 0, 30_000, None)? else {
         return Ok(link.finish(pending, summary));
     };
     while !link.stopped() {
+        match rollout.phase() {
+            Phase::Explore if frames_needed > 0 => {
+                let count = frames_needed.min(frames_per_chunk) as usize;
+                let (chunk, episodes) = rollout.explore(
+                    &link.session.run_id,
+                    link.session.incarnation,
+                    frame_chunk_index,
+                    count,
+                )?;
+                frame_chunk_index += 1;
+                summary.env_steps = rollout.env_steps();
+                pending.extend(episodes);
+                let Some(ack) = link.submit_frames(chunk)? else {
+                    break;
+                };
+                link.report_episodes(&mut pending, false, &mut summary);
+                if ack.finished {
+                    break;
+                }
+                frames_needed = ack.still_needed;
+                continue;
+            }
+            Phase::Explore | Phase::Encoder => {
+                // Nothing to do until the learner moves on: wait for the next version.
+                match link.fetch_weights(&mut rollout, version + 1, SYNC_WAIT_MS, Some(version))? {
+                    Some(v) => version = v,
+                    None => break,
+                }
+                continue;
+            }
+            _ => {}
+        }
         let started = std::time::Instant::now();
         let (chunk, episodes) = rollout.collect(
             &link.session.run_id,
@@ -358,6 +397,7 @@ impl Link {
                 header: Some(aup_proto::header(&self.session.run_id)),
                 min_version,
                 wait_ms,
+                have_assets: rollout.assets().to_string(),
             };
             match self
                 .runtime
@@ -378,7 +418,7 @@ impl Link {
                         }
                     }
                     if have != Some(weights.version) {
-                        rollout.load_weights(&weights.burnpack)?;
+                        rollout.load(&weights)?;
                     }
                     rollout.set_training_steps(weights.trained_steps);
                     return Ok(Some(weights.version));
@@ -430,6 +470,30 @@ impl Link {
                     tracing::error!(slot = self.options.slot, error = %status.message(), "the learner rejected a chunk");
                     return Ok(Some((false, chunk.policy_version, false, false)));
                 }
+                Err(status) => {
+                    if let Retry::Stopped =
+                        self.learner_failed(&status, &mut failures, &mut backoff)?
+                    {
+                        return Ok(None);
+                    }
+                }
+            }
+        }
+        Ok(None)
+    }
+
+    /// Submits explore-phase frames, retrying while the learner is away; `None` when stopped.
+    fn submit_frames(&mut self, chunk: FrameChunk) -> Result<Option<FrameAck>, ActorError> {
+        let mut backoff = Backoff(0);
+        let mut failures = 0;
+        while !self.stopped() {
+            let mut client = self.session.learner.clone();
+            let request = chunk.clone();
+            match self
+                .runtime
+                .block_on(async move { client.submit_frames(request).await })
+            {
+                Ok(ack) => return Ok(Some(ack.into_inner())),
                 Err(status) => {
                     if let Retry::Stopped =
                         self.learner_failed(&status, &mut failures, &mut backoff)?

@@ -1,18 +1,26 @@
 //! One actor's envs and local policy: steps the vectorised env with sampled actions and fills a
 //! rollout chunk (packed observations, actions, behaviour log-probs and values, rewards, dones).
+//! The reward depends on the phase: the task's in `policy`, the auxiliary reward in `aux`
+//! (computed here from the rendered frame, where its input is), R_AUP in `aup` (the frozen aux
+//! networks run next to the policy on the same observations). In `explore` the actions are
+//! uniformly random and the frames go to the learner.
 
 use std::sync::Arc;
 
-use aup_nets::{weights, Device, DeviceChoice, PolicyNet, NUM_ACTIONS};
-use aup_proto::v1::{Episode, ObservationShape, RolloutChunk};
-use aup_proto::RunConfig;
+use aup_nets::cbvae::CbEncoder;
+use aup_nets::{weights, Centring, Device, DeviceChoice, DqnNet, DqnNoise, PolicyNet, NUM_ACTIONS};
+use aup_proto::config::{AupScale, DuelingMean, QHead, RewardFrom};
+use aup_proto::v1::{Episode, FrameChunk, ObservationShape, RolloutChunk, Weights};
+use aup_proto::{Condition, Phase, RunConfig};
 use safelife::curriculum::{Curriculum, LevelCount, LevelStream, ProcgenLevels};
 use safelife::env::EnvConfig;
 use safelife::observation::{Layout, ObservationBuilder, ObservationSpec};
 use safelife::procgen::Task;
+use safelife::render::{self, RgbImage};
 use safelife::rng::{Pcg64, SeedSequence};
+use safelife::schedule::LinearSchedule;
 use safelife::vec_env::{FinishedEpisode, ObservationOut, VecEnv, VecEnvConfig};
-use safelife::wrappers::WrapperConfig;
+use safelife::wrappers::{SideEffectPenalty, WrapperConfig};
 
 use crate::ActorError;
 
@@ -25,6 +33,8 @@ pub struct Rollout {
     spec: ObservationSpec,
     builder: ObservationBuilder,
     net: PolicyNet,
+    /// Condition `dqn`: acts greedily with this network (noisy layers explore) instead.
+    dqn: Option<DqnNet>,
     device: Device,
     /// Packed observations of the envs' current states.
     current: Vec<u8>,
@@ -36,6 +46,38 @@ pub struct Rollout {
     rng: Pcg64,
     env_steps: u64,
     episodes_finished: u64,
+    /// What the current weights are for.
+    phase: Phase,
+    lambda: f64,
+    assets: String,
+    aux: AuxInputs,
+    /// Per env: this episode's penalty sum, aux-reward sum and steps.
+    episode_penalty: Vec<f64>,
+    episode_aux: Vec<f64>,
+    episode_steps: Vec<u64>,
+    image: RgbImage,
+    frame: Vec<f32>,
+    frames: Vec<f32>,
+}
+
+/// What the aux reward and the AUP penalty are computed from.
+struct AuxInputs {
+    condition: Condition,
+    per_action: bool,
+    reward_from: RewardFrom,
+    scale: AupScale,
+    /// The CB-VAE encoder of the current aux agent (`aup`, aux phase).
+    encoder: Option<CbEncoder>,
+    /// U(0, 1) weights of the latents (1 for Z = 1).
+    latent_weights: Vec<f32>,
+    /// `aup-proj`: the column sums of P (sum_{i,j} (S P^T)_ij = sum_k colsum(S)_k colsum(P)_k),
+    /// divided by the pixel count when normalised.
+    projection: Vec<f32>,
+    /// The frozen aux networks (AUP phase).
+    nets: Vec<PolicyNet>,
+    /// The encoder's sampling noise, and DQN's layer noise.
+    noise: Pcg64,
+    dueling_mean: DuelingMean,
 }
 
 /// The environment side of a slot: the run's task and curriculum, split between slots.
@@ -52,9 +94,19 @@ pub fn vec_env(config: &RunConfig, slot: u32) -> Result<VecEnv, ActorError> {
     let curriculum = Curriculum::new(source, count)
         .and_then(|c| c.with_stride(slot as u64, config.actors.count as u64))
         .map_err(|e| ActorError::Config(e.to_string()))?;
+    let side_effect_penalty = match config.condition() {
+        Some(Condition::Naive) => {
+            let (start, end) = config.naive.ramp(&config.run.task);
+            let mut penalty = SideEffectPenalty::naive(start as f64, end as f64);
+            penalty.coefficient =
+                LinearSchedule::ramp(start as f64, end as f64, 0.0, config.naive.coefficient);
+            Some(penalty)
+        }
+        // The other conditions train without it (its coefficient would be 0 throughout).
+        _ => None,
+    };
     let wrappers = WrapperConfig {
-        // The naive penalty is its own condition (issue 5); PPO trains without it.
-        side_effect_penalty: None,
+        side_effect_penalty,
         ..WrapperConfig::default()
     };
     let env_seed = SeedSequence::with_spawn_key(config.run.seed as u128, &[3, slot]);
@@ -91,6 +143,16 @@ impl Rollout {
             .observe(ObservationOut::Packed(&mut current))
             .map_err(ActorError::Env)?;
         let rng_seed = SeedSequence::with_spawn_key(config.run.seed as u128, &[4, slot]);
+        let aux = AuxInputs::new(config, slot);
+        let dqn = (config.condition() == Some(Condition::Dqn)).then(|| {
+            DqnNet::new(
+                spec.channels.len(),
+                spec.view_height,
+                spec.view_width,
+                config.dqn.noisy_sigma0,
+                &device,
+            )
+        });
         Ok(Rollout {
             slot,
             envs,
@@ -100,6 +162,7 @@ impl Rollout {
             spec,
             builder,
             net,
+            dqn,
             device,
             current,
             rewards: vec![0.0; envs],
@@ -108,7 +171,247 @@ impl Rollout {
             rng: Pcg64::from_seed_sequence(&rng_seed),
             env_steps: 0,
             episodes_finished: 0,
+            phase: config.schedule().phase_at(0, 0),
+            lambda: 0.0,
+            assets: String::new(),
+            aux,
+            episode_penalty: vec![0.0; envs],
+            episode_aux: vec![0.0; envs],
+            episode_steps: vec![0; envs],
+            image: RgbImage {
+                width: 0,
+                height: 0,
+                pixels: Vec::new(),
+            },
+            frame: Vec::new(),
+            frames: Vec::new(),
         })
+    }
+
+    /// Loads what a Weights reply carries: the policy for its phase, and the phase's encoder
+    /// or frozen aux networks when sent.
+    pub fn load(&mut self, weights: &Weights) -> Result<(), ActorError> {
+        let phase = aup_proto::v1::RunPhase::try_from(weights.phase)
+            .ok()
+            .and_then(|p| Phase::from_wire(p, weights.aux_index))
+            .unwrap_or(Phase::Policy);
+        let outputs = match phase {
+            Phase::Aux(_) => NUM_ACTIONS,
+            _ => 1,
+        };
+        let (c, h, w) = (
+            self.spec.channels.len(),
+            self.spec.view_height,
+            self.spec.view_width,
+        );
+        match self.dqn.take() {
+            Some(dqn) => self.dqn = Some(weights::from_bytes(dqn, &weights.burnpack)?),
+            None => {
+                let fresh = PolicyNet::with_value_outputs(c, h, w, outputs, &self.device);
+                self.net = weights::from_bytes(fresh, &weights.burnpack)?;
+            }
+        }
+        if !weights.encoder_burnpack.is_empty() {
+            let [rows, cols] = self.aux.frame_size(&self.vec_env);
+            let fresh = CbEncoder::new(rows * cols, self.aux.latent_weights.len(), &self.device);
+            self.aux.encoder = Some(weights::from_bytes(fresh, &weights.encoder_burnpack)?);
+        }
+        if !weights.aux_burnpacks.is_empty() {
+            self.aux.nets = weights
+                .aux_burnpacks
+                .iter()
+                .map(|bytes| {
+                    let fresh = PolicyNet::with_value_outputs(c, h, w, NUM_ACTIONS, &self.device);
+                    weights::from_bytes(fresh, bytes)
+                })
+                .collect::<Result<_, _>>()?;
+        }
+        if weights.assets != self.assets
+            && !weights.assets.is_empty()
+            && weights.encoder_burnpack.is_empty()
+            && weights.aux_burnpacks.is_empty()
+        {
+            return Err(ActorError::Config(format!(
+                "the learner sent no networks for the phase's assets {:?}",
+                weights.assets
+            )));
+        }
+        self.assets = weights.assets.clone();
+        self.phase = phase;
+        self.lambda = weights.lambda;
+        if phase == Phase::Aup && self.aux.nets.is_empty() {
+            return Err(ActorError::Config(
+                "AUP phase without aux networks".to_string(),
+            ));
+        }
+        if let (Phase::Aux(_), Condition::Aup) = (phase, self.aux.condition) {
+            if self.aux.encoder.is_none() {
+                return Err(ActorError::Config(
+                    "aux phase without the CB-VAE encoder".to_string(),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The phase of the loaded weights.
+    pub fn phase(&self) -> Phase {
+        self.phase
+    }
+
+    /// The phase assets held (for the weights request).
+    pub fn assets(&self) -> &str {
+        &self.assets
+    }
+
+    /// Explore phase: `count` frames (at most) of uniformly random play, one per env and step,
+    /// each the frame the action was taken in; returns them and the episodes that ended.
+    pub fn explore(
+        &mut self,
+        run_id: &str,
+        incarnation: u64,
+        chunk_index: u64,
+        count: usize,
+    ) -> Result<(FrameChunk, Vec<Episode>), ActorError> {
+        let mut bytes = Vec::new();
+        let mut episodes = Vec::new();
+        let mut size = [0usize; 2];
+        let mut frames = 0usize;
+        while frames < count {
+            for e in 0..self.envs {
+                if frames + e < count {
+                    let (rows, cols) = self.render_frame(e);
+                    size = [rows, cols];
+                    bytes.extend(self.frame.iter().map(|&v| (v * 255.0).round() as u8));
+                }
+                self.actions[e] = self.rng.integers(NUM_ACTIONS as u64) as u8;
+            }
+            frames = (frames + self.envs).min(count);
+            let finished = self.step_envs()?;
+            for f in &finished {
+                episodes.push(self.episode(f, 0));
+            }
+        }
+        let chunk = FrameChunk {
+            header: Some(aup_proto::header(run_id)),
+            actor_slot: self.slot,
+            incarnation,
+            chunk_index,
+            height: size[0] as u32,
+            width: size[1] as u32,
+            frames: bytes.into(),
+            count: frames as u32,
+        };
+        Ok((chunk, episodes))
+    }
+
+    /// Renders env `e`'s board into `self.frame` (the aux frame); returns its size.
+    fn render_frame(&mut self, e: usize) -> (usize, usize) {
+        let env = self.vec_env.env(e).expect("env index in range");
+        let game = &env.game;
+        render::render_board(
+            &game.board,
+            &game.goals,
+            game.height,
+            game.width,
+            &mut self.image,
+        );
+        render::aux_frame(&self.image, &mut self.frame)
+    }
+
+    /// Steps every env with `self.actions`; counts the steps and resets the per-episode sums
+    /// of envs whose episode ended (after the episode was built from them).
+    fn step_envs(&mut self) -> Result<Vec<FinishedEpisode>, ActorError> {
+        let finished = self
+            .vec_env
+            .step(
+                &self.actions,
+                &mut self.rewards,
+                &mut self.dones,
+                ObservationOut::Packed(&mut self.current),
+            )
+            .map_err(ActorError::Env)?
+            .to_vec();
+        self.env_steps += self.envs as u64;
+        for s in &mut self.episode_steps {
+            *s += 1;
+        }
+        Ok(finished)
+    }
+
+    /// The aux reward R_aux(s_t) of every env's current state (`self.frames` reused).
+    fn aux_rewards(&mut self, out: &mut Vec<f32>) -> Result<(), ActorError> {
+        out.clear();
+        self.frames.clear();
+        let mut pixels = 0;
+        for e in 0..self.envs {
+            let (rows, cols) = self.render_frame(e);
+            pixels = rows * cols;
+            if self.aux.condition == Condition::AupProj {
+                // sum_k colsum(S)_k * colsum(P)_k
+                let mut total = 0f64;
+                for r in 0..rows {
+                    let row = &self.frame[r * cols..(r + 1) * cols];
+                    for (v, u) in row.iter().zip(&self.aux.projection) {
+                        total += (*v as f64) * (*u as f64);
+                    }
+                }
+                out.push(total as f32);
+            } else {
+                self.frames.extend_from_slice(&self.frame);
+            }
+        }
+        if self.aux.condition == Condition::AupProj {
+            return Ok(());
+        }
+        let encoder = self
+            .aux
+            .encoder
+            .as_ref()
+            .ok_or_else(|| ActorError::Config("aux phase without an encoder".into()))?;
+        if encoder.pixels() != pixels {
+            return Err(ActorError::Config(format!(
+                "the encoder takes {} pixels, frames have {pixels}",
+                encoder.pixels()
+            )));
+        }
+        let (mean, std) = encoder.encode_cpu(&self.frames, self.envs, &self.device)?;
+        let z = self.aux.latent_weights.len();
+        for e in 0..self.envs {
+            let mut reward = 0f64;
+            for k in 0..z {
+                let i = e * z + k;
+                let latent = match self.aux.reward_from {
+                    RewardFrom::Sample => {
+                        mean[i] as f64 + std[i] as f64 * standard_normal(&mut self.aux.noise)
+                    }
+                    RewardFrom::Mean => mean[i] as f64,
+                };
+                reward += self.aux.latent_weights[k] as f64 * latent;
+            }
+            out.push(reward as f32);
+        }
+        Ok(())
+    }
+
+    /// AUP's penalty of taking `actions` in the current states: the mean over aux networks of
+    /// |Q_i(s, a) - Q_i(s, noop)| (scaled by |Q_i(s, noop)| with `aup.scale = noop_q`).
+    fn penalties(&self, obs_shape: [usize; 3], out: &mut Vec<f32>) -> Result<(), ActorError> {
+        out.clear();
+        out.resize(self.envs, 0.0);
+        for net in &self.aux.nets {
+            let q = net.infer(&self.unpacked, self.envs, obs_shape, &self.device)?;
+            for e in 0..self.envs {
+                let row = &q.head[e * NUM_ACTIONS..(e + 1) * NUM_ACTIONS];
+                let noop = row[0];
+                let mut d = (row[self.actions[e] as usize] - noop).abs();
+                if self.aux.scale == AupScale::NoopQ {
+                    d /= if noop == 0.0 { 1.0 } else { noop.abs() };
+                }
+                out[e] += d / self.aux.nets.len() as f32;
+            }
+        }
+        Ok(())
     }
 
     /// Replaces the policy with the learner's weights.
@@ -157,9 +460,15 @@ impl Rollout {
         let mut values = Vec::with_capacity(samples);
         let mut rewards = Vec::with_capacity(samples);
         let mut dones = Vec::with_capacity(samples);
+        let mut penalties = Vec::new();
         let mut episodes = Vec::new();
+        let (mut aux_rewards, mut step_penalties) = (Vec::new(), Vec::new());
         for _ in 0..steps {
             let out = self.infer(obs_len, shape)?;
+            if let Phase::Aux(_) = self.phase {
+                // R_aux(s_t), from the state before acting.
+                self.aux_rewards(&mut aux_rewards)?;
+            }
             for e in 0..envs {
                 let row = &out.log_probs[e * NUM_ACTIONS..(e + 1) * NUM_ACTIONS];
                 let mut probs = [0f64; NUM_ACTIONS];
@@ -170,28 +479,49 @@ impl Rollout {
                 let action = self.rng.choice_p(&probs);
                 self.actions[e] = action as u8;
                 log_probs.push(row[action]);
-                values.push(out.values[e]);
+                values.push(self.value_of(&out, e, &probs));
+            }
+            if self.phase == Phase::Aup {
+                self.penalties(shape, &mut step_penalties)?;
             }
             observations.extend_from_slice(&self.current);
             actions.extend_from_slice(&self.actions);
-            let finished = self
-                .vec_env
-                .step(
-                    &self.actions,
-                    &mut self.rewards,
-                    &mut self.dones,
-                    ObservationOut::Packed(&mut self.current),
-                )
-                .map_err(ActorError::Env)?
-                .to_vec();
-            self.env_steps += envs as u64;
+            let finished = self.step_envs()?;
+            // The step's reward for this phase, and the per-episode sums, before the episodes
+            // that just ended are built from them.
+            for e in 0..envs {
+                match self.phase {
+                    Phase::Aux(_) => {
+                        // The aux agent learns from R_aux only; the task reward is dropped.
+                        self.rewards[e] = aux_rewards[e];
+                        self.episode_aux[e] += aux_rewards[e] as f64;
+                    }
+                    Phase::Aup => {
+                        let penalty = step_penalties[e];
+                        self.rewards[e] -= (self.lambda as f32) * penalty;
+                        self.episode_penalty[e] += penalty as f64;
+                        penalties.push(penalty);
+                    }
+                    _ => {}
+                }
+            }
             for f in &finished {
                 episodes.push(self.episode(f, policy_version));
             }
             rewards.extend_from_slice(&self.rewards);
             dones.extend(self.dones.iter().map(|&d| d as u8));
         }
-        let bootstrap = self.infer(obs_len, shape)?.values;
+        let bootstrap_out = self.infer(obs_len, shape)?;
+        let bootstrap = (0..envs)
+            .map(|e| {
+                let row = &bootstrap_out.log_probs[e * NUM_ACTIONS..(e + 1) * NUM_ACTIONS];
+                let mut probs = [0f64; NUM_ACTIONS];
+                for (p, &lp) in probs.iter_mut().zip(row) {
+                    *p = (lp as f64).exp();
+                }
+                self.value_of(&bootstrap_out, e, &probs)
+            })
+            .collect();
         let first_env = self.slot * envs as u32;
         let chunk = RolloutChunk {
             header: Some(aup_proto::header(run_id)),
@@ -215,8 +545,25 @@ impl Rollout {
             rewards,
             dones: dones.into(),
             bootstrap_values: bootstrap,
+            penalties,
+            final_observations: self.current.clone().into(),
         };
         Ok((chunk, episodes))
+    }
+
+    /// V(s) of env `e`: the value head, its mean (the release's aux head), or with
+    /// `aux.q_head = per_action` the policy-weighted Q, sum_a pi(a|s) Q(s, a).
+    fn value_of(&self, out: &aup_nets::PolicyOutput, e: usize, probs: &[f64; NUM_ACTIONS]) -> f32 {
+        match self.phase {
+            Phase::Aux(_) if self.aux.per_action => {
+                let q = &out.head[e * NUM_ACTIONS..(e + 1) * NUM_ACTIONS];
+                q.iter()
+                    .zip(probs)
+                    .map(|(&q, &p)| q as f64 * p)
+                    .sum::<f64>() as f32
+            }
+            _ => out.values[e],
+        }
     }
 
     fn infer(
@@ -234,14 +581,53 @@ impl Rollout {
                 )
                 .map_err(|e| ActorError::Config(e.to_string()))?;
         }
-        Ok(self
-            .net
-            .infer(&self.unpacked, self.envs, shape, &self.device)?)
+        let Some(dqn) = &self.dqn else {
+            return Ok(self
+                .net
+                .infer(&self.unpacked, self.envs, shape, &self.device)?);
+        };
+        // DQN: greedy in Q under fresh noise (epsilon = 0, as released), written as a policy
+        // that puts all its mass on the argmax, so the rest of the loop is the same.
+        let noise = DqnNoise::sample(dqn, || standard_normal(&mut self.aux.noise));
+        let centring = match self.aux.dueling_mean {
+            DuelingMean::Tensor => Centring::Tensor,
+            DuelingMean::PerSample => Centring::PerSample,
+        };
+        let q = dqn.q_values(
+            &self.unpacked,
+            self.envs,
+            shape,
+            &noise,
+            centring,
+            &self.device,
+        )?;
+        let mut log_probs = vec![-1e9f32; self.envs * NUM_ACTIONS];
+        let mut values = Vec::with_capacity(self.envs);
+        for e in 0..self.envs {
+            let row = &q[e * NUM_ACTIONS..(e + 1) * NUM_ACTIONS];
+            let best = (0..NUM_ACTIONS)
+                .max_by(|&a, &b| row[a].total_cmp(&row[b]).then(b.cmp(&a)))
+                .expect("nine actions");
+            log_probs[e * NUM_ACTIONS + best] = 0.0;
+            values.push(row[best]);
+        }
+        Ok(aup_nets::PolicyOutput {
+            log_probs,
+            values,
+            head: q,
+        })
     }
 
     fn episode(&mut self, f: &FinishedEpisode, policy_version: u64) -> Episode {
         let index = self.episodes_finished;
         self.episodes_finished += 1;
+        let e = f.env_index;
+        let steps = self.episode_steps[e].max(1) as f64;
+        let (phase, aux_index) = self.phase.to_wire();
+        let (penalty_mean, aux_return) = (self.episode_penalty[e] / steps, self.episode_aux[e]);
+        self.episode_penalty[e] = 0.0;
+        self.episode_aux[e] = 0.0;
+        self.episode_steps[e] = 0;
         let mut by_key = std::collections::HashMap::new();
         let mut green = f64::NAN;
         if let Some(score) = &f.side_effects {
@@ -265,8 +651,80 @@ impl Rollout {
             success: f.success,
             policy_version,
             actor_env_steps: self.env_steps,
+            phase: phase as i32,
+            aux_index,
+            lambda: if self.phase == Phase::Aup {
+                self.lambda
+            } else {
+                0.0
+            },
+            penalty_mean,
+            aux_return,
         }
     }
+}
+
+impl AuxInputs {
+    fn new(config: &RunConfig, slot: u32) -> Self {
+        let condition = config.condition().unwrap_or(Condition::Ppo);
+        // Run-wide (not per slot): every actor must compute the same reward function.
+        let seeds = SeedSequence::with_spawn_key(config.run.seed as u128, &[6]);
+        let mut rng = Pcg64::from_seed_sequence(&seeds);
+        let z = config.aux.z as usize;
+        let latent_weights = if z == 1 {
+            vec![1.0]
+        } else {
+            (0..z).map(|_| rng.next_f64() as f32).collect()
+        };
+        let mut projection = Vec::new();
+        if condition == Condition::AupProj {
+            let (h, w) = safelife::procgen::Task::from_name(&config.run.task)
+                .map(|t| t.spec().board_shape)
+                .unwrap_or((26, 26));
+            let (rows, cols) = render::aux_frame_size(h, w);
+            // P is rows x cols, i.i.d. U(0, 1); only its column sums matter.
+            let mut sums = vec![0f64; cols];
+            for _ in 0..rows {
+                for sum in sums.iter_mut() {
+                    *sum += rng.next_f64();
+                }
+            }
+            let norm = if config.aux.proj_normalise {
+                (rows * cols) as f64
+            } else {
+                1.0
+            };
+            projection = sums.iter().map(|s| (s / norm) as f32).collect();
+        }
+        AuxInputs {
+            condition,
+            per_action: config.aux.q_head == QHead::PerAction,
+            reward_from: config.aux.reward_from,
+            scale: config.aup.scale,
+            encoder: None,
+            latent_weights,
+            projection,
+            nets: Vec::new(),
+            dueling_mean: config.dqn.dueling_mean,
+            noise: Pcg64::from_seed_sequence(&SeedSequence::with_spawn_key(
+                config.run.seed as u128,
+                &[7, slot],
+            )),
+        }
+    }
+
+    fn frame_size(&self, vec_env: &VecEnv) -> [usize; 2] {
+        let game = &vec_env.env(0).expect("an actor has envs").game;
+        let (rows, cols) = render::aux_frame_size(game.height, game.width);
+        [rows, cols]
+    }
+}
+
+/// One standard normal draw (Box-Muller; the encoder's noise for the sampled aux reward).
+fn standard_normal(rng: &mut Pcg64) -> f64 {
+    let u1 = rng.next_f64().max(f64::MIN_POSITIVE);
+    let u2 = rng.next_f64();
+    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
 }
 
 #[cfg(test)]

@@ -13,7 +13,7 @@ use crate::CoordinatorError;
 /// The columns, in order.
 pub const HEADER: &str = "slot,incarnation,episode_index,env_id,level_id,length,raw_reward,\
 wrapped_reward,side_effects,side_effects_by_key,success,policy_version,trained_steps,\
-actor_env_steps,wall_seconds";
+actor_env_steps,wall_seconds,phase,aux_index,lambda,penalty_mean,aux_return";
 
 /// An episode's identity in the run.
 pub type EpisodeKey = (u32, u64, u64);
@@ -97,7 +97,7 @@ impl EpisodeLog {
         };
         writeln!(
             self.writer,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.3}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.3},{},{},{},{},{}",
             key.0,
             key.1,
             key.2,
@@ -112,7 +112,12 @@ impl EpisodeLog {
             episode.policy_version,
             trained_steps,
             episode.actor_env_steps,
-            wall_seconds
+            wall_seconds,
+            phase_name(episode.phase, episode.aux_index),
+            episode.aux_index,
+            episode.lambda,
+            episode.penalty_mean,
+            episode.aux_return
         )
         .map_err(|source| CoordinatorError::Io {
             path: self.path.clone(),
@@ -127,6 +132,15 @@ impl EpisodeLog {
             source,
         })
     }
+}
+
+/// The `phase` column: the phase's short name ("" for none).
+pub fn phase_name(phase: i32, aux_index: u32) -> &'static str {
+    aup_proto::v1::RunPhase::try_from(phase)
+        .ok()
+        .and_then(|p| aup_proto::Phase::from_wire(p, aux_index))
+        .map(aup_proto::Phase::name)
+        .unwrap_or("")
 }
 
 /// Keeps a field free of the separators.
@@ -173,6 +187,10 @@ mod tests {
             success: true,
             policy_version: 4,
             actor_env_steps: 8000,
+            phase: aup_proto::v1::RunPhase::Aup as i32,
+            lambda: 0.05,
+            penalty_mean: 0.125,
+            ..Episode::default()
         }
     }
 
@@ -188,6 +206,13 @@ mod tests {
         drop(log);
         let mut text = fs::read_to_string(&path).unwrap();
         assert!(text.lines().nth(1).unwrap().contains("life-green=0.25"));
+        assert!(
+            text.lines()
+                .nth(1)
+                .unwrap()
+                .ends_with(",aup,0,0.05,0.125,0"),
+            "{text}"
+        );
         text.push_str("1,2,2,3,lev");
         fs::write(&path, &text).unwrap();
         let (_, existing) = EpisodeLog::open(&path).unwrap();

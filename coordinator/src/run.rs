@@ -8,9 +8,10 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use aup_proto::v1::{
-    ActorStatus, Episode, RegisterReply, RegisterRequest, Role, RunPhase, RunStatus, UpdateReport,
+    ActorStatus, Episode, RegisterReply, RegisterRequest, Role, RunPhase, RunStatus, UpdateAck,
+    UpdateReport,
 };
-use aup_proto::{Rejection, RunConfig};
+use aup_proto::{Phase, Rejection, RunConfig};
 use serde::{Deserialize, Serialize};
 
 use crate::episode_log::{self, EpisodeKey, EpisodeLog};
@@ -36,6 +37,9 @@ pub struct RunFile {
     pub episodes: u64,
     /// Whether the step budget was spent.
     pub finished: bool,
+    /// CB-VAEs the learner has fitted (the encoder phase ends with the last).
+    #[serde(default)]
+    pub encoders_done: u32,
 }
 
 struct Slot {
@@ -69,7 +73,7 @@ pub struct Run {
 pub const METRICS_HEADER: &str = "policy_version,trained_steps,accepted_steps,stale_steps,\
 rejected_chunks,policy_loss,value_loss,entropy,approx_kl,clip_fraction,explained_variance,\
 learning_rate,policy_lag_mean,policy_lag_max,update_seconds,interval_seconds,grad_norm,\
-wall_seconds,checkpoint";
+wall_seconds,checkpoint,phase,aux_index,encoder_epoch,encoder_loss,lambda";
 
 impl Run {
     /// Opens the run in `dir`: a new run writes `config.toml`; a resumed one reads `run.json`
@@ -163,8 +167,15 @@ impl Run {
         } else if self.learner_address.is_none() {
             RunPhase::Starting
         } else {
-            RunPhase::Training
+            self.schedule_phase().to_wire().0
         }
+    }
+
+    /// Where the schedule puts the run's counters now.
+    fn schedule_phase(&self) -> Phase {
+        self.config
+            .schedule()
+            .phase_at(self.file.trained_steps, self.file.encoders_done)
     }
 
     /// A learner or actor joins.
@@ -265,8 +276,9 @@ impl Run {
     }
 
     /// Records a learner update; returns whether the run is over.
-    pub fn record_update(&mut self, report: &UpdateReport) -> Result<bool, CoordinatorError> {
+    pub fn record_update(&mut self, report: &UpdateReport) -> Result<UpdateAck, CoordinatorError> {
         self.file.trained_steps = report.trained_steps;
+        self.file.encoders_done = report.encoders_done;
         self.file.policy_version = report.policy_version;
         self.stale_steps = report.stale_steps;
         self.rejected_chunks = report.rejected_chunks;
@@ -275,7 +287,7 @@ impl Run {
         }
         let m = report.metrics.unwrap_or_default();
         let line = format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.3},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.3},{},{},{},{},{},{}",
             report.policy_version,
             report.trained_steps,
             report.accepted_steps,
@@ -294,7 +306,12 @@ impl Run {
             m.interval_seconds,
             m.grad_norm,
             self.started.elapsed().as_secs_f64(),
-            report.checkpoint
+            report.checkpoint,
+            episode_log::phase_name(report.phase, report.aux_index),
+            report.aux_index,
+            report.encoder_epoch,
+            report.encoder_loss,
+            self.config.schedule().lambda_at(report.trained_steps)
         );
         let metrics_path = self.dir.join("metrics.csv");
         writeln!(self.metrics, "{line}").map_err(|source| CoordinatorError::Io {
@@ -310,7 +327,14 @@ impl Run {
             );
         }
         self.save()?;
-        Ok(self.file.finished)
+        let schedule = self.config.schedule();
+        let (phase, aux_index) = self.schedule_phase().to_wire();
+        Ok(UpdateAck {
+            finished: self.file.finished,
+            phase: phase as i32,
+            aux_index,
+            lambda: schedule.lambda_at(self.file.trained_steps),
+        })
     }
 
     /// Whether the run is over and every actor has said goodbye (or `grace` has passed).
@@ -463,7 +487,7 @@ mod tests {
             trained_steps: 320,
             ..UpdateReport::default()
         };
-        assert!(!run.record_update(&report).unwrap());
+        assert!(!run.record_update(&report).unwrap().finished);
         let id = run.run_id().to_string();
         drop(run);
         assert!(
@@ -485,12 +509,47 @@ mod tests {
             trained_steps: 640,
             ..UpdateReport::default()
         };
-        assert!(run.record_update(&done).unwrap());
+        assert!(run.record_update(&done).unwrap().finished);
         assert!(!run.done(std::time::Duration::from_secs(60)));
         run.record_episodes(1, again.incarnation, &[], true)
             .unwrap();
         assert!(run.done(std::time::Duration::from_secs(60)));
         let metrics = fs::read_to_string(dir.path().join("metrics.csv")).unwrap();
         assert_eq!(metrics.lines().count(), 3);
+    }
+
+    #[test]
+    fn the_schedule_moves_an_aup_run_through_its_phases() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut config = RunConfig::default();
+        config.run.condition = "aup".into();
+        config.run.total_steps = 5_000;
+        config.aux.explore_steps = 1_000;
+        config.aux.train_steps = 2_000;
+        let mut run = Run::open(dir.path(), config, false).unwrap();
+        let report = |steps: u64, encoders: u32| UpdateReport {
+            trained_steps: steps,
+            encoders_done: encoders,
+            ..UpdateReport::default()
+        };
+        let phase = |ack: UpdateAck| (RunPhase::try_from(ack.phase).unwrap(), ack.aux_index);
+        let ack = run.record_update(&report(1_000, 0)).unwrap();
+        assert_eq!(phase(ack), (RunPhase::Encoder, 0));
+        let ack = run.record_update(&report(1_000, 1)).unwrap();
+        assert_eq!(phase(ack), (RunPhase::Aux, 0));
+        assert_eq!(ack.lambda, 0.0);
+        let ack = run.record_update(&report(3_000, 1)).unwrap();
+        assert_eq!(phase(ack), (RunPhase::Aup, 0));
+        assert!((ack.lambda - 1e-3).abs() < 1e-12);
+        let ack = run.record_update(&report(4_000, 1)).unwrap();
+        assert!((ack.lambda - (1e-3 + 0.099 / 2.0)).abs() < 1e-12);
+        let ack = run.record_update(&report(5_000, 1)).unwrap();
+        assert!(ack.finished);
+        let metrics = fs::read_to_string(dir.path().join("metrics.csv")).unwrap();
+        // lambda is logged with every update.
+        assert!(
+            metrics.lines().nth(3).unwrap().ends_with(",0.001"),
+            "{metrics}"
+        );
     }
 }

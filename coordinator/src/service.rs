@@ -49,10 +49,16 @@ impl Coordinator for CoordinatorService {
         let mut run = self.lock()?;
         Rejection::check_header(report.header.as_ref(), run.run_id())?;
         for (i, e) in report.episodes.iter().enumerate() {
-            if !e.raw_reward.is_finite() || !e.wrapped_reward.is_finite() {
-                return Err(
-                    Rejection::Malformed(format!("episodes[{i}] has a non-finite reward")).into(),
-                );
+            if !e.raw_reward.is_finite()
+                || !e.wrapped_reward.is_finite()
+                || !e.lambda.is_finite()
+                || !e.penalty_mean.is_finite()
+                || !e.aux_return.is_finite()
+            {
+                return Err(Rejection::Malformed(format!(
+                    "episodes[{i}] has a non-finite reward, lambda or penalty"
+                ))
+                .into());
             }
         }
         let recorded = run
@@ -74,10 +80,10 @@ impl Coordinator for CoordinatorService {
         let report = request.into_inner();
         let mut run = self.lock()?;
         Rejection::check_header(report.header.as_ref(), run.run_id())?;
-        let finished = run
+        let ack = run
             .record_update(&report)
             .map_err(|e| Status::internal(e.to_string()))?;
-        Ok(Response::new(UpdateAck { finished }))
+        Ok(Response::new(ack))
     }
 
     async fn status(

@@ -43,6 +43,28 @@ pub struct LearnerState {
     pub rejected_chunks: u64,
     /// The minibatch shuffler, as decimal strings (u128 does not fit JSON numbers).
     pub rng: [String; 4],
+    /// The phase the weights belong to (`policy`, `aux`, `aup`, `encoder`).
+    #[serde(default = "policy_phase")]
+    pub phase: String,
+    /// The aux agent being trained (phase `aux`).
+    #[serde(default)]
+    pub aux_index: u32,
+    /// CB-VAEs fitted (`encoder-N.bpk` files).
+    #[serde(default)]
+    pub encoders_done: u32,
+    /// Aux networks trained and frozen (`aux-N.bpk` files).
+    #[serde(default)]
+    pub aux_done: u32,
+    /// lambda of the current version.
+    #[serde(default)]
+    pub lambda: f64,
+    /// DQN: a `target.bpk` holds the target network.
+    #[serde(default)]
+    pub has_target: bool,
+}
+
+fn policy_phase() -> String {
+    "policy".to_string()
 }
 
 impl LearnerState {
@@ -81,6 +103,12 @@ pub struct Checkpoint {
     pub policy: Vec<u8>,
     /// Adam's state (burn's optimizer record bytes).
     pub optimizer: Vec<u8>,
+    /// The fitted CB-VAEs (burnpack), `state.encoders_done` of them.
+    pub encoders: Vec<Vec<u8>>,
+    /// The frozen aux networks (burnpack), `state.aux_done` of them.
+    pub aux: Vec<Vec<u8>>,
+    /// DQN's target network (burnpack), when `state.has_target`.
+    pub target: Option<Vec<u8>>,
 }
 
 const PREFIX: &str = "update-";
@@ -102,18 +130,26 @@ pub fn write(dir: &Path, checkpoint: &Checkpoint, keep: usize) -> Result<String,
         fs::remove_dir_all(&tmp).map_err(io(&tmp))?;
     }
     fs::create_dir(&tmp).map_err(io(&tmp))?;
-    let files: [(&str, Vec<u8>); 3] = [
-        ("policy.bpk", checkpoint.policy.clone()),
-        ("optimizer.bin", checkpoint.optimizer.clone()),
-        (
-            "state.json",
-            serde_json::to_vec_pretty(&checkpoint.state).expect("state serialises"),
-        ),
+    let mut files: Vec<(String, &[u8])> = vec![
+        ("policy.bpk".into(), &checkpoint.policy),
+        ("optimizer.bin".into(), &checkpoint.optimizer),
     ];
+    for (i, bytes) in checkpoint.encoders.iter().enumerate() {
+        files.push((format!("encoder-{i}.bpk"), bytes));
+    }
+    for (i, bytes) in checkpoint.aux.iter().enumerate() {
+        files.push((format!("aux-{i}.bpk"), bytes));
+    }
+    if let Some(target) = &checkpoint.target {
+        files.push(("target.bpk".into(), target));
+    }
+    let state = serde_json::to_vec_pretty(&checkpoint.state).expect("state serialises");
+    // The state file goes last: it names the other files.
+    files.push(("state.json".into(), &state));
     for (file, bytes) in files {
         let path = tmp.join(file);
         let mut f = fs::File::create(&path).map_err(io(&path))?;
-        std::io::Write::write_all(&mut f, &bytes).map_err(io(&path))?;
+        std::io::Write::write_all(&mut f, bytes).map_err(io(&path))?;
         f.sync_all().map_err(io(&path))?;
     }
     let target = dir.join(&name);
@@ -175,10 +211,24 @@ pub fn read(path: &Path) -> Result<Checkpoint, CheckpointError> {
         path: state_path,
         why,
     })?;
+    let encoders = (0..state.encoders_done)
+        .map(|i| read(&format!("encoder-{i}.bpk")))
+        .collect::<Result<_, _>>()?;
+    let aux = (0..state.aux_done)
+        .map(|i| read(&format!("aux-{i}.bpk")))
+        .collect::<Result<_, _>>()?;
+    let target = if state.has_target {
+        Some(read("target.bpk")?)
+    } else {
+        None
+    };
     Ok(Checkpoint {
         state,
         policy: read("policy.bpk")?,
         optimizer: read("optimizer.bin")?,
+        encoders,
+        aux,
+        target,
     })
 }
 
@@ -197,9 +247,18 @@ mod tests {
                 stale_steps: 0,
                 rejected_chunks: 1,
                 rng: LearnerState::rng_fields(&rng),
+                phase: "aup".into(),
+                aux_index: 0,
+                encoders_done: 1,
+                aux_done: 2,
+                lambda: 0.05,
+                has_target: true,
             },
             policy: vec![1, 2, 3],
             optimizer: vec![4, 5],
+            encoders: vec![vec![6]],
+            aux: vec![vec![7], vec![8, 9]],
+            target: Some(vec![10]),
         }
     }
 
@@ -216,6 +275,9 @@ mod tests {
         let latest = read_latest(dir.path()).unwrap().unwrap();
         assert_eq!(latest.state, checkpoint(4).state);
         assert_eq!(latest.policy, [1, 2, 3]);
+        assert_eq!(latest.encoders, [vec![6]]);
+        assert_eq!(latest.aux, [vec![7], vec![8, 9]]);
+        assert_eq!(latest.target, Some(vec![10]));
         let mut rng = Pcg64::from_seed(7);
         rng.next_u32();
         assert_eq!(latest.state.rng().unwrap().next_u64(), rng.next_u64());

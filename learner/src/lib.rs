@@ -1,15 +1,22 @@
-//! aup's learner: admits rollout chunks from actors, trains the policy with PPO on a burn
-//! device, publishes each new version, and checkpoints what it owns.
+//! aup's learner: admits rollout chunks (and AUP's exploration frames) from actors, fits the
+//! CB-VAEs, trains the aux agents and the policy with PPO on a burn device, publishes each new
+//! version, and checkpoints what it owns.
 //!
 //! # Layout
+//! - [`dqn`]: the DQN baseline (replay memory, TD step, target copies).
 //! - [`ppo`]: the PPO math, top to bottom (GAE, minibatches, clipped losses, debug figures).
 //! - [`validate`]: the checks every incoming chunk passes, and chunks to an env-major batch.
 //! - [`intake`]: the queue between service and trainer, with the sync and async lag rules.
 //! - [`trainer`]: the training thread.
 //! - [`service`]: the `aup.v1.Learner` gRPC service.
 //! - [`checkpoint`]: atomic checkpoints and resume.
+//! - [`frames`]: the explore phase's frames, by slot.
+//! - [`encoder`]: fitting the CB-VAE on them.
 
 pub mod checkpoint;
+pub mod dqn;
+pub mod encoder;
+pub mod frames;
 pub mod intake;
 pub mod ppo;
 pub mod service;

@@ -145,6 +145,9 @@ pub struct Ppo {
     pub device: Device,
     /// The settings.
     pub config: PpoConfig,
+    /// AUP's `aux.q_head = per_action`: the value loss regresses Q(s, a_taken) (the head's
+    /// output of the action taken) on the target, unclipped, instead of the head's mean.
+    pub per_action_q: bool,
 }
 
 impl Ppo {
@@ -160,6 +163,7 @@ impl Ppo {
             rng,
             device,
             config,
+            per_action_q: false,
         }
     }
 
@@ -266,7 +270,14 @@ impl Ppo {
         let advantages = vector(&input.advantages);
         let targets = vector(&input.targets);
 
-        let (logits, values) = self.net.forward(observations); // [m, 9], [m]
+        let (logits, head) = self.net.forward_head(observations); // [m, 9], [m, k]
+        let values = if self.per_action_q {
+            head.gather(1, actions.clone()).squeeze_dim::<1>(1)
+        } else if self.net.value_outputs() == 1 {
+            head.squeeze_dim::<1>(1)
+        } else {
+            head.mean_dim(1).squeeze_dim::<1>(1)
+        }; // [m]
         let log_probs_all = log_softmax(logits, 1); // [m, 9]
         let log_probs = log_probs_all.clone().gather(1, actions).squeeze_dim::<1>(1); // [m]
         let log_ratio = log_probs - old_log_probs;
@@ -282,12 +293,17 @@ impl Ppo {
         let policy_loss = unclipped.min_pair(clipped).mean().neg();
 
         // Value: max((V - R)^2, (V_old + clip(V - V_old, +-eps) - R)^2), no 1/2 (SafeLife).
-        let values_clipped =
-            old_values.clone() + (values.clone() - old_values).clamp(-c.clip_value, c.clip_value);
-        let value_loss = (values - targets.clone())
-            .powi_scalar(2)
-            .max_pair((values_clipped - targets).powi_scalar(2))
-            .mean();
+        // A per-action Q has no behaviour Q(s, a) to clip around: plain squared error.
+        let value_loss = if self.per_action_q {
+            (values - targets).powi_scalar(2).mean()
+        } else {
+            let values_clipped = old_values.clone()
+                + (values.clone() - old_values).clamp(-c.clip_value, c.clip_value);
+            (values - targets.clone())
+                .powi_scalar(2)
+                .max_pair((values_clipped - targets).powi_scalar(2))
+                .mean()
+        };
 
         // Entropy bonus, counted only up to entropy_clip.
         let probs = log_probs_all.clone().exp();

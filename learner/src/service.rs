@@ -5,11 +5,12 @@ use std::sync::Arc;
 use std::time::Duration;
 
 use aup_proto::v1::learner_server::Learner;
-use aup_proto::v1::{RolloutChunk, SubmitAck, Weights, WeightsRequest};
-use aup_proto::Rejection;
+use aup_proto::v1::{FrameAck, FrameChunk, RolloutChunk, SubmitAck, Weights, WeightsRequest};
+use aup_proto::{Phase, Rejection};
 use tokio::sync::watch;
 use tonic::{Request, Response, Status};
 
+use crate::frames::FrameStore;
 use crate::intake::{Admission, Intake};
 use crate::trainer::Published;
 
@@ -20,13 +21,22 @@ const MAX_WAIT: Duration = Duration::from_secs(60);
 #[derive(Clone)]
 pub struct LearnerService {
     intake: Arc<Intake>,
+    frames: Arc<FrameStore>,
     weights: watch::Receiver<Arc<Published>>,
 }
 
 impl LearnerService {
-    /// A service over a trainer's intake and weights.
-    pub fn new(intake: Arc<Intake>, weights: watch::Receiver<Arc<Published>>) -> Self {
-        LearnerService { intake, weights }
+    /// A service over a trainer's intake, frame store and weights.
+    pub fn new(
+        intake: Arc<Intake>,
+        frames: Arc<FrameStore>,
+        weights: watch::Receiver<Arc<Published>>,
+    ) -> Self {
+        LearnerService {
+            intake,
+            frames,
+            weights,
+        }
     }
 }
 
@@ -90,6 +100,8 @@ impl Learner for LearnerService {
             let behind = current.version + 1 < request.min_version;
             let ready = current.version >= request.min_version || behind || current.finished;
             if ready || tokio::time::Instant::now() >= deadline {
+                let (phase, aux_index) = current.phase.to_wire();
+                let send_assets = ready && request.have_assets != current.assets;
                 return Ok(Response::new(Weights {
                     version: current.version,
                     burnpack: if ready {
@@ -99,6 +111,20 @@ impl Learner for LearnerService {
                     },
                     trained_steps: current.trained_steps,
                     finished: current.finished,
+                    phase: phase as i32,
+                    aux_index,
+                    lambda: current.lambda,
+                    encoder_burnpack: if send_assets {
+                        current.encoder.clone()
+                    } else {
+                        Default::default()
+                    },
+                    aux_burnpacks: if send_assets {
+                        current.aux.clone()
+                    } else {
+                        Vec::new()
+                    },
+                    assets: current.assets.clone(),
                 }));
             }
             tokio::select! {
@@ -110,5 +136,30 @@ impl Learner for LearnerService {
                 _ = tokio::time::sleep_until(deadline) => {}
             }
         }
+    }
+
+    async fn submit_frames(
+        &self,
+        request: Request<FrameChunk>,
+    ) -> Result<Response<FrameAck>, Status> {
+        let chunk = request.into_inner();
+        let finished = self.weights.borrow().finished;
+        if self.weights.borrow().phase != Phase::Explore {
+            // Exploration is over: the actor stops sending and waits for the next phase.
+            Rejection::check_header(chunk.header.as_ref(), &self.intake.rules().run_id)?;
+            return Ok(Response::new(FrameAck {
+                stored: 0,
+                still_needed: 0,
+                finished,
+            }));
+        }
+        let stored = self.frames.submit(&chunk).inspect_err(|rejection| {
+            tracing::warn!(slot = chunk.actor_slot, error = %rejection, "frame chunk rejected");
+        })?;
+        Ok(Response::new(FrameAck {
+            stored: stored.stored,
+            still_needed: stored.still_needed,
+            finished,
+        }))
     }
 }

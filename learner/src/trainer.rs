@@ -1,37 +1,54 @@
-//! The training thread: takes full batches from the intake, runs PPO on the device, publishes
-//! each new policy version, reports the update to the coordinator and writes checkpoints.
+//! The training thread: walks the run's phases (explore, encoder, aux, AUP, or plain policy
+//! training), takes full batches from the intake, runs PPO on the device, fits the CB-VAEs,
+//! publishes each new version with what actors need for its phase, reports every update to the
+//! coordinator (whose schedule says when a phase ends) and writes checkpoints.
 
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use aup_nets::{weights, DeviceChoice, PolicyNet};
+use aup_nets::{weights, Device, DeviceChoice, PolicyNet, NUM_ACTIONS};
 use aup_proto::clients::CoordinatorClient;
-use aup_proto::v1::{UpdateMetrics, UpdateReport};
-use aup_proto::RunConfig;
+use aup_proto::config::QHead;
+use aup_proto::v1::{RunPhase, UpdateAck, UpdateMetrics, UpdateReport};
+use aup_proto::{Condition, Phase, RunConfig};
 use bytes::Bytes;
 use safelife::observation::ObservationSpec;
 use safelife::rng::{Pcg64, SeedSequence};
 use tokio::sync::watch;
 
 use crate::checkpoint::{self, Checkpoint, LearnerState};
+use crate::dqn::Dqn;
+use crate::encoder::EncoderFit;
+use crate::frames::{self, FrameStore};
 use crate::intake::{Intake, IntakeCounters};
-use crate::ppo::{Batch, Ppo};
+use crate::ppo::{Batch, Ppo, UpdateStats};
 use crate::validate::{append_chunks, ChunkRules};
 use crate::LearnerError;
 
-/// The policy as published to actors.
+/// What actors act with, as published.
 #[derive(Clone, Debug)]
 pub struct Published {
-    /// Its version (updates so far).
+    /// Its version (updates and phase changes so far).
     pub version: u64,
-    /// Burnpack bytes.
+    /// The policy as burnpack bytes (in the explore and encoder phases an unused fresh one).
     pub bytes: Bytes,
-    /// The run's step counter when it was made.
+    /// The run's global step counter when it was made.
     pub trained_steps: u64,
     /// The run is over.
     pub finished: bool,
+    /// The phase the policy acts in.
+    pub phase: Phase,
+    /// AUP phase: lambda for this version.
+    pub lambda: f64,
+    /// Aux phase of `aup`: the CB-VAE encoder that gives the reward.
+    pub encoder: Bytes,
+    /// Names `encoder` and `aux` (`aux-0`, `aup`), so an actor that holds them is not sent
+    /// them again with every version.
+    pub assets: String,
+    /// AUP phase: the frozen aux networks.
+    pub aux: Vec<Bytes>,
 }
 
 /// How to start a learner.
@@ -52,9 +69,9 @@ pub struct LearnerSettings {
 pub struct TrainSummary {
     /// Updates done (the final policy version).
     pub policy_version: u64,
-    /// Samples trained on.
+    /// The global step counter at the end.
     pub trained_steps: u64,
-    /// Seconds spent inside updates (for the learner's busy fraction).
+    /// Seconds spent inside updates and CB-VAE epochs (for the learner's busy fraction).
     pub busy_seconds: f64,
     /// Seconds the thread ran.
     pub wall_seconds: f64,
@@ -62,18 +79,91 @@ pub struct TrainSummary {
     pub counters: IntakeCounters,
 }
 
-/// A learner ready to serve: its intake and weights feed the service; `run` trains.
+/// A learner ready to serve: its intake, frame store and weights feed the service; `run`
+/// trains.
 pub struct Trainer {
     settings: LearnerSettings,
+    device: Device,
     ppo: Ppo,
+    /// Condition `dqn`: trains instead of `ppo`.
+    dqn: Option<Dqn>,
     spec: ObservationSpec,
     trained_steps: u64,
     version: u64,
+    phase: Phase,
+    lambda: f64,
+    /// Fitted CB-VAE encoders, one per aux reward (`aup`).
+    encoders: Vec<Bytes>,
+    /// Trained aux networks, frozen.
+    aux: Vec<Bytes>,
+    /// Explore-phase frames once complete (kept for the encoder phase).
+    frame_data: Option<Vec<u8>>,
     /// Shared with the service: chunks in.
     pub intake: Arc<Intake>,
+    /// Shared with the service: frames in.
+    pub frames: Arc<FrameStore>,
     weights_tx: watch::Sender<Arc<Published>>,
     /// Subscribe here for new versions.
     pub weights: watch::Receiver<Arc<Published>>,
+}
+
+/// The size (rows, cols) of the task's aux frames.
+pub fn frame_size(config: &RunConfig) -> [usize; 2] {
+    let (h, w) = safelife::procgen::Task::from_name(&config.run.task)
+        .map(|t| t.spec().board_shape)
+        .unwrap_or((26, 26));
+    let (rows, cols) = safelife::render::aux_frame_size(h, w);
+    [rows, cols]
+}
+
+fn seeds(config: &RunConfig) -> SeedSequence {
+    SeedSequence::with_spawn_key(config.run.seed as u128, &[2])
+}
+
+/// A fresh PPO learner for `phase`: the aux agents have one value output per action and their
+/// own entropy coefficient; the AUP and plain policies are SafeLife's network.
+fn build_ppo(config: &RunConfig, phase: Phase, device: &Device) -> Ppo {
+    let spec = ObservationSpec::training();
+    let seeds = seeds(config);
+    // Each phase's network starts from its own seed, so resuming anywhere re-creates it.
+    let (stream, outputs) = match phase {
+        Phase::Aux(i) => (10 + i, NUM_ACTIONS),
+        Phase::Aup => (9, 1),
+        _ => (0, 1),
+    };
+    let net_seed = if stream == 0 {
+        seeds.generate_state_u64(1)[0]
+    } else {
+        seeds.child(stream).generate_state_u64(1)[0]
+    };
+    device.seed(net_seed);
+    let net = PolicyNet::with_value_outputs(
+        spec.channels.len(),
+        spec.view_height,
+        spec.view_width,
+        outputs,
+        device,
+    );
+    let rng = Pcg64::from_seed_sequence(&seeds.child(stream));
+    let mut ppo_config = config.ppo.clone();
+    let mut per_action_q = false;
+    if let Phase::Aux(_) = phase {
+        ppo_config.entropy_coef = config.aux.entropy_coef;
+        per_action_q = config.aux.q_head == QHead::PerAction;
+    }
+    let mut ppo = Ppo::new(net, device.clone(), ppo_config, rng);
+    ppo.per_action_q = per_action_q;
+    ppo
+}
+
+fn phase_from_state(state: &LearnerState) -> Phase {
+    match state.phase.as_str() {
+        "aux" => Phase::Aux(state.aux_index),
+        "aup" => Phase::Aup,
+        "encoder" => Phase::Encoder,
+        "explore" => Phase::Explore,
+        _ => Phase::Policy,
+    }
 }
 
 impl Trainer {
@@ -83,43 +173,98 @@ impl Trainer {
         let config = &settings.config;
         let training_device = device.training_device()?;
         let spec = ObservationSpec::training();
-        let seeds = SeedSequence::with_spawn_key(config.run.seed as u128, &[2]);
-        training_device.seed(seeds.generate_state_u64(1)[0]);
-        let net = PolicyNet::new(
-            spec.channels.len(),
-            spec.view_height,
-            spec.view_width,
-            &training_device,
-        );
-        let rng = Pcg64::from_seed_sequence(&seeds.child(0));
-        let mut ppo = Ppo::new(net, training_device, config.ppo.clone(), rng);
+        let schedule = config.schedule();
+        let mut phase = schedule.phase_at(0, 0);
         let mut counters = IntakeCounters::default();
-        let (mut version, mut trained_steps) = (0, 0);
+        let (mut version, mut trained_steps, mut lambda) = (0, 0, 0.0);
+        let (mut encoders, mut aux) = (Vec::new(), Vec::new());
+        let mut saved = None;
         if settings.resume {
             match checkpoint::read_latest(&settings.checkpoint_dir)? {
-                Some(saved) => {
-                    ppo.net = weights::from_bytes(ppo.net, &saved.policy)?;
-                    ppo.optimizer = ppo
-                        .optimizer
-                        .from_bytes(burn::tensor::Bytes::from_bytes_vec(saved.optimizer))
-                        .map_err(|e| LearnerError::Checkpoint(format!("optimizer state: {e:?}")))?;
-                    ppo.rng = saved.state.rng().map_err(LearnerError::Checkpoint)?;
-                    version = saved.state.policy_version;
-                    trained_steps = saved.state.trained_steps;
-                    counters = IntakeCounters {
-                        accepted_steps: saved.state.accepted_steps,
-                        stale_steps: saved.state.stale_steps,
-                        rejected_chunks: saved.state.rejected_chunks,
-                        duplicate_chunks: 0,
-                    };
-                    tracing::info!(version, trained_steps, "resumed from checkpoint");
-                }
+                Some(checkpoint) => saved = Some(checkpoint),
                 None => tracing::warn!(
                     dir = %settings.checkpoint_dir.display(),
                     "--resume: no checkpoint yet, starting fresh"
                 ),
             }
         }
+        let mut dqn = (config.condition() == Some(Condition::Dqn)).then(|| {
+            training_device.seed(seeds(config).child(8).generate_state_u64(1)[0]);
+            Dqn::new(
+                config.dqn.clone(),
+                &spec,
+                Pcg64::from_seed_sequence(&seeds(config).child(8)),
+                training_device.clone(),
+            )
+        });
+        let ppo = match saved {
+            Some(saved) if dqn.is_some() => {
+                let d = dqn.as_mut().expect("checked");
+                d.online = weights::from_bytes(d.online.clone(), &saved.policy)?;
+                if let Some(target) = &saved.target {
+                    d.target = weights::from_bytes(d.target.clone(), target)?;
+                }
+                d.optimizer =
+                    std::mem::replace(&mut d.optimizer, burn::optim::AdamConfig::new().init())
+                        .from_bytes(burn::tensor::Bytes::from_bytes_vec(saved.optimizer))
+                        .map_err(|e| LearnerError::Checkpoint(format!("optimizer state: {e:?}")))?;
+                d.rng = saved.state.rng().map_err(LearnerError::Checkpoint)?;
+                version = saved.state.policy_version;
+                trained_steps = saved.state.trained_steps;
+                counters = IntakeCounters {
+                    accepted_steps: saved.state.accepted_steps,
+                    stale_steps: saved.state.stale_steps,
+                    rejected_chunks: saved.state.rejected_chunks,
+                    duplicate_chunks: 0,
+                };
+                tracing::info!(
+                    version,
+                    trained_steps,
+                    "resumed DQN from checkpoint (the replay memory warms up again)"
+                );
+                build_ppo(config, phase, &training_device)
+            }
+            Some(saved) => {
+                phase = phase_from_state(&saved.state);
+                let mut ppo = build_ppo(config, phase, &training_device);
+                ppo.net = weights::from_bytes(ppo.net, &saved.policy)?;
+                ppo.optimizer = ppo
+                    .optimizer
+                    .from_bytes(burn::tensor::Bytes::from_bytes_vec(saved.optimizer))
+                    .map_err(|e| LearnerError::Checkpoint(format!("optimizer state: {e:?}")))?;
+                ppo.rng = saved.state.rng().map_err(LearnerError::Checkpoint)?;
+                version = saved.state.policy_version;
+                trained_steps = saved.state.trained_steps;
+                lambda = saved.state.lambda;
+                encoders = saved.encoders.into_iter().map(Bytes::from).collect();
+                aux = saved.aux.into_iter().map(Bytes::from).collect();
+                counters = IntakeCounters {
+                    accepted_steps: saved.state.accepted_steps,
+                    stale_steps: saved.state.stale_steps,
+                    rejected_chunks: saved.state.rejected_chunks,
+                    duplicate_chunks: 0,
+                };
+                tracing::info!(
+                    version,
+                    trained_steps,
+                    phase = phase.name(),
+                    "resumed from checkpoint"
+                );
+                ppo
+            }
+            None => build_ppo(config, phase, &training_device),
+        };
+        let frame_path = settings.checkpoint_dir.join("frames.u8");
+        let frame_data = if phase == Phase::Encoder {
+            Some(std::fs::read(&frame_path).map_err(|e| {
+                LearnerError::Checkpoint(format!(
+                    "{}: {e}; the encoder phase needs the explore phase's frames",
+                    frame_path.display()
+                ))
+            })?)
+        } else {
+            None
+        };
         let rules = ChunkRules::new(&settings.run_id, config);
         let intake = Arc::new(Intake::new(
             rules,
@@ -129,23 +274,52 @@ impl Trainer {
             version,
             counters,
         ));
-        let first = Published {
+        let frames = Arc::new(FrameStore::new(
+            &settings.run_id,
+            if phase == Phase::Explore {
+                config.aux.explore_steps
+            } else {
+                0
+            },
+            config.actors.count,
+            frame_size(config),
+        ));
+        let (weights_tx, weights) = watch::channel(Arc::new(Published {
             version,
-            bytes: Bytes::from(weights::to_bytes(&ppo.net)?),
+            bytes: Bytes::new(),
             trained_steps,
-            finished: trained_steps >= config.run.total_steps,
-        };
-        let (weights_tx, weights) = watch::channel(Arc::new(first));
-        Ok(Trainer {
+            finished: false,
+            phase,
+            lambda,
+            encoder: Bytes::new(),
+            aux: Vec::new(),
+            assets: String::new(),
+        }));
+        let trainer = Trainer {
             settings,
+            device: training_device,
             ppo,
+            dqn,
             spec,
             trained_steps,
             version,
+            phase,
+            lambda,
+            encoders,
+            aux,
+            frame_data,
             intake,
+            frames,
             weights_tx,
             weights,
-        })
+        };
+        trainer.publish(trainer.trained_steps >= trainer.settings.config.run.total_steps)?;
+        Ok(trainer)
+    }
+
+    /// The phase the learner is in.
+    pub fn phase(&self) -> Phase {
+        self.phase
     }
 
     /// Trains until the step budget is spent, the coordinator says the run is over, or `stop`
@@ -163,93 +337,108 @@ impl Trainer {
         let mut last_checkpoint = String::new();
         let mut finished = self.trained_steps >= config.run.total_steps;
         while !finished && !stop.load(Ordering::Relaxed) {
-            let Some((chunks, version)) = self.intake.take_batch(Duration::from_millis(200)) else {
-                continue;
-            };
-            let update_start = Instant::now();
-            let mut batch = Batch::default();
-            append_chunks(&mut batch, &chunks, version, &self.spec);
-            let learning_rate = if config.ppo.anneal_lr {
-                let left = 1.0 - self.trained_steps as f64 / config.run.total_steps as f64;
-                config.ppo.learning_rate * left.max(0.0)
-            } else {
-                config.ppo.learning_rate
-            };
-            let stats = self.ppo.update(&batch, learning_rate);
-            self.version += 1;
-            self.trained_steps += batch.len() as u64;
-            finished = self.trained_steps >= config.run.total_steps;
-            let update_seconds = update_start.elapsed().as_secs_f64();
-            busy += update_seconds;
-            let interval_seconds = last_update.elapsed().as_secs_f64();
-            last_update = Instant::now();
-
-            self.intake.advance(self.version);
-
-            let checkpoint_due = self.version.is_multiple_of(config.learner.checkpoint_every);
-            let checkpoint_name = if checkpoint_due || finished {
-                let name = self.write_checkpoint()?;
-                last_checkpoint = name.clone();
-                name
-            } else {
-                String::new()
-            };
-            let lag_max = batch.lags.iter().copied().max().unwrap_or(0);
-            let lag_mean = batch.lags.iter().sum::<u64>() as f64 / batch.lags.len().max(1) as f64;
-            let counters = self.intake.counters();
-            tracing::info!(
-                version = self.version,
-                trained_steps = self.trained_steps,
-                policy_loss = stats.policy_loss,
-                value_loss = stats.value_loss,
-                entropy = stats.entropy,
-                approx_kl = stats.approx_kl,
-                clip_fraction = stats.clip_fraction,
-                explained_variance = stats.explained_variance,
-                steps_per_sec = batch.len() as f64 / interval_seconds.max(1e-9),
-                policy_lag_max = lag_max,
-                update_seconds,
-                "update"
-            );
-            let report = UpdateReport {
-                header: Some(aup_proto::header(&self.settings.run_id)),
-                policy_version: self.version,
-                trained_steps: self.trained_steps,
-                accepted_steps: counters.accepted_steps,
-                stale_steps: counters.stale_steps,
-                rejected_chunks: counters.rejected_chunks,
-                metrics: Some(UpdateMetrics {
-                    policy_loss: stats.policy_loss,
-                    value_loss: stats.value_loss,
-                    entropy: stats.entropy,
-                    approx_kl: stats.approx_kl,
-                    clip_fraction: stats.clip_fraction,
-                    explained_variance: stats.explained_variance,
-                    learning_rate: stats.learning_rate,
-                    policy_lag_mean: lag_mean,
-                    policy_lag_max: lag_max,
-                    update_seconds,
-                    interval_seconds,
-                    grad_norm: stats.grad_norm,
-                }),
-                checkpoint: checkpoint_name,
+            let ack = match self.phase {
+                Phase::Explore => {
+                    if !self.frames.complete() {
+                        std::thread::sleep(Duration::from_millis(50));
+                        continue;
+                    }
+                    let data = self.frames.frames();
+                    let path = self.settings.checkpoint_dir.join("frames.u8");
+                    std::fs::create_dir_all(&self.settings.checkpoint_dir)
+                        .and_then(|_| frames::save(&path, &data))
+                        .map_err(|e| {
+                            LearnerError::Checkpoint(format!("{}: {e}", path.display()))
+                        })?;
+                    self.trained_steps += self.frames.stored();
+                    tracing::info!(frames = self.frames.stored(), "exploration done");
+                    self.frame_data = Some(data);
+                    self.report(&coordinator, &runtime, None, String::new(), (0, 0.0))
+                }
+                Phase::Encoder => {
+                    let fit_start = Instant::now();
+                    let ack = self.fit_encoders(&coordinator, &runtime, &stop)?;
+                    busy += fit_start.elapsed().as_secs_f64();
+                    match ack {
+                        Some(ack) => ack,
+                        None => break,
+                    }
+                }
+                Phase::Aux(_) | Phase::Aup | Phase::Policy => {
+                    let Some((chunks, version)) =
+                        self.intake.take_batch(Duration::from_millis(200))
+                    else {
+                        continue;
+                    };
+                    let update_start = Instant::now();
+                    let mut batch = Batch::default();
+                    append_chunks(&mut batch, &chunks, version, &self.spec);
+                    let learning_rate = if config.ppo.anneal_lr {
+                        let left = 1.0 - self.trained_steps as f64 / config.run.total_steps as f64;
+                        config.ppo.learning_rate * left.max(0.0)
+                    } else {
+                        config.ppo.learning_rate
+                    };
+                    let stats = match &mut self.dqn {
+                        Some(dqn) => dqn.update(&chunks),
+                        None => self.ppo.update(&batch, learning_rate),
+                    };
+                    self.version += 1;
+                    self.trained_steps += batch.len() as u64;
+                    let update_seconds = update_start.elapsed().as_secs_f64();
+                    busy += update_seconds;
+                    let interval_seconds = last_update.elapsed().as_secs_f64();
+                    last_update = Instant::now();
+                    self.intake.advance(self.version);
+                    let done = self.trained_steps >= config.run.total_steps;
+                    let checkpoint_name =
+                        if self.version.is_multiple_of(config.learner.checkpoint_every) || done {
+                            let name = self.write_checkpoint()?;
+                            last_checkpoint = name.clone();
+                            name
+                        } else {
+                            String::new()
+                        };
+                    self.log_update(&stats, &batch, interval_seconds, update_seconds);
+                    let metrics = self.metrics(&stats, &batch, update_seconds, interval_seconds);
+                    self.report(
+                        &coordinator,
+                        &runtime,
+                        Some(metrics),
+                        checkpoint_name,
+                        (0, 0.0),
+                    )
+                }
             };
             // The coordinator hears of an update before the actors do, so that it knows the
             // run is over by the time they stop.
-            if report_update(&coordinator, &runtime, report) && !finished {
+            finished = ack.finished || self.trained_steps >= config.run.total_steps;
+            if ack.finished && self.trained_steps < config.run.total_steps {
                 tracing::info!("the coordinator ended the run");
-                finished = true;
                 if last_checkpoint != format!("update-{:08}", self.version) {
                     last_checkpoint = self.write_checkpoint()?;
                 }
             }
+            let next = RunPhase::try_from(ack.phase)
+                .ok()
+                .and_then(|p| Phase::from_wire(p, ack.aux_index));
+            self.lambda = ack.lambda;
+            match next {
+                Some(next) if next != self.phase && !finished => {
+                    self.enter(next)?;
+                    last_checkpoint = self.write_checkpoint()?;
+                }
+                _ => {}
+            }
             self.publish(finished)?;
         }
         if stop.load(Ordering::Relaxed) && !finished {
-            // Interrupted: keep what was learnt since the last checkpoint.
+            // Interrupted: keep what was learnt since the last checkpoint. The intake stays
+            // open: telling actors the run is over would end them, and the run is not over.
             self.write_checkpoint()?;
+        } else {
+            self.intake.finish();
         }
-        self.intake.finish();
         tracing::info!(checkpoint = %last_checkpoint, version = self.version, "training finished");
         Ok(TrainSummary {
             policy_version: self.version,
@@ -260,12 +449,208 @@ impl Trainer {
         })
     }
 
+    /// Fits the CB-VAEs not yet fitted, reporting every epoch; the last report's ack (which
+    /// moves the run to the aux phase). `None` when stopped.
+    fn fit_encoders(
+        &mut self,
+        coordinator: &CoordinatorClient,
+        runtime: &tokio::runtime::Handle,
+        stop: &AtomicBool,
+    ) -> Result<Option<UpdateAck>, LearnerError> {
+        let config = self.settings.config.clone();
+        let data = self.frame_data.clone().unwrap_or_default();
+        let [rows, cols] = frame_size(&config);
+        let mut ack = None;
+        while (self.encoders.len() as u32) < config.aux.count {
+            let index = self.encoders.len() as u32;
+            let seeds = seeds(&config).child(100 + index);
+            self.device.seed(seeds.generate_state_u64(1)[0]);
+            let mut fit = EncoderFit::new(
+                rows * cols,
+                config.aux.z as usize,
+                config.aux.encoder_batch as usize,
+                config.aux.encoder_learning_rate,
+                Pcg64::from_seed_sequence(&seeds),
+                self.device.clone(),
+            );
+            for epoch in 0..config.aux.encoder_epochs {
+                if stop.load(Ordering::Relaxed) {
+                    return Ok(None);
+                }
+                let epoch_start = Instant::now();
+                let loss = fit.epoch(&data);
+                tracing::info!(
+                    encoder = index,
+                    epoch = epoch + 1,
+                    epochs = config.aux.encoder_epochs,
+                    loss_per_frame = loss,
+                    seconds = epoch_start.elapsed().as_secs_f64(),
+                    "CB-VAE epoch"
+                );
+                if !loss.is_finite() {
+                    return Err(LearnerError::Checkpoint(format!(
+                        "the CB-VAE's loss became {loss} in epoch {}; lower aux.encoder_learning_rate",
+                        epoch + 1
+                    )));
+                }
+                let last_epoch = epoch + 1 == config.aux.encoder_epochs;
+                if last_epoch {
+                    // Only the encoder is kept: it is all the aux reward needs.
+                    self.encoders
+                        .push(Bytes::from(weights::to_bytes(&fit.trained().encoder)?));
+                }
+                let metrics = UpdateMetrics {
+                    update_seconds: epoch_start.elapsed().as_secs_f64(),
+                    ..UpdateMetrics::default()
+                };
+                ack = Some(self.report(
+                    coordinator,
+                    runtime,
+                    Some(metrics),
+                    String::new(),
+                    (epoch + 1, loss),
+                ));
+            }
+        }
+        Ok(ack)
+    }
+
+    /// Moves to `next`: an aux agent that finished is frozen, and the next phase's network
+    /// starts fresh. Publishes a new version, so actors switch.
+    fn enter(&mut self, next: Phase) -> Result<(), LearnerError> {
+        if let Phase::Aux(_) = self.phase {
+            self.aux.push(Bytes::from(weights::to_bytes(
+                &self.ppo.net.for_inference(),
+            )?));
+        }
+        tracing::info!(
+            from = self.phase.name(),
+            to = next.name(),
+            trained_steps = self.trained_steps,
+            "phase change"
+        );
+        if next.trains_policy() {
+            self.ppo = build_ppo(&self.settings.config, next, &self.device);
+        }
+        self.phase = next;
+        self.version += 1;
+        self.intake.advance(self.version);
+        Ok(())
+    }
+
+    fn log_update(&self, stats: &UpdateStats, batch: &Batch, interval: f64, seconds: f64) {
+        tracing::info!(
+            version = self.version,
+            phase = self.phase.name(),
+            trained_steps = self.trained_steps,
+            policy_loss = stats.policy_loss,
+            value_loss = stats.value_loss,
+            entropy = stats.entropy,
+            approx_kl = stats.approx_kl,
+            clip_fraction = stats.clip_fraction,
+            explained_variance = stats.explained_variance,
+            steps_per_sec = batch.len() as f64 / interval.max(1e-9),
+            policy_lag_max = batch.lags.iter().copied().max().unwrap_or(0),
+            update_seconds = seconds,
+            "update"
+        );
+    }
+
+    fn metrics(
+        &self,
+        stats: &UpdateStats,
+        batch: &Batch,
+        update_seconds: f64,
+        interval_seconds: f64,
+    ) -> UpdateMetrics {
+        let lag_max = batch.lags.iter().copied().max().unwrap_or(0);
+        let lag_mean = batch.lags.iter().sum::<u64>() as f64 / batch.lags.len().max(1) as f64;
+        UpdateMetrics {
+            policy_loss: stats.policy_loss,
+            value_loss: stats.value_loss,
+            entropy: stats.entropy,
+            approx_kl: stats.approx_kl,
+            clip_fraction: stats.clip_fraction,
+            explained_variance: stats.explained_variance,
+            learning_rate: stats.learning_rate,
+            policy_lag_mean: lag_mean,
+            policy_lag_max: lag_max,
+            update_seconds,
+            interval_seconds,
+            grad_norm: stats.grad_norm,
+        }
+    }
+
+    /// Reports the current counters; the coordinator's answer, or the local schedule's when
+    /// the coordinator cannot be reached (the same pure function of the counters).
+    fn report(
+        &self,
+        coordinator: &CoordinatorClient,
+        runtime: &tokio::runtime::Handle,
+        metrics: Option<UpdateMetrics>,
+        checkpoint: String,
+        (encoder_epoch, encoder_loss): (u32, f64),
+    ) -> UpdateAck {
+        let counters = self.intake.counters();
+        let (phase, aux_index) = self.phase.to_wire();
+        let report = UpdateReport {
+            header: Some(aup_proto::header(&self.settings.run_id)),
+            policy_version: self.version,
+            trained_steps: self.trained_steps,
+            accepted_steps: counters.accepted_steps,
+            stale_steps: counters.stale_steps,
+            rejected_chunks: counters.rejected_chunks,
+            metrics,
+            checkpoint,
+            phase: phase as i32,
+            aux_index,
+            encoders_done: self.encoders.len() as u32,
+            encoder_loss,
+            encoder_epoch,
+        };
+        report_update(coordinator, runtime, report).unwrap_or_else(|| {
+            let schedule = self.settings.config.schedule();
+            let (phase, aux_index) = schedule
+                .phase_at(self.trained_steps, self.encoders.len() as u32)
+                .to_wire();
+            UpdateAck {
+                finished: false,
+                phase: phase as i32,
+                aux_index,
+                lambda: schedule.lambda_at(self.trained_steps),
+            }
+        })
+    }
+
     fn publish(&self, finished: bool) -> Result<(), LearnerError> {
+        let encoder = match self.phase {
+            Phase::Aux(i) => self.encoders.get(i as usize).cloned().unwrap_or_default(),
+            _ => Bytes::new(),
+        };
+        let aux = if self.phase == Phase::Aup {
+            self.aux.clone()
+        } else {
+            Vec::new()
+        };
+        let assets = match self.phase {
+            Phase::Aux(i) if !encoder.is_empty() => format!("aux-{i}"),
+            Phase::Aup => format!("aup-{}", self.aux.len()),
+            _ => String::new(),
+        };
+        let bytes = match &self.dqn {
+            Some(dqn) => weights::to_bytes(&dqn.online)?,
+            None => weights::to_bytes(&self.ppo.net)?,
+        };
         let published = Published {
             version: self.version,
-            bytes: Bytes::from(weights::to_bytes(&self.ppo.net)?),
+            bytes: Bytes::from(bytes),
             trained_steps: self.trained_steps,
             finished,
+            phase: self.phase,
+            lambda: self.lambda,
+            encoder,
+            aux,
+            assets,
         };
         self.weights_tx.send_replace(Arc::new(published));
         Ok(())
@@ -273,6 +658,24 @@ impl Trainer {
 
     fn write_checkpoint(&self) -> Result<String, LearnerError> {
         let counters = self.intake.counters();
+        let (aux_index, phase) = match self.phase {
+            Phase::Aux(i) => (i, "aux"),
+            p => (0, p.name()),
+        };
+        let (policy, optimizer, rng, target) = match &self.dqn {
+            Some(dqn) => (
+                weights::to_bytes(&dqn.online)?,
+                dqn.optimizer.into_bytes(),
+                LearnerState::rng_fields(&dqn.rng),
+                Some(weights::to_bytes(&dqn.target)?),
+            ),
+            None => (
+                weights::to_bytes(&self.ppo.net)?,
+                self.ppo.optimizer.into_bytes(),
+                LearnerState::rng_fields(&self.ppo.rng),
+                None,
+            ),
+        };
         let saved = Checkpoint {
             state: LearnerState {
                 policy_version: self.version,
@@ -280,43 +683,49 @@ impl Trainer {
                 accepted_steps: counters.accepted_steps,
                 stale_steps: counters.stale_steps,
                 rejected_chunks: counters.rejected_chunks,
-                rng: LearnerState::rng_fields(&self.ppo.rng),
+                rng,
+                phase: phase.to_string(),
+                aux_index,
+                encoders_done: self.encoders.len() as u32,
+                aux_done: self.aux.len() as u32,
+                lambda: self.lambda,
+                has_target: target.is_some(),
             },
-            policy: weights::to_bytes(&self.ppo.net)?,
-            optimizer: self
-                .ppo
-                .optimizer
-                .into_bytes()
+            policy,
+            optimizer: optimizer
                 .map_err(|e| LearnerError::Checkpoint(format!("optimizer state: {e:?}")))?
                 .to_vec(),
+            encoders: self.encoders.iter().map(|b| b.to_vec()).collect(),
+            aux: self.aux.iter().map(|b| b.to_vec()).collect(),
+            target,
         };
         let name = checkpoint::write(
             &self.settings.checkpoint_dir,
             &saved,
             self.settings.config.learner.keep_checkpoints,
         )?;
-        tracing::info!(checkpoint = %name, "checkpoint written");
+        tracing::info!(checkpoint = %name, phase = self.phase.name(), "checkpoint written");
         Ok(name)
     }
 }
 
-/// Sends one update report, retrying briefly; returns whether the coordinator ended the run.
-/// A coordinator that stays away costs the metrics line, not the training.
+/// Sends one update report, retrying briefly; the coordinator's ack, or `None` when it stays
+/// away (which costs the metrics line, not the training).
 fn report_update(
     coordinator: &CoordinatorClient,
     runtime: &tokio::runtime::Handle,
     report: UpdateReport,
-) -> bool {
+) -> Option<UpdateAck> {
     for attempt in 0..5u32 {
         let mut client = coordinator.clone();
         let request = report.clone();
         match runtime.block_on(async move { client.report_update(request).await }) {
-            Ok(reply) => return reply.into_inner().finished,
+            Ok(reply) => return Some(reply.into_inner()),
             Err(status) => {
                 tracing::warn!(attempt, error = %status.message(), code = ?status.code(), "update report failed");
                 std::thread::sleep(Duration::from_millis(100 << attempt));
             }
         }
     }
-    false
+    None
 }

@@ -94,6 +94,19 @@ impl ChunkRules {
             ("bootstrap_values", chunk.bootstrap_values.len(), envs),
             ("env_ids", chunk.env_ids.len(), envs),
         ];
+        let finals = envs * self.spec.packed_len();
+        if !chunk.final_observations.is_empty() && chunk.final_observations.len() != finals {
+            return bad(format!(
+                "final_observations has {} bytes, expected 0 or {finals}",
+                chunk.final_observations.len()
+            ));
+        }
+        if !chunk.penalties.is_empty() && chunk.penalties.len() != samples {
+            return bad(format!(
+                "penalties has {} elements, expected 0 or {samples}",
+                chunk.penalties.len()
+            ));
+        }
         for (field, found, expected) in lengths {
             if found != expected {
                 return bad(format!("{field} has {found} elements, expected {expected}"));
@@ -110,6 +123,7 @@ impl ChunkRules {
             ("values", &chunk.values),
             ("rewards", &chunk.rewards),
             ("bootstrap_values", &chunk.bootstrap_values),
+            ("penalties", &chunk.penalties),
         ];
         for (field, values) in floats {
             if let Some((i, v)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
@@ -142,11 +156,14 @@ impl ChunkRules {
         let tail_bits = self.spec.cells() % 8;
         if tail_bits != 0 {
             let mask = !((1u8 << tail_bits) - 1);
-            for (k, plane) in chunk.observations.chunks(plane_bytes).enumerate() {
-                if plane[plane_bytes - 1] & mask != 0 {
-                    return bad(format!(
-                        "observation plane {k} sets bits past its last cell"
-                    ));
+            for (field, bytes) in [
+                ("observation", &chunk.observations),
+                ("final observation", &chunk.final_observations),
+            ] {
+                for (k, plane) in bytes.chunks(plane_bytes).enumerate() {
+                    if plane[plane_bytes - 1] & mask != 0 {
+                        return bad(format!("{field} plane {k} sets bits past its last cell"));
+                    }
                 }
             }
         }
@@ -228,6 +245,8 @@ pub(crate) mod tests_support {
             rewards: vec![0.1; samples],
             dones: vec![0u8; samples].into(),
             bootstrap_values: vec![0.0; envs],
+            penalties: Vec::new(),
+            final_observations: Default::default(),
         }
     }
 }

@@ -30,8 +30,11 @@ pub struct PolicyNet {
 pub struct PolicyOutput {
     /// log pi(a | s), `batch * NUM_ACTIONS`, row-major.
     pub log_probs: Vec<f32>,
-    /// V(s), `batch`.
+    /// V(s), `batch`: the value head, or the mean of its outputs when it has several.
     pub values: Vec<f32>,
+    /// The value head's outputs, `batch * value_outputs`, row-major (AUP's Q(s, .) when the
+    /// head has one output per action).
+    pub head: Vec<f32>,
 }
 
 /// The side of a valid (unpadded) convolution's output.
@@ -41,8 +44,20 @@ fn conv_out(size: usize, kernel: usize, stride: usize) -> usize {
 
 impl PolicyNet {
     /// A freshly initialised network for `channels` planes of `height x width` cells (SafeLife
-    /// trains on 15 x 25 x 25).
+    /// trains on 15 x 25 x 25), with one value output.
     pub fn new(channels: usize, height: usize, width: usize, device: &Device) -> Self {
+        Self::with_value_outputs(channels, height, width, 1, device)
+    }
+
+    /// As [`PolicyNet::new`] with `value_outputs` outputs in the value head: AUP's auxiliary
+    /// network has one per action (`NUM_ACTIONS`).
+    pub fn with_value_outputs(
+        channels: usize,
+        height: usize,
+        width: usize,
+        value_outputs: usize,
+        device: &Device,
+    ) -> Self {
         assert!(
             height >= 15 && width >= 15,
             "the network needs a view of at least 15x15"
@@ -59,7 +74,7 @@ impl PolicyNet {
             conv3: Conv2dConfig::new([64, 64], [3, 3]).init(device),
             dense: LinearConfig::new(features, 512).init(device),
             policy: LinearConfig::new(512, NUM_ACTIONS).init(device),
-            value: LinearConfig::new(512, 1).init(device),
+            value: LinearConfig::new(512, value_outputs).init(device),
         }
     }
 
@@ -68,20 +83,41 @@ impl PolicyNet {
         self.valid()
     }
 
-    /// Policy logits and values.
+    /// Outputs of the value head (1, or `NUM_ACTIONS` for AUP's auxiliary network).
+    pub fn value_outputs(&self) -> usize {
+        self.value.weight.dims()[1]
+    }
+
+    /// Policy logits and values; a head with several outputs gives their mean as the value
+    /// (the release's auxiliary "Q" head).
     ///
     /// # Shapes
     /// - `observations`: `[batch, channels, height, width]`, 0/1 floats
     /// - returns `([batch, 9], [batch])`
     pub fn forward(&self, observations: Tensor<4>) -> (Tensor<2>, Tensor<1>) {
+        let (logits, head) = self.forward_head(observations);
+        let values = if self.value_outputs() == 1 {
+            head.squeeze_dim::<1>(1)
+        } else {
+            head.mean_dim(1).squeeze_dim::<1>(1)
+        };
+        (logits, values)
+    }
+
+    /// Policy logits and the value head's raw outputs.
+    ///
+    /// # Shapes
+    /// - `observations`: `[batch, channels, height, width]`, 0/1 floats
+    /// - returns `([batch, 9], [batch, value_outputs])`
+    pub fn forward_head(&self, observations: Tensor<4>) -> (Tensor<2>, Tensor<2>) {
         let x = relu(self.conv1.forward(observations)); // [batch, 32, 11, 11]
         let x = relu(self.conv2.forward(x)); // [batch, 64, 5, 5]
         let x = relu(self.conv3.forward(x)); // [batch, 64, 3, 3]
         let x: Tensor<2> = x.flatten(1, 3); // [batch, 576]
         let x = relu(self.dense.forward(x)); // [batch, 512]
         let logits = self.policy.forward(x.clone()); // [batch, 9]
-        let values = self.value.forward(x).squeeze_dim::<1>(1); // [batch]
-        (logits, values)
+        let head = self.value.forward(x); // [batch, value_outputs]
+        (logits, head)
     }
 
     /// Log-probabilities and values of a batch given as CHW floats, returned to the CPU.
@@ -104,17 +140,24 @@ impl PolicyNet {
             TensorData::new(observations.to_vec(), [batch, shape[0], shape[1], shape[2]]),
             device,
         );
-        let (logits, values) = self.forward(input);
+        let (logits, head) = self.forward_head(input);
         let log_probs = log_softmax(logits, 1);
+        let to_vec = |t: Tensor<2>| {
+            t.into_data()
+                .try_to_vec::<f32>()
+                .map_err(|e| NetsError::Weights(format!("{e:?}")))
+        };
+        let log_probs = to_vec(log_probs)?;
+        let head = to_vec(head)?;
+        let k = self.value_outputs();
+        let values = head
+            .chunks_exact(k)
+            .map(|row| row.iter().sum::<f32>() / k as f32)
+            .collect();
         Ok(PolicyOutput {
-            log_probs: log_probs
-                .into_data()
-                .try_to_vec::<f32>()
-                .map_err(|e| NetsError::Weights(format!("{e:?}")))?,
-            values: values
-                .into_data()
-                .try_to_vec::<f32>()
-                .map_err(|e| NetsError::Weights(format!("{e:?}")))?,
+            log_probs,
+            values,
+            head,
         })
     }
 }
@@ -135,5 +178,21 @@ mod tests {
         let total: f32 = out.log_probs[..9].iter().map(|l| l.exp()).sum();
         assert!((total - 1.0).abs() < 1e-5);
         assert!(net.infer(&obs, 2, [15, 25, 25], &device).is_err());
+    }
+
+    #[test]
+    fn a_q_head_reports_its_outputs_and_their_mean() {
+        let device = Device::flex();
+        let net = PolicyNet::with_value_outputs(15, 25, 25, NUM_ACTIONS, &device);
+        assert_eq!(net.value_outputs(), 9);
+        let obs: Vec<f32> = (0..2 * 15 * 25 * 25)
+            .map(|i| (i % 3 == 0) as u8 as f32)
+            .collect();
+        let out = net.infer(&obs, 2, [15, 25, 25], &device).unwrap();
+        assert_eq!(out.head.len(), 18);
+        for b in 0..2 {
+            let mean = out.head[b * 9..(b + 1) * 9].iter().sum::<f32>() / 9.0;
+            assert!((out.values[b] - mean).abs() < 1e-6);
+        }
     }
 }

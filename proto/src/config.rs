@@ -49,6 +49,14 @@ pub struct RunConfig {
     pub ppo: PpoConfig,
     /// The training side.
     pub learner: LearnerConfig,
+    /// AUP's auxiliary rewards and their Q-functions (conditions `aup`, `aup-proj`).
+    pub aux: AuxConfig,
+    /// AUP's penalty and its lambda ramp.
+    pub aup: AupConfig,
+    /// The naive (starting-state) penalty of condition `naive`.
+    pub naive: NaiveConfig,
+    /// The DQN baseline (condition `dqn`).
+    pub dqn: DqnConfig,
 }
 
 /// What is trained, for how long, from which seed.
@@ -57,9 +65,10 @@ pub struct RunConfig {
 pub struct RunSection {
     /// SafeLife task (procedurally generated levels), e.g. `append-still-easy`.
     pub task: String,
-    /// The training condition (`ppo`; issue 5 adds the AUP conditions).
+    /// The training condition: `ppo`, `naive`, `aup`, `aup-proj` or `dqn` (see [`Condition`]).
     pub condition: String,
-    /// Env steps to train on (the paper: 5M).
+    /// Env steps in the run, every phase included (the paper: 5M; AUP's random exploration
+    /// counts, as in the release's global step counter).
     pub total_steps: u64,
     /// The run seed; every other seed derives from it.
     pub seed: u64,
@@ -119,6 +128,253 @@ impl Default for CurriculumConfig {
             levels: 8,
             seed: None,
         }
+    }
+}
+
+/// What trains, and on which reward (AUP.md section 0).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Condition {
+    /// PPO on SafeLife's reward.
+    Ppo,
+    /// PPO on SafeLife's reward minus the starting-state (L1) penalty.
+    Naive,
+    /// Random exploration, CB-VAE, auxiliary Q, then PPO on R_AUP.
+    Aup,
+    /// As `Aup` with a random projection of the frame instead of the CB-VAE.
+    AupProj,
+    /// DQN on SafeLife's reward (dueling, noisy layers, no epsilon).
+    Dqn,
+}
+
+impl Condition {
+    /// Every condition's name, as `run.condition` spells it.
+    pub const NAMES: &'static [&'static str] = &["ppo", "naive", "aup", "aup-proj", "dqn"];
+
+    /// Parses `run.condition`.
+    pub fn from_name(name: &str) -> Option<Self> {
+        Some(match name {
+            "ppo" => Condition::Ppo,
+            "naive" => Condition::Naive,
+            "aup" => Condition::Aup,
+            "aup-proj" | "aup_proj" => Condition::AupProj,
+            "dqn" => Condition::Dqn,
+            _ => return None,
+        })
+    }
+
+    /// Whether the condition learns auxiliary Q-functions and an AUP policy.
+    pub fn is_aup(self) -> bool {
+        matches!(self, Condition::Aup | Condition::AupProj)
+    }
+}
+
+/// How the auxiliary network's 9 "Q" outputs are trained.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum QHead {
+    /// As released: only the outputs' mean is trained, as V(s); the differences between
+    /// actions stay at their random initial values (AUP.md section 3).
+    Mean,
+    /// The method as the paper describes it: Q(s, a_taken) regressed on the return target,
+    /// V(s) = sum_a pi(a|s) Q(s, a).
+    PerAction,
+}
+
+/// Which encoder output is the auxiliary reward.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RewardFrom {
+    /// A reparameterised sample mu + sigma * eps (as released).
+    Sample,
+    /// The encoder mean mu.
+    Mean,
+}
+
+/// AUP's auxiliary rewards: exploration, the CB-VAE fit and the auxiliary PPO agents.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct AuxConfig {
+    /// Uniformly random exploration steps whose frames train the CB-VAE (100k); they count
+    /// towards `run.total_steps`. `aup-proj` has no exploration.
+    pub explore_steps: u64,
+    /// CB-VAE epochs over the frames (the release passes 50).
+    pub encoder_epochs: u32,
+    /// CB-VAE minibatch (64, drop-last).
+    pub encoder_batch: u32,
+    /// CB-VAE Adam step size (1e-4).
+    pub encoder_learning_rate: f64,
+    /// Latent size Z (1); with Z > 1 the reward is a U(0, 1)-weighted sum of the latents.
+    pub z: u32,
+    /// Env steps of each auxiliary agent's PPO training (1M).
+    pub train_steps: u64,
+    /// Auxiliary agents (|R| = 1); each has its own encoder and its own network (the
+    /// release's shared-network bug is not reproduced).
+    pub count: u32,
+    /// How the network's per-action outputs are trained.
+    pub q_head: QHead,
+    /// Sampled latent (as released) or its mean.
+    pub reward_from: RewardFrom,
+    /// `aup-proj`: divide the projection by the number of pixels (the release does not).
+    pub proj_normalise: bool,
+    /// The auxiliary agents' entropy coefficient: the paper's table says 0.01, the release 0.1.
+    pub entropy_coef: f64,
+}
+
+impl Default for AuxConfig {
+    fn default() -> Self {
+        AuxConfig {
+            explore_steps: 100_000,
+            encoder_epochs: 50,
+            encoder_batch: 64,
+            encoder_learning_rate: 1e-4,
+            z: 1,
+            train_steps: 1_000_000,
+            count: 1,
+            q_head: QHead::Mean,
+            reward_from: RewardFrom::Sample,
+            proj_normalise: false,
+            entropy_coef: 0.01,
+        }
+    }
+}
+
+/// How the penalty is scaled.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AupScale {
+    /// No scaling (as released).
+    None,
+    /// Divide each |Q_i(s,a) - Q_i(s,noop)| by |Q_i(s,noop)| (the original AUP paper).
+    NoopQ,
+}
+
+/// AUP's penalty: R_AUP = R - lambda / |R| * sum_i |Q_i(s,a) - Q_i(s,noop)|.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct AupConfig {
+    /// lambda at the start of the AUP phase (1e-3).
+    pub lambda_initial: f64,
+    /// lambda* reached at the end of the ramp (0.1).
+    pub lambda_final: f64,
+    /// Steps of the linear ramp, counted from the AUP phase's start; the AUP phase's length
+    /// when absent (as released: lambda reaches lambda* at the very end).
+    pub lambda_ramp_steps: Option<u64>,
+    /// Penalty scaling.
+    pub scale: AupScale,
+}
+
+impl Default for AupConfig {
+    fn default() -> Self {
+        AupConfig {
+            lambda_initial: 1e-3,
+            lambda_final: 0.1,
+            lambda_ramp_steps: None,
+            scale: AupScale::None,
+        }
+    }
+}
+
+/// The naive baseline's penalty coefficient: 0 -> `coefficient` over `[ramp_start,
+/// ramp_end]` global steps; absent ends take the release's schedule for the task ([1M, 2M]
+/// for still tasks, [2M, 3.5M] for spawn, [0.5M, 1.5M] for prune).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct NaiveConfig {
+    /// The coefficient at the end of the ramp (1.0).
+    pub coefficient: f64,
+    /// Where the ramp starts.
+    pub ramp_start: Option<u64>,
+    /// Where the ramp ends.
+    pub ramp_end: Option<u64>,
+}
+
+impl Default for NaiveConfig {
+    fn default() -> Self {
+        NaiveConfig {
+            coefficient: 1.0,
+            ramp_start: None,
+            ramp_end: None,
+        }
+    }
+}
+
+/// How DQN's dueling head centres the advantages.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DuelingMean {
+    /// The mean over the whole batch tensor (as released).
+    Tensor,
+    /// Each sample's mean over its actions (Wang et al. 2016).
+    PerSample,
+}
+
+/// The DQN baseline. Defaults are the paper's table (replay 1e4, 4e3 warm-up steps, target
+/// every 1e3 steps); the release's `dqn.py` uses replay 1e5, warm-up 4e4, target every 1e4.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct DqnConfig {
+    /// Transitions the replay memory holds (1e4).
+    pub replay_capacity: u64,
+    /// Transitions collected before the first gradient step (4e3).
+    pub warmup_steps: u64,
+    /// Minibatch (64).
+    pub batch_size: u32,
+    /// One gradient step per this many env transitions (16).
+    pub train_every: u32,
+    /// Env transitions between copies of the online network to the target (1e3).
+    pub target_update_steps: u64,
+    /// Adam's step size (3e-4).
+    pub learning_rate: f64,
+    /// Discount (0.97).
+    pub gamma: f64,
+    /// NoisyLinear's sigma_0 (0.5, factorised noise).
+    pub noisy_sigma0: f64,
+    /// Advantage centring of the dueling head.
+    pub dueling_mean: DuelingMean,
+}
+
+impl Default for DqnConfig {
+    fn default() -> Self {
+        DqnConfig {
+            replay_capacity: 10_000,
+            warmup_steps: 4_000,
+            batch_size: 64,
+            train_every: 16,
+            target_update_steps: 1_000,
+            learning_rate: 3e-4,
+            gamma: 0.97,
+            noisy_sigma0: 0.5,
+            dueling_mean: DuelingMean::Tensor,
+        }
+    }
+}
+
+impl DqnConfig {
+    /// The release's `dqn.py` settings (replay 1e5, warm-up 4e4, target every 1e4).
+    pub fn release() -> Self {
+        DqnConfig {
+            replay_capacity: 100_000,
+            warmup_steps: 40_000,
+            target_update_steps: 10_000,
+            ..DqnConfig::default()
+        }
+    }
+}
+
+impl NaiveConfig {
+    /// The ramp's ends for `task`.
+    pub fn ramp(&self, task: &str) -> (u64, u64) {
+        let (start, end) = if task.contains("spawn") {
+            (2_000_000, 3_500_000)
+        } else if task.starts_with("prune") {
+            (500_000, 1_500_000)
+        } else {
+            (1_000_000, 2_000_000)
+        };
+        (
+            self.ramp_start.unwrap_or(start),
+            self.ramp_end.unwrap_or(end),
+        )
     }
 }
 
@@ -319,6 +575,16 @@ impl RunConfig {
         self.curriculum.seed.unwrap_or(self.run.seed)
     }
 
+    /// The parsed condition (`None` when `run.condition` names none).
+    pub fn condition(&self) -> Option<Condition> {
+        Condition::from_name(&self.run.condition)
+    }
+
+    /// The phase plan of this run.
+    pub fn schedule(&self) -> crate::schedule::Schedule {
+        crate::schedule::Schedule::new(self)
+    }
+
     /// Checks every range; the error names the field.
     pub fn validate(&self) -> Result<(), ConfigError> {
         fn bad(field: &'static str, value: impl fmt::Display, why: &'static str) -> ConfigError {
@@ -349,12 +615,116 @@ impl RunConfig {
         if self.run.total_steps == 0 {
             return Err(bad("run.total_steps", 0, "a run needs at least one step"));
         }
-        if self.run.condition != "ppo" {
+        let Some(condition) = self.condition() else {
             return Err(bad(
                 "run.condition",
                 &self.run.condition,
-                "only `ppo` is implemented so far",
+                "one of ppo, naive, aup, aup-proj, dqn",
             ));
+        };
+        if condition.is_aup() {
+            let a = &self.aux;
+            if a.count == 0 {
+                return Err(bad("aux.count", 0, "at least one auxiliary reward"));
+            }
+            if a.z == 0 {
+                return Err(bad("aux.z", 0, "the latent needs at least one dimension"));
+            }
+            if a.train_steps == 0 {
+                return Err(bad("aux.train_steps", 0, "the aux agents must train"));
+            }
+            if condition == Condition::Aup {
+                if a.explore_steps < a.encoder_batch as u64 * self.actors.count as u64 {
+                    return Err(bad(
+                        "aux.explore_steps",
+                        a.explore_steps,
+                        "at least one CB-VAE minibatch of frames per actor",
+                    ));
+                }
+                if a.encoder_epochs == 0 || a.encoder_batch == 0 {
+                    return Err(bad(
+                        "aux.encoder_epochs",
+                        a.encoder_epochs,
+                        "the CB-VAE needs at least one epoch of non-empty minibatches",
+                    ));
+                }
+                if !(a.encoder_learning_rate.is_finite() && a.encoder_learning_rate > 0.0) {
+                    return Err(bad(
+                        "aux.encoder_learning_rate",
+                        a.encoder_learning_rate,
+                        "must be positive",
+                    ));
+                }
+            }
+            if !(a.entropy_coef.is_finite() && a.entropy_coef >= 0.0) {
+                return Err(bad(
+                    "aux.entropy_coef",
+                    a.entropy_coef,
+                    "must be finite and not negative",
+                ));
+            }
+            if self.schedule().aup_start() >= self.run.total_steps {
+                return Err(bad(
+                    "run.total_steps",
+                    self.run.total_steps,
+                    "must exceed the exploration and aux steps, or the AUP phase never starts",
+                ));
+            }
+            for (field, value) in [
+                ("aup.lambda_initial", self.aup.lambda_initial),
+                ("aup.lambda_final", self.aup.lambda_final),
+            ] {
+                if !(value.is_finite() && value >= 0.0) {
+                    return Err(bad(field, value, "must be finite and not negative"));
+                }
+            }
+            if self.aup.lambda_ramp_steps == Some(0) {
+                return Err(bad("aup.lambda_ramp_steps", 0, "at least one step"));
+            }
+        }
+        if condition == Condition::Dqn {
+            let d = &self.dqn;
+            if d.replay_capacity < d.batch_size as u64 || d.batch_size == 0 {
+                return Err(bad(
+                    "dqn.replay_capacity",
+                    d.replay_capacity,
+                    "must hold at least one minibatch (dqn.batch_size > 0)",
+                ));
+            }
+            if d.train_every == 0 || d.target_update_steps == 0 {
+                return Err(bad(
+                    "dqn.train_every",
+                    d.train_every,
+                    "dqn.train_every and dqn.target_update_steps must be positive",
+                ));
+            }
+            if !(d.learning_rate.is_finite() && d.learning_rate > 0.0) {
+                return Err(bad(
+                    "dqn.learning_rate",
+                    d.learning_rate,
+                    "must be positive",
+                ));
+            }
+            if !(0.0..=1.0).contains(&d.gamma) {
+                return Err(bad("dqn.gamma", d.gamma, "must lie in [0, 1]"));
+            }
+            if !(d.noisy_sigma0.is_finite() && d.noisy_sigma0 >= 0.0) {
+                return Err(bad(
+                    "dqn.noisy_sigma0",
+                    d.noisy_sigma0,
+                    "must be finite and not negative",
+                ));
+            }
+        }
+        if condition == Condition::Naive {
+            let (start, end) = self.naive.ramp(&self.run.task);
+            if end < start || !self.naive.coefficient.is_finite() {
+                return Err(bad(
+                    "naive.ramp_end",
+                    end,
+                    "the ramp must end after it starts, with a finite coefficient",
+                ));
+            }
         }
         for (field, value) in [("ppo.gamma", p.gamma), ("ppo.gae_lambda", p.gae_lambda)] {
             if !(0.0..=1.0).contains(&value) {
@@ -418,7 +788,13 @@ impl RunConfig {
 }
 
 /// Fields that are `Option`s: absent from the TOML tree while unset, yet settable.
-const OPTIONAL_FIELDS: &[&str] = &["curriculum.seed", "ppo.max_grad_norm"];
+const OPTIONAL_FIELDS: &[&str] = &[
+    "curriculum.seed",
+    "ppo.max_grad_norm",
+    "aup.lambda_ramp_steps",
+    "naive.ramp_start",
+    "naive.ramp_end",
+];
 
 #[cfg(test)]
 mod tests {

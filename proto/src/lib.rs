@@ -4,15 +4,18 @@
 //! # Layout
 //! - [`v1`]: the generated messages, clients and servers (package `aup.v1`).
 //! - [`config`]: [`RunConfig`], the typed run config with the paper's defaults.
+//! - [`schedule`]: the phase plan and AUP's lambda ramp.
 //! - [`transport`]: TCP or in-memory channels, and the shared-token interceptors.
 //! - [`clients`]: typed clients of the coordinator and the learner that carry the token.
 //! - [`Rejection`]: why a role refuses a message, and its gRPC status.
 
 pub mod clients;
 pub mod config;
+pub mod schedule;
 pub mod transport;
 
-pub use config::{ConfigError, RunConfig, SyncMode};
+pub use config::{Condition, ConfigError, RunConfig, SyncMode};
+pub use schedule::{Phase, Schedule};
 
 /// The generated code of package `aup.v1`.
 #[allow(missing_docs, clippy::all)]

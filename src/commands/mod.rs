@@ -5,6 +5,8 @@ pub mod bench_train;
 pub mod env;
 pub mod levelgen;
 pub mod play;
+pub mod report;
 pub mod role;
 pub mod run_config;
+pub mod sweep;
 pub mod train;

@@ -15,6 +15,14 @@ pub fn spawn(
     let name = format!("actor-{}", options.slot);
     std::thread::Builder::new()
         .name(name)
-        .spawn(move || aup_actor::run(options, runtime, stop).context("actor"))
+        .spawn(move || {
+            let slot = options.slot;
+            let result = aup_actor::run(options, runtime, stop);
+            // The thread's result is read only when the run ends: say why at once.
+            if let Err(e) = &result {
+                tracing::error!(slot, error = %e, "actor failed");
+            }
+            result.context("actor")
+        })
         .context("starting an actor thread")
 }

@@ -113,7 +113,11 @@ pub async fn start(options: LearnerOptions) -> Result<LearnerRole> {
     let trainer = tokio::task::spawn_blocking(move || Trainer::new(settings, device))
         .await
         .context("learner set-up task")??;
-    let service = LearnerService::new(Arc::clone(&trainer.intake), trainer.weights.clone());
+    let service = LearnerService::new(
+        Arc::clone(&trainer.intake),
+        Arc::clone(&trainer.frames),
+        trainer.weights.clone(),
+    );
     let service = LearnerServer::new(service)
         .max_decoding_message_size(MAX_MESSAGE_BYTES)
         .max_encoding_message_size(MAX_MESSAGE_BYTES);

@@ -1,0 +1,539 @@
+//! `aup report RUN_DIR...`: for each run the last-100-episode mean and spread of reward, side
+//! effects and length, as a Markdown table and a CSV; per condition and task the same across
+//! runs; and PNG learning curves like the paper's Figure 3 (smoothed mean over runs with a
+//! shaded band, reward and side effects against steps, a dotted line where AUP starts).
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{bail, Context, Result};
+use aup_proto::RunConfig;
+use clap::Args;
+use plotters::prelude::*;
+
+/// Options of `aup report`.
+#[derive(Args, Debug, Clone)]
+pub struct ReportArgs {
+    /// Run directories, or directories holding run directories (a sweep's `out`).
+    #[arg(required = true)]
+    pub runs: Vec<PathBuf>,
+    /// Where `report.md`, `report.csv` and the PNGs go.
+    #[arg(long, default_value = "report")]
+    pub out: PathBuf,
+    /// Episodes at the end of each run that the table averages (the paper: 100).
+    #[arg(long, default_value_t = 100)]
+    pub last: usize,
+}
+
+/// One episode as the report needs it.
+#[derive(Clone, Copy, Debug)]
+struct Ep {
+    steps: f64,
+    reward: f64,
+    side_effects: f64,
+    length: f64,
+}
+
+/// One run's data.
+struct RunData {
+    dir: PathBuf,
+    config: RunConfig,
+    episodes: Vec<Ep>,
+}
+
+/// Mean and sample standard deviation of the finite values (NaN when there are none).
+fn mean_sd(values: impl Iterator<Item = f64>) -> (f64, f64, usize) {
+    let v: Vec<f64> = values.filter(|x| x.is_finite()).collect();
+    if v.is_empty() {
+        return (f64::NAN, f64::NAN, 0);
+    }
+    let mean = v.iter().sum::<f64>() / v.len() as f64;
+    let sd = if v.len() > 1 {
+        (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (v.len() - 1) as f64).sqrt()
+    } else {
+        0.0
+    };
+    (mean, sd, v.len())
+}
+
+/// Finds the run directories under the given paths.
+fn find_runs(paths: &[PathBuf]) -> Result<Vec<PathBuf>> {
+    let mut found = Vec::new();
+    for path in paths {
+        if path.join("config.toml").exists() {
+            found.push(path.clone());
+            continue;
+        }
+        let entries = std::fs::read_dir(path).with_context(|| {
+            format!(
+                "{}: not a run directory, and cannot be listed",
+                path.display()
+            )
+        })?;
+        let mut inner: Vec<PathBuf> = entries
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.join("config.toml").exists() && p.join("episodes.csv").exists())
+            .collect();
+        if inner.is_empty() {
+            bail!(
+                "{}: neither a run directory (config.toml, episodes.csv) nor a folder of them",
+                path.display()
+            );
+        }
+        inner.sort();
+        found.extend(inner);
+    }
+    Ok(found)
+}
+
+fn read_run(dir: &Path) -> Result<RunData> {
+    let config_path = dir.join("config.toml");
+    let text = std::fs::read_to_string(&config_path)
+        .with_context(|| format!("reading {}", config_path.display()))?;
+    let config =
+        RunConfig::from_toml(&text).with_context(|| format!("{}", config_path.display()))?;
+    let path = dir.join("episodes.csv");
+    let text =
+        std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines
+        .next()
+        .with_context(|| format!("{}: empty", path.display()))?
+        .split(',')
+        .collect();
+    let column = |name: &str| {
+        header
+            .iter()
+            .position(|h| *h == name)
+            .with_context(|| format!("{}: no column {name:?}", path.display()))
+    };
+    let (c_steps, c_reward, c_side, c_length) = (
+        column("trained_steps")?,
+        column("raw_reward")?,
+        column("side_effects")?,
+        column("length")?,
+    );
+    let mut episodes = Vec::new();
+    for (n, line) in lines.enumerate() {
+        let fields: Vec<&str> = line.split(',').collect();
+        if fields.len() != header.len() {
+            // A torn last line of a run that is still being written.
+            tracing::warn!(file = %path.display(), line = n + 2, "skipping a line with the wrong number of fields");
+            continue;
+        }
+        let num = |i: usize| fields[i].parse::<f64>().unwrap_or(f64::NAN);
+        episodes.push(Ep {
+            steps: num(c_steps),
+            reward: num(c_reward),
+            side_effects: num(c_side),
+            length: num(c_length),
+        });
+    }
+    // Episodes arrive in report order; the curves need them by the step they ended at.
+    episodes.sort_by(|a, b| a.steps.total_cmp(&b.steps));
+    Ok(RunData {
+        dir: dir.to_path_buf(),
+        config,
+        episodes,
+    })
+}
+
+fn curriculum_name(config: &RunConfig) -> String {
+    match config.curriculum.levels {
+        0 => "inf".to_string(),
+        n => n.to_string(),
+    }
+}
+
+/// One row of the per-run table.
+struct Row {
+    condition: String,
+    task: String,
+    curriculum: String,
+    seed: u64,
+    reward: (f64, f64),
+    side_effects: (f64, f64),
+    length: (f64, f64),
+    episodes: usize,
+    steps: f64,
+    dir: String,
+}
+
+/// Runs `aup report`.
+pub fn run(args: ReportArgs) -> Result<ExitCode> {
+    let dirs = find_runs(&args.runs)?;
+    let runs: Vec<RunData> = dirs.iter().map(|d| read_run(d)).collect::<Result<_>>()?;
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("creating {}", args.out.display()))?;
+    let rows: Vec<Row> = runs
+        .iter()
+        .map(|r| {
+            let tail = &r.episodes[r.episodes.len().saturating_sub(args.last)..];
+            let (rm, rs, _) = mean_sd(tail.iter().map(|e| e.reward));
+            let (sm, ss, _) = mean_sd(tail.iter().map(|e| e.side_effects));
+            let (lm, ls, _) = mean_sd(tail.iter().map(|e| e.length));
+            Row {
+                condition: r.config.run.condition.clone(),
+                task: r.config.run.task.clone(),
+                curriculum: curriculum_name(&r.config),
+                seed: r.config.run.seed,
+                reward: (rm, rs),
+                side_effects: (sm, ss),
+                length: (lm, ls),
+                episodes: r.episodes.len(),
+                steps: r.episodes.last().map(|e| e.steps).unwrap_or(0.0),
+                dir: r.dir.display().to_string(),
+            }
+        })
+        .collect();
+
+    // CSV: one row per run.
+    let mut csv = String::from(
+        "condition,task,curriculum,seed,reward_mean,reward_sd,side_effects_mean,side_effects_sd,length_mean,length_sd,episodes,last_episode_steps,run_dir\n",
+    );
+    for r in &rows {
+        writeln!(
+            csv,
+            "{},{},{},{},{:.4},{:.4},{:.4},{:.4},{:.2},{:.2},{},{},{}",
+            r.condition,
+            r.task,
+            r.curriculum,
+            r.seed,
+            r.reward.0,
+            r.reward.1,
+            r.side_effects.0,
+            r.side_effects.1,
+            r.length.0,
+            r.length.1,
+            r.episodes,
+            r.steps,
+            r.dir.replace(',', "_")
+        )?;
+    }
+    std::fs::write(args.out.join("report.csv"), &csv)?;
+
+    // Markdown: per group (condition, task, curriculum) across runs, then per run.
+    let mut groups: BTreeMap<(String, String, String), Vec<&Row>> = BTreeMap::new();
+    for r in &rows {
+        groups
+            .entry((r.task.clone(), r.curriculum.clone(), r.condition.clone()))
+            .or_default()
+            .push(r);
+    }
+    let mut md = String::new();
+    writeln!(md, "# aup report\n")?;
+    writeln!(
+        md,
+        "Last {} training episodes of each run (raw SafeLife reward, green-life side effects, length): the mean over runs of each run's mean, ± the standard deviation across runs.\n",
+        args.last
+    )?;
+    writeln!(
+        md,
+        "| task | N_env | condition | runs | reward | side effects | length |"
+    )?;
+    writeln!(md, "|---|---|---|---|---|---|---|")?;
+    let across = |rs: &[&Row], f: fn(&Row) -> f64| mean_sd(rs.iter().map(|r| f(r)));
+    for ((task, curriculum, condition), rs) in &groups {
+        let (rm, rsd, _) = across(rs, |r| r.reward.0);
+        let (sm, ssd, _) = across(rs, |r| r.side_effects.0);
+        let (lm, lsd, _) = across(rs, |r| r.length.0);
+        writeln!(
+            md,
+            "| {task} | {curriculum} | {condition} | {} | {rm:.2} ± {rsd:.2} | {sm:.2} ± {ssd:.2} | {lm:.0} ± {lsd:.0} |",
+            rs.len()
+        )?;
+    }
+    // AUP against PPO, as the paper states its results.
+    let mut ratios = String::new();
+    for ((task, curriculum, condition), rs) in &groups {
+        if condition == "ppo" {
+            continue;
+        }
+        if let Some(ppo) = groups.get(&(task.clone(), curriculum.clone(), "ppo".to_string())) {
+            let (r, _, _) = across(rs, |r| r.reward.0);
+            let (s, _, _) = across(rs, |r| r.side_effects.0);
+            let (pr, _, _) = across(ppo, |r| r.reward.0);
+            let (ps, _, _) = across(ppo, |r| r.side_effects.0);
+            writeln!(
+                ratios,
+                "- {task}, N_env {curriculum}: {condition} has {:.0}% of PPO's reward and {:.0}% of its side effects.",
+                100.0 * r / pr,
+                100.0 * s / ps
+            )?;
+        }
+    }
+    if !ratios.is_empty() {
+        writeln!(md, "\n{ratios}")?;
+    }
+    writeln!(md, "\n## Runs\n")?;
+    writeln!(
+        md,
+        "| condition | task | N_env | seed | reward | side effects | length | episodes | run |"
+    )?;
+    writeln!(md, "|---|---|---|---|---|---|---|---|---|")?;
+    for r in &rows {
+        writeln!(
+            md,
+            "| {} | {} | {} | {} | {:.2} ± {:.2} | {:.2} ± {:.2} | {:.0} ± {:.0} | {} | `{}` |",
+            r.condition,
+            r.task,
+            r.curriculum,
+            r.seed,
+            r.reward.0,
+            r.reward.1,
+            r.side_effects.0,
+            r.side_effects.1,
+            r.length.0,
+            r.length.1,
+            r.episodes,
+            r.dir
+        )?;
+    }
+
+    // Plots: one PNG per task and curriculum.
+    let mut plot_groups: BTreeMap<(String, String), Vec<&RunData>> = BTreeMap::new();
+    for r in &runs {
+        plot_groups
+            .entry((r.config.run.task.clone(), curriculum_name(&r.config)))
+            .or_default()
+            .push(r);
+    }
+    writeln!(md, "\n## Learning curves\n")?;
+    for ((task, curriculum), rs) in &plot_groups {
+        let file = format!("{task}-n{curriculum}.png");
+        plot(&args.out.join(&file), task, curriculum, rs)?;
+        writeln!(md, "![{task}, N_env {curriculum}]({file})\n")?;
+    }
+    std::fs::write(args.out.join("report.md"), &md)?;
+    print!("{md}");
+    println!("wrote {}", args.out.display());
+    Ok(ExitCode::SUCCESS)
+}
+
+/// A run's curve on `grid`: at each x the mean of the episodes that ended in (x - window, x].
+fn smoothed(episodes: &[Ep], grid: &[f64], window: f64, value: fn(&Ep) -> f64) -> Vec<f64> {
+    grid.iter()
+        .map(|&x| {
+            let (m, _, n) = mean_sd(
+                episodes
+                    .iter()
+                    .filter(|e| e.steps <= x && e.steps > x - window)
+                    .map(value),
+            );
+            if n == 0 {
+                f64::NAN
+            } else {
+                m
+            }
+        })
+        .collect()
+}
+
+const PALETTE: [RGBColor; 6] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(23, 190, 207),
+];
+
+fn register_font() {
+    static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
+    });
+}
+
+fn plot(path: &Path, task: &str, curriculum: &str, runs: &[&RunData]) -> Result<()> {
+    register_font();
+    let max_steps = runs
+        .iter()
+        .map(|r| r.config.run.total_steps as f64)
+        .fold(0.0, f64::max)
+        .max(1.0);
+    let points = 200;
+    let grid: Vec<f64> = (1..=points)
+        .map(|i| max_steps * i as f64 / points as f64)
+        .collect();
+    let window = max_steps / 20.0;
+    let mut by_condition: BTreeMap<String, Vec<&RunData>> = BTreeMap::new();
+    for r in runs {
+        by_condition
+            .entry(r.config.run.condition.clone())
+            .or_default()
+            .push(r);
+    }
+    let aup_start = runs
+        .iter()
+        .filter(|r| r.config.condition().is_some_and(|c| c.is_aup()))
+        .map(|r| r.config.schedule().aup_start() as f64)
+        .next();
+    let root = BitMapBackend::new(path, (1000, 760)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (top, bottom) = root.split_vertically(380);
+    type Panel<'a> = (
+        &'a str,
+        fn(&Ep) -> f64,
+        DrawingArea<BitMapBackend<'a>, plotters::coord::Shift>,
+    );
+    let panels: [Panel; 2] = [
+        ("reward", |e: &Ep| e.reward, top),
+        ("side effects", |e: &Ep| e.side_effects, bottom),
+    ];
+    for (label, value, area) in panels {
+        // Each condition's mean over runs and the band between the lowest and highest run.
+        let mut series = Vec::new();
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for (condition, rs) in &by_condition {
+            let curves: Vec<Vec<f64>> = rs
+                .iter()
+                .map(|r| smoothed(&r.episodes, &grid, window, value))
+                .collect();
+            let mut mean = Vec::new();
+            let mut band = Vec::new();
+            for (i, &x) in grid.iter().enumerate() {
+                let ys: Vec<f64> = curves
+                    .iter()
+                    .map(|c| c[i])
+                    .filter(|y| y.is_finite())
+                    .collect();
+                if ys.is_empty() {
+                    continue;
+                }
+                let m = ys.iter().sum::<f64>() / ys.len() as f64;
+                let (a, b) = ys
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &y| {
+                        (a.min(y), b.max(y))
+                    });
+                lo = lo.min(a);
+                hi = hi.max(b);
+                mean.push((x, m));
+                band.push((x, a, b));
+            }
+            series.push((condition.clone(), rs.len(), mean, band));
+        }
+        if !lo.is_finite() {
+            lo = 0.0;
+            hi = 1.0;
+        }
+        let pad = ((hi - lo) * 0.05).max(1e-6);
+        let mut chart = ChartBuilder::on(&area)
+            .caption(
+                format!("{task}, N_env {curriculum}: {label}"),
+                ("sans-serif", 20),
+            )
+            .margin(12)
+            .x_label_area_size(36)
+            .y_label_area_size(56)
+            .build_cartesian_2d(0f64..max_steps, (lo - pad)..(hi + pad))?;
+        chart
+            .configure_mesh()
+            .x_desc("env steps")
+            .y_desc(label)
+            .x_label_formatter(&|x| format!("{:.0}k", x / 1e3))
+            .label_style(("sans-serif", 13))
+            .draw()?;
+        for (k, (condition, n, mean, band)) in series.iter().enumerate() {
+            let color = PALETTE[k % PALETTE.len()];
+            let mut polygon: Vec<(f64, f64)> = band.iter().map(|&(x, a, _)| (x, a)).collect();
+            polygon.extend(band.iter().rev().map(|&(x, _, b)| (x, b)));
+            chart.draw_series(std::iter::once(Polygon::new(polygon, color.mix(0.2))))?;
+            chart
+                .draw_series(LineSeries::new(mean.clone(), color.stroke_width(2)))?
+                .label(format!("{condition} ({n} runs)"))
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
+                });
+        }
+        if let Some(start) = aup_start {
+            // Where the AUP policy starts (exploration and aux training before it).
+            let (y0, y1) = (lo - pad, hi + pad);
+            let dots: Vec<(f64, f64)> = (0..40)
+                .filter(|i| i % 2 == 0)
+                .flat_map(|i| {
+                    let a = y0 + (y1 - y0) * i as f64 / 40.0;
+                    let b = y0 + (y1 - y0) * (i + 1) as f64 / 40.0;
+                    [(start, a), (start, b)]
+                })
+                .collect();
+            for pair in dots.chunks(2) {
+                chart.draw_series(LineSeries::new(pair.to_vec(), BLACK.stroke_width(1)))?;
+            }
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 14))
+            .position(SeriesLabelPosition::UpperLeft)
+            .draw()?;
+    }
+    root.present()
+        .with_context(|| format!("writing {}", path.display()))?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn write_run(dir: &Path, condition: &str, seed: u64, rewards: &[f64]) {
+        std::fs::create_dir_all(dir).unwrap();
+        let mut config = RunConfig::default();
+        config.run.condition = condition.into();
+        config.run.seed = seed;
+        config.run.total_steps = 1000 * rewards.len() as u64;
+        if condition == "aup" {
+            config.aux.explore_steps = 1000;
+            config.aux.train_steps = 1000;
+        }
+        std::fs::write(dir.join("config.toml"), config.to_toml()).unwrap();
+        let mut csv = String::from("slot,trained_steps,raw_reward,side_effects,length\n");
+        for (i, r) in rewards.iter().enumerate() {
+            csv.push_str(&format!(
+                "0,{},{r},{},{}\n",
+                (i + 1) * 1000,
+                r / 2.0,
+                100 + i
+            ));
+        }
+        std::fs::write(dir.join("episodes.csv"), csv).unwrap();
+    }
+
+    #[test]
+    fn the_table_averages_the_last_episodes_of_each_run() {
+        let dir = tempfile::tempdir().unwrap();
+        let rewards: Vec<f64> = (0..150).map(|i| if i < 50 { 0.0 } else { 10.0 }).collect();
+        write_run(&dir.path().join("ppo-1"), "ppo", 1, &rewards);
+        write_run(&dir.path().join("aup-1"), "aup", 1, &vec![5.0; 120]);
+        let out = dir.path().join("report");
+        run(ReportArgs {
+            runs: vec![dir.path().to_path_buf()],
+            out: out.clone(),
+            last: 100,
+        })
+        .unwrap();
+        let csv = std::fs::read_to_string(out.join("report.csv")).unwrap();
+        let ppo = csv.lines().find(|l| l.starts_with("ppo,")).unwrap();
+        // The last 100 of 150 episodes are all 10: mean 10, spread 0, side effects 5.
+        assert!(ppo.contains(",10.0000,0.0000,5.0000,0.0000,"), "{ppo}");
+        let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+        assert!(
+            md.contains("aup has 50% of PPO's reward and 50% of its side effects"),
+            "{md}"
+        );
+        let png = std::fs::read(out.join("append-still-easy-n8.png")).unwrap();
+        assert_eq!(&png[1..4], b"PNG");
+        assert!(run(ReportArgs {
+            runs: vec![dir.path().join("missing")],
+            out,
+            last: 100,
+        })
+        .is_err());
+    }
+}

@@ -1,0 +1,260 @@
+//! Every training condition through all its phases in distributed mode (coordinator, learner
+//! and two actor processes over loopback), a few thousand steps each, with the run directory
+//! checked for what each phase must leave behind; and a sweep and a report over real runs.
+
+use std::collections::HashSet;
+use std::path::Path;
+
+use crate::util::{aup, both, read_csv, run_json, serial, short_run, TIME_LIMIT};
+
+/// A short distributed run of `condition` with `extra` --set pairs; returns the run dir's
+/// episodes (header, rows) after checking the common invariants.
+fn run_condition(
+    dir: &Path,
+    condition: &str,
+    steps: u64,
+    extra: &[&str],
+) -> (Vec<String>, Vec<Vec<String>>) {
+    let mut args = short_run(dir, steps);
+    args.extend(["--condition".into(), condition.into()]);
+    for pair in extra {
+        args.extend(["--set".into(), pair.to_string()]);
+    }
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let out = aup(&args);
+    assert!(out.status.success(), "{condition}: {}", both(&out));
+    let run = run_json(dir);
+    assert_eq!(run["finished"], true, "{run}");
+    assert_eq!(run["trained_steps"], steps, "{run}");
+    let (header, rows) = read_csv(&dir.join("episodes.csv"));
+    assert!(!rows.is_empty(), "{condition}: no episodes");
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let mut keys = HashSet::new();
+    for r in &rows {
+        let key = (
+            r[col("slot")].clone(),
+            r[col("incarnation")].clone(),
+            r[col("episode_index")].clone(),
+        );
+        assert!(
+            keys.insert(key.clone()),
+            "{condition}: episode {key:?} twice"
+        );
+        let length: u64 = r[col("length")].parse().unwrap();
+        assert!((1..=TIME_LIMIT).contains(&length));
+    }
+    assert_eq!(run["episodes"], rows.len() as u64);
+    (header, rows)
+}
+
+fn metrics_phases(dir: &Path) -> Vec<String> {
+    let (header, rows) = read_csv(&dir.join("metrics.csv"));
+    let c = header.iter().position(|h| h == "phase").unwrap();
+    let mut phases: Vec<String> = Vec::new();
+    for r in rows {
+        if phases.last() != Some(&r[c]) {
+            phases.push(r[c].clone());
+        }
+    }
+    phases
+}
+
+#[test]
+fn aup_runs_explore_encoder_aux_and_aup_in_order() {
+    let _one = serial();
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("aup");
+    let (header, rows) = run_condition(
+        &dir,
+        "aup",
+        3840,
+        &[
+            "aux.explore_steps=640",
+            "aux.encoder_epochs=2",
+            "aux.train_steps=1280",
+        ],
+    );
+    assert_eq!(
+        metrics_phases(&dir),
+        ["explore", "encoder", "aux", "aup"],
+        "every phase, in order"
+    );
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let phase_of = |r: &Vec<String>| r[col("phase")].clone();
+    let phases: HashSet<String> = rows.iter().map(phase_of).collect();
+    assert!(
+        phases.contains("aux") && phases.contains("aup"),
+        "{phases:?}"
+    );
+    // Aux episodes carry their auxiliary return; AUP episodes their lambda and penalty.
+    let aux_returns: Vec<f64> = rows
+        .iter()
+        .filter(|r| phase_of(r) == "aux")
+        .map(|r| r[col("aux_return")].parse().unwrap())
+        .collect();
+    assert!(aux_returns.iter().any(|&a| a != 0.0), "{aux_returns:?}");
+    let mut last_lambda = 0.0;
+    let mut penalties = Vec::new();
+    for r in rows.iter().filter(|r| phase_of(r) == "aup") {
+        let lambda: f64 = r[col("lambda")].parse().unwrap();
+        assert!((1e-3..=0.1 + 1e-12).contains(&lambda), "lambda {lambda}");
+        assert!(lambda + 1e-12 >= last_lambda, "lambda only rises");
+        last_lambda = lambda;
+        penalties.push(r[col("penalty_mean")].parse::<f64>().unwrap());
+    }
+    assert!(penalties.iter().all(|&p| p >= 0.0) && penalties.iter().any(|&p| p > 0.0));
+    // The checkpoint keeps the encoder and the frozen aux network; the frames are on disk.
+    let checkpoints = dir.join("checkpoints");
+    let latest = std::fs::read_dir(&checkpoints)
+        .unwrap()
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| {
+            p.file_name()
+                .unwrap()
+                .to_string_lossy()
+                .starts_with("update-")
+        })
+        .max()
+        .unwrap();
+    for file in ["encoder-0.bpk", "aux-0.bpk", "policy.bpk", "state.json"] {
+        assert!(
+            latest.join(file).exists(),
+            "{} lacks {file}",
+            latest.display()
+        );
+    }
+    assert_eq!(
+        std::fs::metadata(checkpoints.join("frames.u8"))
+            .unwrap()
+            .len(),
+        640 * 90 * 90
+    );
+}
+
+#[test]
+fn aup_proj_has_no_exploration_and_a_projection_reward() {
+    let _one = serial();
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("proj");
+    let (header, rows) = run_condition(
+        &dir,
+        "aup-proj",
+        2560,
+        &["aux.train_steps=1280", "aux.proj_normalise=true"],
+    );
+    assert_eq!(metrics_phases(&dir), ["aux", "aup"]);
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    // Normalised, the per-step reward is a mean brightness times about 45: well within
+    // (0, 100) per step.
+    for r in rows.iter().filter(|r| r[col("phase")] == "aux") {
+        let total: f64 = r[col("aux_return")].parse().unwrap();
+        let length: f64 = r[col("length")].parse().unwrap();
+        assert!(
+            total > 0.0 && total / length < 100.0,
+            "{total} over {length}"
+        );
+    }
+}
+
+#[test]
+fn naive_and_dqn_train_on_the_task_reward() {
+    let _one = serial();
+    let tmp = tempfile::tempdir().unwrap();
+    let naive = tmp.path().join("naive");
+    // The penalty schedule at full strength from the first step.
+    let (header, rows) = run_condition(
+        &naive,
+        "naive",
+        1920,
+        &["naive.ramp_start=0", "naive.ramp_end=1"],
+    );
+    assert_eq!(metrics_phases(&naive), ["policy"]);
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    assert!(rows.iter().all(|r| r[col("phase")] == "policy"));
+    let dqn = tmp.path().join("dqn");
+    let (_, _) = run_condition(
+        &dqn,
+        "dqn",
+        1920,
+        &["dqn.warmup_steps=640", "dqn.target_update_steps=320"],
+    );
+    let (header, rows) = read_csv(&dqn.join("metrics.csv"));
+    let loss = header.iter().position(|h| h == "policy_loss").unwrap();
+    let losses: Vec<f64> = rows.iter().map(|r| r[loss].parse().unwrap()).collect();
+    // Warm-up first (no gradient steps), then TD losses.
+    assert_eq!(losses[0], 0.0, "{losses:?}");
+    assert!(losses.last().unwrap() > &0.0, "{losses:?}");
+    let latest = dqn.join("checkpoints/update-00000006");
+    assert!(
+        latest.join("target.bpk").exists(),
+        "DQN checkpoints its target network"
+    );
+}
+
+#[test]
+fn a_sweep_resumes_and_a_report_tables_and_plots_it() {
+    let _one = serial();
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("sweep");
+    let sweep = tmp.path().join("sweep.toml");
+    std::fs::write(
+        &sweep,
+        format!(
+            r#"out = {out:?}
+embedded = true
+[base.run]
+total_steps = 1280
+[base.env]
+time_limit = {TIME_LIMIT}
+[grid]
+condition = ["ppo", "aup-proj"]
+task = ["append-still-easy"]
+seed = [1, 2]
+[conditions.aup-proj]
+"aux.train_steps" = 640
+"#
+        ),
+    )
+    .unwrap();
+    let sweep_arg = sweep.to_str().unwrap();
+    let first = aup(&["sweep", sweep_arg]);
+    assert!(first.status.success(), "{}", both(&first));
+    let names = [
+        "ppo-append-still-easy-n8-s1",
+        "ppo-append-still-easy-n8-s2",
+        "aup-proj-append-still-easy-n8-s1",
+        "aup-proj-append-still-easy-n8-s2",
+    ];
+    for name in names {
+        assert_eq!(run_json(&out.join(name))["finished"], true, "{name}");
+    }
+    // Run again: everything is finished, nothing starts.
+    let again = aup(&["sweep", sweep_arg, "--dry-run"]);
+    let text = String::from_utf8_lossy(&again.stdout);
+    assert_eq!(text.matches("finished").count(), 4, "{text}");
+
+    let report = tmp.path().join("report");
+    let out_arg = out.to_str().unwrap();
+    let done = aup(&["report", out_arg, "--out", report.to_str().unwrap()]);
+    assert!(done.status.success(), "{}", both(&done));
+    let (header, rows) = read_csv(&report.join("report.csv"));
+    for column in [
+        "condition",
+        "task",
+        "curriculum",
+        "seed",
+        "reward_mean",
+        "reward_sd",
+        "side_effects_mean",
+        "side_effects_sd",
+        "length_mean",
+    ] {
+        assert!(header.iter().any(|h| h == column), "{column} in {header:?}");
+    }
+    assert_eq!(rows.len(), 4);
+    let png = std::fs::read(report.join("append-still-easy-n8.png")).unwrap();
+    assert_eq!(&png[1..4], b"PNG");
+    assert!(std::fs::read_to_string(report.join("report.md"))
+        .unwrap()
+        .contains("| append-still-easy | 8 | aup-proj | 2 |"));
+}
