@@ -39,6 +39,8 @@ enum Command {
     Sweep(commands::sweep::SweepArgs),
     /// Tables (Markdown, CSV) and learning-curve plots (PNG) of finished runs.
     Report(commands::report::ReportArgs),
+    /// Recorded episodes (MCAP): list, play, PNG/GIF, and verify by re-simulation.
+    Replay(commands::replay::ReplayArgs),
 }
 
 fn main() -> ExitCode {
@@ -61,6 +63,7 @@ fn main() -> ExitCode {
         Command::Train(args) => commands::train::run(args),
         Command::Sweep(args) => commands::sweep::run(args),
         Command::Report(args) => commands::report::run(args),
+        Command::Replay(args) => commands::replay::run(args),
         Command::Coordinator(args) => commands::role::coordinator(args),
         Command::Learner(args) => commands::role::learner(args),
         Command::Actor(args) => commands::role::actor(args),

@@ -7,6 +7,8 @@ mod cli;
 mod train;
 // Every condition through its phases; sweeps and reports.
 mod conditions;
+// Episode recordings: MCAP written, verified, read independently, damaged.
+mod recording;
 // Faults: killed actors and learners, interrupted runs.
 mod faults;
 // The gRPC surface: malformed and hostile clients, health, reflection, tokens.

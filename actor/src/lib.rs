@@ -5,9 +5,11 @@
 //!
 //! # Layout
 //! - [`rollout`]: the envs, the local policy and one chunk's collection.
+//! - [`trace`]: recorded episodes, and the way back from a trace to a game.
 //! - this file: the session with the coordinator and the learner, and its retry rules.
 
 pub mod rollout;
+pub mod trace;
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;

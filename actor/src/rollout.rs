@@ -9,7 +9,7 @@ use std::sync::Arc;
 
 use aup_nets::cbvae::CbEncoder;
 use aup_nets::{weights, Centring, Device, DeviceChoice, DqnNet, DqnNoise, PolicyNet, NUM_ACTIONS};
-use aup_proto::config::{AupScale, DuelingMean, QHead, RewardFrom};
+use aup_proto::config::{AupScale, DuelingMean, QHead, RecordConfig, RewardFrom};
 use aup_proto::v1::{Episode, FrameChunk, ObservationShape, RolloutChunk, Weights};
 use aup_proto::{Condition, Phase, RunConfig};
 use safelife::curriculum::{Curriculum, LevelCount, LevelStream, ProcgenLevels};
@@ -22,6 +22,7 @@ use safelife::schedule::LinearSchedule;
 use safelife::vec_env::{FinishedEpisode, ObservationOut, VecEnv, VecEnvConfig};
 use safelife::wrappers::{SideEffectPenalty, WrapperConfig};
 
+use crate::trace::TraceBuilder;
 use crate::ActorError;
 
 /// An actor slot's envs, policy copy and buffers.
@@ -58,6 +59,10 @@ pub struct Rollout {
     image: RgbImage,
     frame: Vec<f32>,
     frames: Vec<f32>,
+    /// Per env: the trace of the episode it is playing, when recorded.
+    traces: Vec<Option<TraceBuilder>>,
+    record: RecordConfig,
+    episodes_started: u64,
 }
 
 /// What the aux reward and the AUP penalty are computed from.
@@ -185,7 +190,67 @@ impl Rollout {
             },
             frame: Vec::new(),
             frames: Vec::new(),
+            traces: (0..envs).map(|_| None).collect(),
+            record: config.record.clone(),
+            episodes_started: 0,
         })
+        .map(|mut rollout| {
+            for e in 0..envs {
+                rollout.start_trace(e);
+            }
+            rollout
+        })
+    }
+
+    /// Starts recording env `e`'s new episode if it is one of the sampled ones.
+    fn start_trace(&mut self, e: usize) {
+        let n = self.episodes_started;
+        self.episodes_started += 1;
+        self.traces[e] = None;
+        if !self.record.enabled || !n.is_multiple_of(self.record.every_n_episodes.max(1)) {
+            return;
+        }
+        let env = self.vec_env.env(e).expect("env index in range");
+        self.traces[e] = Some(TraceBuilder::start(
+            &env.game,
+            &env.side_effect_rng,
+            env.config().time_limit,
+            self.record.board_every,
+            self.vec_env.training_steps(),
+        ));
+    }
+
+    /// Records env `e`'s step (after its reward is final); `finished` when it ended the
+    /// episode (the env already plays the next one).
+    fn trace_step(&mut self, e: usize, finished: Option<&FinishedEpisode>, penalty: Option<f32>) {
+        let Some(builder) = self.traces[e].as_mut() else {
+            return;
+        };
+        let action = self.actions[e];
+        let reward = self.rewards[e];
+        match finished {
+            Some(f) => builder.step(
+                action,
+                f.raw_reward,
+                reward,
+                penalty,
+                f.final_agent,
+                &f.final_board,
+                true,
+            ),
+            None => {
+                let env = self.vec_env.env(e).expect("env index in range");
+                builder.step(
+                    action,
+                    env.episode_reward,
+                    reward,
+                    penalty,
+                    env.game.agent_locs[0],
+                    &env.game.board,
+                    false,
+                )
+            }
+        }
     }
 
     /// Loads what a Weights reply carries: the policy for its phase, and the phase's encoder
@@ -288,6 +353,10 @@ impl Rollout {
             }
             frames = (frames + self.envs).min(count);
             let finished = self.step_envs()?;
+            for e in 0..self.envs {
+                let f = finished.iter().find(|f| f.env_index == e);
+                self.trace_step(e, f, None);
+            }
             for f in &finished {
                 episodes.push(self.episode(f, 0));
             }
@@ -504,6 +573,9 @@ impl Rollout {
                     }
                     _ => {}
                 }
+                let f = finished.iter().find(|f| f.env_index == e);
+                let penalty = (self.phase == Phase::Aup).then(|| step_penalties[e]);
+                self.trace_step(e, f, penalty);
             }
             for f in &finished {
                 episodes.push(self.episode(f, policy_version));
@@ -628,6 +700,8 @@ impl Rollout {
         self.episode_penalty[e] = 0.0;
         self.episode_aux[e] = 0.0;
         self.episode_steps[e] = 0;
+        let trace = self.traces[e].take().map(TraceBuilder::finish);
+        self.start_trace(e);
         let mut by_key = std::collections::HashMap::new();
         let mut green = f64::NAN;
         if let Some(score) = &f.side_effects {
@@ -660,6 +734,7 @@ impl Rollout {
             },
             penalty_mean,
             aux_return,
+            trace,
         }
     }
 }

@@ -7,6 +7,7 @@
 //! - [`service`]: the `aup.v1.Coordinator` gRPC service.
 
 pub mod episode_log;
+pub mod recorder;
 pub mod run;
 pub mod service;
 

@@ -15,6 +15,7 @@ use aup_proto::{Phase, Rejection, RunConfig};
 use serde::{Deserialize, Serialize};
 
 use crate::episode_log::{self, EpisodeKey, EpisodeLog};
+use crate::recorder::Recorder;
 use crate::CoordinatorError;
 
 /// Episodes in the recent-average window of the status.
@@ -67,6 +68,8 @@ pub struct Run {
     stale_steps: u64,
     rejected_chunks: u64,
     finished_at: Option<Instant>,
+    /// MCAP recording of the episodes that carry a trace.
+    recorder: Option<Recorder>,
 }
 
 /// The columns of `metrics.csv`.
@@ -141,7 +144,22 @@ impl Run {
             stale_steps: 0,
             rejected_chunks: 0,
             finished_at: None,
+            recorder: None,
         };
+        if run.config.record.enabled {
+            let metadata = [
+                ("run_id", run.file.run_id.clone()),
+                ("condition", run.config.run.condition.clone()),
+                ("task", run.config.run.task.clone()),
+                ("seed", run.config.run.seed.to_string()),
+                ("schema_version", aup_proto::SCHEMA_VERSION.to_string()),
+                ("config_toml", run.config_toml.clone()),
+            ]
+            .into_iter()
+            .map(|(k, v)| (k.to_string(), v))
+            .collect();
+            run.recorder = Some(Recorder::new(dir, run.config.record.clone(), metadata));
+        }
         run.file.episodes = logged.len() as u64;
         run.file.finished = run.file.trained_steps >= run.config.run.total_steps;
         if run.file.finished {
@@ -250,6 +268,9 @@ impl Run {
             }
             self.episodes
                 .append(key, episode, self.file.trained_steps, wall)?;
+            if let Some(recorder) = &mut self.recorder {
+                recorder.record(&self.file.run_id, key, episode, self.file.trained_steps)?;
+            }
             self.recent.push_back((
                 episode.raw_reward,
                 episode.side_effects,
@@ -335,6 +356,14 @@ impl Run {
             aux_index,
             lambda: schedule.lambda_at(self.file.trained_steps),
         })
+    }
+
+    /// Finishes the recording's open file (the run is shutting down).
+    pub fn close(&mut self) -> Result<(), CoordinatorError> {
+        match &mut self.recorder {
+            Some(recorder) => recorder.finish(),
+            None => Ok(()),
+        }
     }
 
     /// Whether the run is over and every actor has said goodbye (or `grace` has passed).

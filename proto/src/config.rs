@@ -57,6 +57,8 @@ pub struct RunConfig {
     pub naive: NaiveConfig,
     /// The DQN baseline (condition `dqn`).
     pub dqn: DqnConfig,
+    /// Episode recording to MCAP.
+    pub record: RecordConfig,
 }
 
 /// What is trained, for how long, from which seed.
@@ -294,6 +296,34 @@ impl Default for NaiveConfig {
             coefficient: 1.0,
             ramp_start: None,
             ramp_end: None,
+        }
+    }
+}
+
+/// Which episodes the coordinator records to MCAP, and how much of each.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct RecordConfig {
+    /// Record episodes at all.
+    pub enabled: bool,
+    /// Record one episode in this many, per actor (1: all).
+    pub every_n_episodes: u64,
+    /// A board every this many steps (and always the last): 10 keeps a 5M-step run near 1 GB.
+    pub board_every: u32,
+    /// Start a new file past this many bytes (after compression).
+    pub max_file_bytes: u64,
+    /// Start a new file after this many episodes.
+    pub max_file_episodes: u64,
+}
+
+impl Default for RecordConfig {
+    fn default() -> Self {
+        RecordConfig {
+            enabled: true,
+            every_n_episodes: 1,
+            board_every: 10,
+            max_file_bytes: 512 << 20,
+            max_file_episodes: 2000,
         }
     }
 }
@@ -768,6 +798,14 @@ impl RunConfig {
                 "ppo.minibatches",
                 p.minibatches,
                 "between 1 and the batch size (actors x envs x rollout steps)",
+            ));
+        }
+        let r = &self.record;
+        if r.every_n_episodes == 0 || r.board_every == 0 || r.max_file_episodes == 0 {
+            return Err(bad(
+                "record.every_n_episodes",
+                r.every_n_episodes,
+                "record.every_n_episodes, record.board_every and record.max_file_episodes must be positive",
             ));
         }
         if self.env.time_limit == 0 {

@@ -14,6 +14,9 @@ pub mod config;
 pub mod schedule;
 pub mod transport;
 
+/// prost's well-known types, which the Foxglove schemas use.
+pub use prost_types;
+
 pub use config::{Condition, ConfigError, RunConfig, SyncMode};
 pub use schedule::{Phase, Schedule};
 
@@ -23,7 +26,14 @@ pub mod v1 {
     tonic::include_proto!("aup.v1");
 }
 
-/// The descriptor set of `aup.proto` (for server reflection and MCAP schemas).
+/// Foxglove's well-known schemas that recordings use (`foxglove.RawImage`).
+#[allow(missing_docs, clippy::all)]
+pub mod foxglove {
+    tonic::include_proto!("foxglove");
+}
+
+/// The descriptor set of `aup.proto` and `foxglove/RawImage.proto`, imports included (for
+/// server reflection and MCAP schemas).
 pub const FILE_DESCRIPTOR_SET: &[u8] =
     include_bytes!(concat!(env!("OUT_DIR"), "/aup_descriptor.bin"));
 

@@ -55,6 +55,10 @@ pub struct FinishedEpisode {
     pub naive_side_effect: f64,
     /// `reward_possible` = available points + 1 (for SafeLife's `reward_frac`).
     pub reward_possible: f64,
+    /// The board when the episode ended (the env has moved on to the next one).
+    pub final_board: Vec<crate::cell::Cell>,
+    /// The agent's (row, col) when it ended.
+    pub final_agent: [usize; 2],
 }
 
 /// Errors from the vectorised env.
@@ -305,6 +309,8 @@ impl VecEnv {
                     naive_side_effect: slot.wrappers.side_effect_count(),
                     reward_possible: game.initial_available_points[0] as f64
                         + game.level.points_on_level_exit,
+                    final_board: game.board.clone(),
+                    final_agent: game.agent_locs[0],
                 });
                 let (game, level_id) = start_game(&mut self.stream, self.training_steps)?;
                 slot.env.reset(game);

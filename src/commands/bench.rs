@@ -27,6 +27,10 @@ pub enum BenchCommand {
     Env(EnvBenchArgs),
     /// Training throughput: embedded against distributed, 1 and 2 actors, learner busy share.
     Train(super::bench_train::TrainBenchArgs),
+    /// AUP's phases against PPO: CB-VAE seconds per epoch, aux- and AUP-phase steps per second.
+    Phases(super::bench_phases::PhasesBenchArgs),
+    /// Training with every episode recorded to MCAP against the same without.
+    Record(super::bench_phases::RecordBenchArgs),
 }
 
 /// Options of `aup bench env`.
@@ -60,6 +64,8 @@ pub fn run(command: BenchCommand) -> Result<ExitCode> {
     match command {
         BenchCommand::Env(args) => bench_env(&args),
         BenchCommand::Train(args) => super::bench_train::run(&args),
+        BenchCommand::Phases(args) => super::bench_phases::run(&args),
+        BenchCommand::Record(args) => super::bench_phases::run_record(&args),
     }
 }
 

@@ -1,10 +1,12 @@
 //! One module per subcommand group.
 
 pub mod bench;
+pub mod bench_phases;
 pub mod bench_train;
 pub mod env;
 pub mod levelgen;
 pub mod play;
+pub mod replay;
 pub mod report;
 pub mod role;
 pub mod run_config;

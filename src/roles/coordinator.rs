@@ -89,7 +89,13 @@ impl CoordinatorRole {
         if let Some(tx) = self.shutdown.take() {
             let _ = tx.send(());
         }
-        self.server.await.context("coordinator server task")?
+        self.server.await.context("coordinator server task")??;
+        // Finish the MCAP file properly (summary and indexes) once nothing more can arrive.
+        self.run
+            .lock()
+            .expect("run lock")
+            .close()
+            .context("finishing the episode recording")
     }
 }
 
