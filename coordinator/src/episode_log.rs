@@ -56,6 +56,7 @@ impl EpisodeLog {
                 tracing::warn!(path = %path.display(), "cutting a half-written last line");
                 fs::write(path, complete).map_err(io)?;
             }
+            let complete = &upgrade(path, complete)?;
             for (number, line) in complete.lines().enumerate().skip(1) {
                 existing.push(parse_line(line).ok_or_else(|| CoordinatorError::Corrupt {
                     path: path.to_path_buf(),
@@ -143,6 +144,44 @@ pub fn phase_name(phase: i32, aux_index: u32) -> &'static str {
         .unwrap_or("")
 }
 
+/// A log written before the phase columns existed (its header a prefix of [`HEADER`]) gets
+/// them, empty, so that old and new rows have the same columns; written atomically.
+fn upgrade(path: &Path, text: &str) -> Result<String, CoordinatorError> {
+    let header = text.lines().next().unwrap_or("");
+    if header == HEADER || header.is_empty() || !HEADER.starts_with(&format!("{header},")) {
+        return Ok(text.to_string());
+    }
+    let have = header.split(',').count();
+    let missing = HEADER.split(',').count() - have;
+    // Empty phase, and 0 for the numbers (aux index, lambda, penalty, aux return).
+    let pad: String = HEADER
+        .split(',')
+        .skip(have)
+        .map(|column| {
+            if column == "phase" {
+                ",".to_string()
+            } else {
+                ",0".to_string()
+            }
+        })
+        .collect();
+    let mut out = format!("{HEADER}\n");
+    for line in text.lines().skip(1) {
+        out.push_str(line);
+        out.push_str(&pad);
+        out.push('\n');
+    }
+    let tmp = path.with_extension("csv.tmp");
+    let io = |source| CoordinatorError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    fs::write(&tmp, &out).map_err(io)?;
+    fs::rename(&tmp, path).map_err(io)?;
+    tracing::info!(path = %path.display(), columns = missing, "added the phase columns to an older episode log");
+    Ok(out)
+}
+
 /// Keeps a field free of the separators.
 fn clean(text: &str) -> String {
     text.replace([',', ';', '\n', '\r', '='], "_")
@@ -192,6 +231,34 @@ mod tests {
             penalty_mean: 0.125,
             ..Episode::default()
         }
+    }
+
+    #[test]
+    fn an_older_log_gets_the_new_columns_and_keeps_its_episodes() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("episodes.csv");
+        let old_header = HEADER.split(",phase,").next().unwrap();
+        fs::write(
+            &path,
+            format!(
+                "{old_header}\n1,5,0,13,lvl,904,4,-33.3,2.5,life-green=2.5,0,7,320,8000,1.000\n"
+            ),
+        )
+        .unwrap();
+        let (mut log, existing) = EpisodeLog::open(&path).unwrap();
+        assert_eq!(existing.len(), 1);
+        assert_eq!(existing[0].key, (1, 5, 0));
+        log.append((1, 5, 1), &episode(1), 640, 2.0).unwrap();
+        log.flush().unwrap();
+        let text = fs::read_to_string(&path).unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines[0], HEADER);
+        let columns = HEADER.split(',').count();
+        assert!(
+            lines.iter().all(|l| l.split(',').count() == columns),
+            "{text}"
+        );
+        assert!(lines[1].ends_with(",1.000,,0,0,0,0"), "{text}");
     }
 
     #[test]

@@ -106,6 +106,7 @@ impl Run {
         write_atomic(&dir.join("config.toml"), config_toml.as_bytes())?;
         let (episodes, logged) = EpisodeLog::open(&dir.join("episodes.csv"))?;
         let metrics_path = dir.join("metrics.csv");
+        upgrade_metrics(&metrics_path)?;
         let fresh_metrics = !metrics_path.exists();
         let mut metrics = OpenOptions::new()
             .create(true)
@@ -438,6 +439,27 @@ impl Run {
 }
 
 /// Writes a file by writing a temporary one beside it and renaming it over.
+/// A metrics log from before the phase columns gets them (empty), so every row has the
+/// header's columns.
+fn upgrade_metrics(path: &Path) -> Result<(), CoordinatorError> {
+    let Ok(text) = fs::read_to_string(path) else {
+        return Ok(());
+    };
+    let header = text.lines().next().unwrap_or("");
+    if header == METRICS_HEADER || !METRICS_HEADER.starts_with(&format!("{header},")) {
+        return Ok(());
+    }
+    let missing = METRICS_HEADER.split(',').count() - header.split(',').count();
+    let pad = ",".repeat(missing);
+    let mut out = format!("{METRICS_HEADER}\n");
+    for line in text.lines().skip(1) {
+        out.push_str(line);
+        out.push_str(&pad);
+        out.push('\n');
+    }
+    write_atomic(path, out.as_bytes())
+}
+
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CoordinatorError> {
     let tmp = path.with_extension("tmp");
     let io = |source| CoordinatorError::Io {
