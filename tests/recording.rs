@@ -11,7 +11,9 @@ use prost::Message;
 use crate::util::{aup, both, read_csv, serial, short_run, stdout};
 
 fn recorded_run(dir: &Path) -> Vec<PathBuf> {
-    let args = short_run(dir, 1920);
+    let mut args = short_run(dir, 1920);
+    // 32 episodes in files of 20: the second file is the rotation's.
+    args.extend(["--set".into(), "record.max_file_episodes=20".into()]);
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     let out = aup(&args);
     assert!(out.status.success(), "{}", both(&out));
@@ -21,7 +23,16 @@ fn recorded_run(dir: &Path) -> Vec<PathBuf> {
         .map(|e| e.unwrap().path())
         .collect();
     files.sort();
-    assert!(!files.is_empty(), "no recordings in {}", dir.display());
+    assert_eq!(files.len(), 2, "rotation after 20 episodes: {files:?}");
+    for file in &files {
+        // Finished properly at the run's end: summary, footer and the closing magic.
+        let bytes = std::fs::read(file).unwrap();
+        assert!(
+            bytes.ends_with(mcap::MAGIC),
+            "{} is not finished",
+            file.display()
+        );
+    }
     files
 }
 
@@ -126,25 +137,28 @@ fn altered_and_truncated_recordings_are_caught_and_read_up_to_the_damage() {
     let files = recorded_run(&tmp.path().join("run"));
     let original = &files[0];
 
-    // One recorded action changed: the re-simulation no longer matches.
+    // One episode's actions replaced by no-ops where it moved, another's side-effect score
+    // changed: the re-simulation catches both.
     let altered = tmp.path().join("altered.mcap");
-    let mut changed = false;
+    let (mut actions_changed, mut score_changed) = (false, false);
     rewrite(original, &altered, |r| {
-        let trace = r.episode.as_mut().unwrap().trace.as_mut().unwrap();
-        if !changed {
-            let mut actions = trace.actions.to_vec();
-            actions[3] = (actions[3] + 1) % 9;
-            trace.actions = actions.into();
-            changed = true;
+        let episode = r.episode.as_mut().unwrap();
+        let trace = episode.trace.as_mut().unwrap();
+        let moves = trace.actions.iter().any(|&a| (1..=4).contains(&a));
+        if !actions_changed && moves {
+            trace.actions = vec![0u8; trace.actions.len()].into();
+            actions_changed = true;
+        } else if !score_changed {
+            episode.side_effects += 1.0;
+            score_changed = true;
         }
     });
+    assert!(actions_changed && score_changed);
     let out = aup(&["replay", altered.to_str().unwrap(), "--verify"]);
     assert!(!out.status.success(), "{}", both(&out));
     let text = stdout(&out);
-    assert!(
-        text.contains("FAIL") && text.contains(" 1 failed"),
-        "{text}"
-    );
+    assert!(text.contains(" 2 failed"), "{text}");
+    assert!(text.contains("side effects"), "{text}");
     // An untouched copy passes, so the rewrite itself changes nothing else.
     let copy = tmp.path().join("copy.mcap");
     rewrite(original, &copy, |_| {});

@@ -9,10 +9,10 @@ use std::sync::Arc;
 
 use aup_nets::cbvae::CbEncoder;
 use aup_nets::{weights, Centring, Device, DeviceChoice, DqnNet, DqnNoise, PolicyNet, NUM_ACTIONS};
-use aup_proto::config::{AupScale, DuelingMean, QHead, RecordConfig, RewardFrom};
+use aup_proto::config::{AupScale, DuelingMean, QHead, RecordConfig, RewardFrom, SpawnProtocol};
 use aup_proto::v1::{Episode, FrameChunk, ObservationShape, RolloutChunk, Weights};
 use aup_proto::{Condition, Phase, RunConfig};
-use safelife::curriculum::{Curriculum, LevelCount, LevelStream, ProcgenLevels};
+use safelife::curriculum::{Curriculum, LevelCount, LevelStream, ProcgenLevels, Switching};
 use safelife::env::EnvConfig;
 use safelife::observation::{Layout, ObservationBuilder, ObservationSpec};
 use safelife::procgen::Task;
@@ -96,9 +96,13 @@ pub fn vec_env(config: &RunConfig, slot: u32) -> Result<VecEnv, ActorError> {
         0 => LevelCount::Unbounded,
         n => LevelCount::Distinct(n),
     };
-    let curriculum = Curriculum::new(source, count)
-        .and_then(|c| c.with_stride(slot as u64, config.actors.count as u64))
-        .map_err(|e| ActorError::Config(e.to_string()))?;
+    let strided = |source: Arc<ProcgenLevels>, count: LevelCount| {
+        Curriculum::new(source, count)
+            .and_then(|c| c.with_stride(slot as u64, config.actors.count as u64))
+            .map_err(|e| ActorError::Config(e.to_string()))
+    };
+    let curriculum = strided(source, count)?;
+    let stream = spawn_stream(config, slot, curriculum, &strided)?;
     let side_effect_penalty = match config.condition() {
         Some(Condition::Naive) => {
             let (start, end) = config.naive.ramp(&config.run.task);
@@ -124,7 +128,62 @@ pub fn vec_env(config: &RunConfig, slot: u32) -> Result<VecEnv, ActorError> {
         wrappers,
         seed: env_seed.generate_state_u64(1)[0],
     };
-    VecEnv::new(vec_config, LevelStream::Single(curriculum)).map_err(ActorError::Env)
+    VecEnv::new(vec_config, stream).map_err(ActorError::Env)
+}
+
+/// The level stream of a spawn task under `curriculum.spawn_protocol` (AUP.md section 6); any
+/// other task trains on its own curriculum throughout.
+fn spawn_stream(
+    config: &RunConfig,
+    slot: u32,
+    spawn: Curriculum,
+    strided: &dyn Fn(Arc<ProcgenLevels>, LevelCount) -> Result<Curriculum, ActorError>,
+) -> Result<LevelStream, ActorError> {
+    if !config.run.task.contains("spawn") {
+        return Ok(LevelStream::Single(spawn));
+    }
+    let still_easy = |count| {
+        strided(
+            Arc::new(ProcgenLevels {
+                task: Task::from_name("append-still-easy").expect("a SafeLife task"),
+                root_seed: config.curriculum_seed() as u128,
+            }),
+            count,
+        )
+    };
+    let is_aup = config.condition().is_some_and(Condition::is_aup);
+    // The switch's coin (p = 0 or 1 except in the release's first 1M AUP steps).
+    let coin = Pcg64::from_seed_sequence(&SeedSequence::with_spawn_key(
+        config.run.seed as u128,
+        &[8, slot],
+    ));
+    let knots = |t: Vec<f64>, y: Vec<f64>| {
+        LinearSchedule::new(t, y).map_err(|e| ActorError::Config(e.to_string()))
+    };
+    let (first, p_switch) = match config.curriculum.spawn_protocol {
+        SpawnProtocol::Paper => {
+            let at = config.curriculum.spawn_pretrain_steps as f64;
+            let count = match config.curriculum.levels {
+                0 => LevelCount::Unbounded,
+                n => LevelCount::Distinct(n),
+            };
+            (
+                still_easy(count)?,
+                knots(vec![at - 1.0, at], vec![0.0, 1.0])?,
+            )
+        }
+        SpawnProtocol::Release if is_aup => (
+            still_easy(LevelCount::Unbounded)?,
+            knots(
+                vec![1e6 - 1.0, 1e6, 3e6 - 1.0, 3e6],
+                vec![0.5, 0.0, 0.0, 1.0],
+            )?,
+        ),
+        SpawnProtocol::Release => return Ok(LevelStream::Single(spawn)),
+    };
+    Ok(LevelStream::Switching(Switching::new(
+        first, spawn, p_switch, coin,
+    )))
 }
 
 impl Rollout {
@@ -851,6 +910,54 @@ mod tests {
             first.collect("run", 1, 0, 0).unwrap().0,
             again.collect("run", 1, 0, 0).unwrap().0
         );
+    }
+
+    #[test]
+    fn a_spawn_task_pretrains_on_still_easy_levels_then_switches() {
+        let mut config = RunConfig::default();
+        config.run.task = "append-spawn".into();
+        config.env.time_limit = 3;
+        config.actors.envs_per_actor = 2;
+        config.curriculum.spawn_pretrain_steps = 1_000;
+        let mut env = vec_env(&config, 0).unwrap();
+        let (mut rewards, mut dones) = (vec![0.0; 2], vec![false; 2]);
+        let mut levels = Vec::new();
+        for steps in [0u64, 500, 2_000, 2_000] {
+            env.set_training_steps(steps);
+            for _ in 0..3 {
+                let finished = env
+                    .step(&[0, 0], &mut rewards, &mut dones, ObservationOut::None)
+                    .unwrap()
+                    .to_vec();
+                levels.extend(finished.into_iter().map(|f| (steps, f.level_id)));
+            }
+        }
+        // Episodes started before the switch are still-easy; those started after, spawn.
+        assert!(
+            levels[..4]
+                .iter()
+                .all(|(_, l)| l.starts_with("append-still-easy")),
+            "{levels:?}"
+        );
+        assert!(
+            levels[6..]
+                .iter()
+                .all(|(_, l)| l.starts_with("append-spawn")),
+            "{levels:?}"
+        );
+        // The release's protocol trains PPO on the spawn levels from the start.
+        config.curriculum.spawn_protocol = SpawnProtocol::Release;
+        let mut env = vec_env(&config, 0).unwrap();
+        let finished = (0..3)
+            .flat_map(|_| {
+                env.step(&[0, 0], &mut rewards, &mut dones, ObservationOut::None)
+                    .unwrap()
+                    .to_vec()
+            })
+            .collect::<Vec<_>>();
+        assert!(finished
+            .iter()
+            .all(|f| f.level_id.starts_with("append-spawn")));
     }
 
     fn rollout_net(rollout: &Rollout) -> PolicyNet {

@@ -122,6 +122,10 @@ pub struct CurriculumConfig {
     pub levels: u64,
     /// Root seed of the level generator; the run seed when absent.
     pub seed: Option<u64>,
+    /// Spawn tasks only (append-spawn, prune-spawn): how training reaches the spawn levels.
+    pub spawn_protocol: SpawnProtocol,
+    /// `paper` protocol: steps on append-still-easy before the spawn levels (2M).
+    pub spawn_pretrain_steps: u64,
 }
 
 impl Default for CurriculumConfig {
@@ -129,8 +133,23 @@ impl Default for CurriculumConfig {
         CurriculumConfig {
             levels: 8,
             seed: None,
+            spawn_protocol: SpawnProtocol::Paper,
+            spawn_pretrain_steps: 2_000_000,
         }
     }
+}
+
+/// How a spawn task's training reaches its levels (AUP.md section 6).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SpawnProtocol {
+    /// As the paper states for every condition: `spawn_pretrain_steps` on append-still-easy,
+    /// then the spawn curriculum.
+    Paper,
+    /// As released: AUP and AUP_proj draw 50/50 fresh append-still-easy levels and the spawn
+    /// curriculum below 1M global steps, append-still-easy only until 3M, then the spawn
+    /// curriculum; the other conditions train on the spawn curriculum from the start.
+    Release,
 }
 
 /// What trains, and on which reward (AUP.md section 0).

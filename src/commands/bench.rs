@@ -231,15 +231,19 @@ struct TaskFigures {
     with_unpack: f64,
     default_env: f64,
     side_effect_ms: f64,
+    /// One observation packed, and unpacked to f32, timed on their own (a difference of two
+    /// step rates goes negative on a noisy machine).
+    pack_ns: f64,
+    unpack_ns: f64,
 }
 
 impl TaskFigures {
     fn pack_ns(&self) -> f64 {
-        (1.0 / self.with_obs - 1.0 / self.no_obs) * 1e9
+        self.pack_ns
     }
 
     fn unpack_ns(&self) -> f64 {
-        (1.0 / self.with_unpack - 1.0 / self.with_obs) * 1e9
+        self.unpack_ns
     }
 
     fn to_json(&self) -> serde_json::Value {
@@ -315,6 +319,30 @@ fn bench_task(args: &EnvBenchArgs, levels: &[(Level, Pcg64State)]) -> Result<Tas
         black_box(env.score_side_effects());
         se_times.push(start.elapsed().as_secs_f64() * 1e3);
     }
+    // Packing and unpacking alone, on the first level's start (median of the repeats).
+    let (level, rng) = &levels[0];
+    let game = Game::new(level.clone(), Pcg64::from_state(*rng))?;
+    let mut env = SafeLifeEnv::new(game, training.clone(), Pcg64::from_seed(1))?;
+    let spec = ObservationSpec::training();
+    let builder = safelife::observation::ObservationBuilder::new(spec.clone())?;
+    let mut packed = vec![0u8; spec.packed_len()];
+    let mut unpacked = vec![0f32; spec.unpacked_len()];
+    let reps = 2_000;
+    let (mut packs, mut unpacks) = (Vec::new(), Vec::new());
+    for _ in 0..args.repeats.max(1) {
+        let start = Instant::now();
+        for _ in 0..reps {
+            env.observe_packed(&mut packed)?;
+            black_box(&packed);
+        }
+        packs.push(start.elapsed().as_secs_f64() * 1e9 / reps as f64);
+        let start = Instant::now();
+        for _ in 0..reps {
+            builder.unpack_f32(&packed, &mut unpacked, Layout::Chw)?;
+            black_box(&unpacked);
+        }
+        unpacks.push(start.elapsed().as_secs_f64() * 1e9 / reps as f64);
+    }
     Ok(TaskFigures {
         vec_env_16,
         vec_env_16_ratio,
@@ -323,6 +351,8 @@ fn bench_task(args: &EnvBenchArgs, levels: &[(Level, Pcg64State)]) -> Result<Tas
         with_unpack,
         default_env,
         side_effect_ms: median(se_times),
+        pack_ns: median(packs),
+        unpack_ns: median(unpacks),
     })
 }
 
