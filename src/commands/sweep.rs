@@ -311,6 +311,10 @@ pub fn run(args: SweepArgs) -> Result<ExitCode> {
             let i = next;
             next += 1;
             let dir = out.join(&runs[i].name);
+            // Look again: a run busy elsewhere when the sweep began may have finished since.
+            if states[i] != RunState::Failed {
+                states[i] = state_of(&dir);
+            }
             let mut command = Command::new(&exe);
             command.arg("train");
             match states[i] {
@@ -366,6 +370,12 @@ pub fn run(args: SweepArgs) -> Result<ExitCode> {
             }
         }
         running = still;
+    }
+    // Runs left to others: say how they stand now.
+    for (i, state) in states.iter_mut().enumerate() {
+        if *state == RunState::Busy {
+            *state = state_of(&out.join(&runs[i].name));
+        }
     }
     save(&states)?;
     let count = |s: RunState| states.iter().filter(|&&x| x == s).count();
