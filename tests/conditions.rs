@@ -258,3 +258,49 @@ seed = [1, 2]
         .unwrap()
         .contains("| append-still-easy | 8 | aup-proj | 2 |"));
 }
+
+#[test]
+fn an_aup_run_resumes_in_its_aup_phase_with_the_frozen_networks() {
+    let _one = serial();
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("aup");
+    run_condition(
+        &dir,
+        "aup-proj",
+        1920,
+        &["aux.train_steps=960", "learner.checkpoint_every=1"],
+    );
+    let dir_arg = dir.to_str().unwrap();
+    let out = aup(&[
+        "train",
+        "--resume",
+        dir_arg,
+        "--steps",
+        "2880",
+        "--embedded",
+    ]);
+    assert!(out.status.success(), "{}", both(&out));
+    let log = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        log.contains("resumed from checkpoint") && log.contains("phase=\"aup\""),
+        "{log}"
+    );
+    assert_eq!(run_json(&dir)["trained_steps"], 2880);
+    // The resumed updates are AUP's, with lambda going on from where it was.
+    let (header, rows) = read_csv(&dir.join("metrics.csv"));
+    let col = |n: &str| header.iter().position(|h| h == n).unwrap();
+    let tail: Vec<&Vec<String>> = rows.iter().rev().take(3).collect();
+    assert!(tail.iter().all(|r| r[col("phase")] == "aup"), "{rows:?}");
+    let lambdas: Vec<f64> = rows
+        .iter()
+        .map(|r| r[col("lambda")].parse().unwrap())
+        .collect();
+    assert!(
+        lambdas.windows(2).all(|w| w[1] + 1e-12 >= w[0]),
+        "{lambdas:?}"
+    );
+    // Episodes after the resume carry the AUP phase and its penalty.
+    let (header, rows) = read_csv(&dir.join("episodes.csv"));
+    let phase = header.iter().position(|h| h == "phase").unwrap();
+    assert_eq!(rows.last().unwrap()[phase], "aup");
+}

@@ -526,18 +526,22 @@ impl Rollout {
     /// |Q_i(s, a) - Q_i(s, noop)| (scaled by |Q_i(s, noop)| with `aup.scale = noop_q`).
     fn penalties(&self, obs_shape: [usize; 3], out: &mut Vec<f32>) -> Result<(), ActorError> {
         out.clear();
-        out.resize(self.envs, 0.0);
-        for net in &self.aux.nets {
-            let q = net.infer(&self.unpacked, self.envs, obs_shape, &self.device)?;
-            for e in 0..self.envs {
-                let row = &q.head[e * NUM_ACTIONS..(e + 1) * NUM_ACTIONS];
-                let noop = row[0];
-                let mut d = (row[self.actions[e] as usize] - noop).abs();
-                if self.aux.scale == AupScale::NoopQ {
-                    d /= if noop == 0.0 { 1.0 } else { noop.abs() };
-                }
-                out[e] += d / self.aux.nets.len() as f32;
-            }
+        let heads = self
+            .aux
+            .nets
+            .iter()
+            .map(|net| {
+                Ok(net
+                    .infer(&self.unpacked, self.envs, obs_shape, &self.device)?
+                    .head)
+            })
+            .collect::<Result<Vec<_>, ActorError>>()?;
+        for e in 0..self.envs {
+            let rows: Vec<&[f32]> = heads
+                .iter()
+                .map(|h| &h[e * NUM_ACTIONS..(e + 1) * NUM_ACTIONS])
+                .collect();
+            out.push(penalty(&rows, self.actions[e] as usize, self.aux.scale));
         }
         Ok(())
     }
@@ -854,6 +858,25 @@ impl AuxInputs {
     }
 }
 
+/// AUP's penalty of taking `action` where the aux networks give `q` (one row of 9 values per
+/// network): `1/|R| sum_i |Q_i(s, a) - Q_i(s, noop)|`, each term divided by `|Q_i(s, noop)|`
+/// with `aup.scale = noop_q` (a zero no-op value counting as 1, as the original AUP code does).
+/// The no-op is action 0, so doing nothing is never penalised.
+pub fn penalty(q: &[&[f32]], action: usize, scale: AupScale) -> f32 {
+    let n = q.len().max(1) as f32;
+    q.iter()
+        .map(|row| {
+            let noop = row[0];
+            let d = (row[action] - noop).abs();
+            match scale {
+                AupScale::None => d,
+                AupScale::NoopQ => d / if noop == 0.0 { 1.0 } else { noop.abs() },
+            }
+        })
+        .sum::<f32>()
+        / n
+}
+
 /// One standard normal draw (Box-Muller; the encoder's noise for the sampled aux reward).
 fn standard_normal(rng: &mut Pcg64) -> f64 {
     let u1 = rng.next_f64().max(f64::MIN_POSITIVE);
@@ -910,6 +933,22 @@ mod tests {
             first.collect("run", 1, 0, 0).unwrap().0,
             again.collect("run", 1, 0, 0).unwrap().0
         );
+    }
+
+    #[test]
+    fn the_penalty_for_known_q_values() {
+        let a = [2.0f32, 5.0, 1.0, 2.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let b = [-4.0f32, -4.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        // One network: |Q(s,1) - Q(s,0)| = 3; the no-op costs nothing.
+        assert_eq!(penalty(&[&a], 1, AupScale::None), 3.0);
+        assert_eq!(penalty(&[&a], 0, AupScale::None), 0.0);
+        // Two networks average: (|1 - 2| + |0 - (-4)|) / 2 = 2.5.
+        assert_eq!(penalty(&[&a, &b], 2, AupScale::None), 2.5);
+        // Scaled by |Q(s, noop)|: (1 / 2 + 4 / 4) / 2 = 0.75.
+        assert_eq!(penalty(&[&a, &b], 2, AupScale::NoopQ), 0.75);
+        // A zero no-op value divides by 1.
+        let z = [0.0f32, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        assert_eq!(penalty(&[&z], 1, AupScale::NoopQ), 0.5);
     }
 
     #[test]

@@ -126,7 +126,9 @@ async fn terminated() {
 /// Runs `aup coordinator`.
 pub fn coordinator(args: CoordinatorArgs) -> Result<ExitCode> {
     let base = if args.resume {
-        Some(read_run_config(&args.run_dir)?)
+        Some(super::train::pin_lambda_ramp(read_run_config(
+            &args.run_dir,
+        )?))
     } else {
         None
     };

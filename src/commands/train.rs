@@ -71,7 +71,8 @@ pub fn run(args: TrainArgs) -> Result<ExitCode> {
     let (run_dir, config, resume) = match &args.resume {
         Some(dir) => (
             dir.clone(),
-            args.config.resolve(Some(read_run_config(dir)?))?,
+            args.config
+                .resolve(Some(pin_lambda_ramp(read_run_config(dir)?)))?,
             true,
         ),
         None => {
@@ -94,6 +95,21 @@ pub fn run(args: TrainArgs) -> Result<ExitCode> {
     let outcome = train(&plan)?;
     print_summary(&plan, &outcome);
     Ok(ExitCode::SUCCESS)
+}
+
+/// A resumed AUP run keeps the lambda ramp it started with: without `aup.lambda_ramp_steps`
+/// the ramp spans the AUP phase, and a larger `--steps` would stretch it and send lambda back
+/// down; so the original span is written into the config first.
+pub fn pin_lambda_ramp(mut config: RunConfig) -> RunConfig {
+    if config.condition().is_some_and(|c| c.is_aup()) && config.aup.lambda_ramp_steps.is_none() {
+        let span = config
+            .run
+            .total_steps
+            .saturating_sub(config.schedule().aup_start())
+            .max(1);
+        config.aup.lambda_ramp_steps = Some(span);
+    }
+    config
 }
 
 fn print_summary(plan: &TrainPlan, outcome: &TrainOutcome) {
