@@ -304,3 +304,66 @@ fn an_aup_run_resumes_in_its_aup_phase_with_the_frozen_networks() {
     let phase = header.iter().position(|h| h == "phase").unwrap();
     assert_eq!(rows.last().unwrap()[phase], "aup");
 }
+
+#[test]
+fn an_embedded_aup_run_is_reproducible_for_a_seed() {
+    let _one = serial();
+    let tmp = tempfile::tempdir().unwrap();
+    let mut figures = Vec::new();
+    for name in ["a", "b"] {
+        let dir = tmp.path().join(name);
+        let mut args = short_run(&dir, 2560);
+        for extra in [
+            "--embedded",
+            "--condition",
+            "aup",
+            "--seed",
+            "5",
+            "--set",
+            "aux.explore_steps=640",
+            "--set",
+            "aux.encoder_epochs=1",
+            "--set",
+            "aux.train_steps=960",
+        ] {
+            args.push(extra.into());
+        }
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let out = aup(&args);
+        assert!(out.status.success(), "{}", both(&out));
+        let (header, rows) = read_csv(&dir.join("metrics.csv"));
+        let pick = |name: &str| -> Vec<String> {
+            let c = header.iter().position(|h| h == name).unwrap();
+            rows.iter().map(|r| r[c].clone()).collect()
+        };
+        let (eh, erows) = read_csv(&dir.join("episodes.csv"));
+        let ec = |n: &str| eh.iter().position(|h| h == n).unwrap();
+        let mut episodes: Vec<String> = erows
+            .iter()
+            .map(|r| {
+                format!(
+                    "{} {} {} {} {}",
+                    r[ec("env_id")],
+                    r[ec("episode_index")],
+                    r[ec("raw_reward")],
+                    r[ec("aux_return")],
+                    r[ec("penalty_mean")]
+                )
+            })
+            .collect();
+        episodes.sort();
+        figures.push((
+            pick("encoder_loss"),
+            pick("policy_loss"),
+            pick("value_loss"),
+            episodes,
+        ));
+    }
+    assert_eq!(figures[0].0, figures[1].0, "CB-VAE losses");
+    assert_eq!(figures[0].1, figures[1].1, "policy losses");
+    assert_eq!(figures[0].2, figures[1].2, "value losses");
+    assert_eq!(
+        figures[0].3, figures[1].3,
+        "episodes, aux returns and penalties"
+    );
+}
