@@ -24,7 +24,7 @@ use crate::encoder::EncoderFit;
 use crate::frames::{self, FrameStore};
 use crate::intake::{Intake, IntakeCounters};
 use crate::ppo::{Batch, Ppo, UpdateStats};
-use crate::validate::{append_chunks, ChunkRules};
+use crate::validate::{append_chunks, append_lags, ChunkRules};
 use crate::LearnerError;
 
 /// What actors act with, as published.
@@ -197,63 +197,61 @@ impl Trainer {
                 training_device.clone(),
             )
         });
-        let ppo = match saved {
-            Some(saved) if dqn.is_some() => {
-                let d = dqn.as_mut().expect("checked");
-                d.online = weights::from_bytes(d.online.clone(), &saved.policy)?;
-                if let Some(target) = &saved.target {
-                    d.target = weights::from_bytes(d.target.clone(), target)?;
-                }
-                d.optimizer =
-                    std::mem::replace(&mut d.optimizer, burn::optim::AdamConfig::new().init())
-                        .from_bytes(burn::tensor::Bytes::from_bytes_vec(saved.optimizer))
-                        .map_err(|e| LearnerError::Checkpoint(format!("optimizer state: {e:?}")))?;
-                d.rng = saved.state.rng().map_err(LearnerError::Checkpoint)?;
-                version = saved.state.policy_version;
-                trained_steps = saved.state.trained_steps;
-                counters = IntakeCounters {
-                    accepted_steps: saved.state.accepted_steps,
-                    stale_steps: saved.state.stale_steps,
-                    rejected_chunks: saved.state.rejected_chunks,
-                    duplicate_chunks: 0,
-                };
-                tracing::info!(
-                    version,
-                    trained_steps,
-                    "resumed DQN from checkpoint (the replay memory warms up again)"
-                );
-                build_ppo(config, phase, &training_device)
-            }
+        let ppo = match saved.as_mut() {
             Some(saved) => {
+                let optimizer =
+                    burn::tensor::Bytes::from_bytes_vec(std::mem::take(&mut saved.optimizer));
+                let rng = saved.state.rng().map_err(LearnerError::Checkpoint)?;
+                let optimizer_error =
+                    |e| LearnerError::Checkpoint(format!("optimizer state: {e:?}"));
                 phase = phase_from_state(&saved.state);
                 let mut ppo = build_ppo(config, phase, &training_device);
-                ppo.net = weights::from_bytes(ppo.net, &saved.policy)?;
-                ppo.optimizer = ppo
-                    .optimizer
-                    .from_bytes(burn::tensor::Bytes::from_bytes_vec(saved.optimizer))
-                    .map_err(|e| LearnerError::Checkpoint(format!("optimizer state: {e:?}")))?;
-                ppo.rng = saved.state.rng().map_err(LearnerError::Checkpoint)?;
-                version = saved.state.policy_version;
-                trained_steps = saved.state.trained_steps;
-                lambda = saved.state.lambda;
-                encoders = saved.encoders.into_iter().map(Bytes::from).collect();
-                aux = saved.aux.into_iter().map(Bytes::from).collect();
-                counters = IntakeCounters {
-                    accepted_steps: saved.state.accepted_steps,
-                    stale_steps: saved.state.stale_steps,
-                    rejected_chunks: saved.state.rejected_chunks,
-                    duplicate_chunks: 0,
-                };
-                tracing::info!(
-                    version,
-                    trained_steps,
-                    phase = phase.name(),
-                    "resumed from checkpoint"
-                );
+                match dqn.as_mut() {
+                    Some(d) => {
+                        d.online = weights::from_bytes(d.online.clone(), &saved.policy)?;
+                        if let Some(target) = &saved.target {
+                            d.target = weights::from_bytes(d.target.clone(), target)?;
+                        }
+                        let fresh = burn::optim::AdamConfig::new().init();
+                        d.optimizer = std::mem::replace(&mut d.optimizer, fresh)
+                            .from_bytes(optimizer)
+                            .map_err(optimizer_error)?;
+                        d.rng = rng;
+                    }
+                    None => {
+                        ppo.net = weights::from_bytes(ppo.net, &saved.policy)?;
+                        ppo.optimizer = ppo
+                            .optimizer
+                            .from_bytes(optimizer)
+                            .map_err(optimizer_error)?;
+                        ppo.rng = rng;
+                    }
+                }
                 ppo
             }
             None => build_ppo(config, phase, &training_device),
         };
+        if let Some(saved) = saved {
+            version = saved.state.policy_version;
+            trained_steps = saved.state.trained_steps;
+            lambda = saved.state.lambda;
+            encoders = saved.encoders.into_iter().map(Bytes::from).collect();
+            aux = saved.aux.into_iter().map(Bytes::from).collect();
+            counters = IntakeCounters {
+                accepted_steps: saved.state.accepted_steps,
+                stale_steps: saved.state.stale_steps,
+                rejected_chunks: saved.state.rejected_chunks,
+                duplicate_chunks: 0,
+            };
+            // DQN's replay memory is not checkpointed: it warms up again.
+            tracing::info!(
+                version,
+                trained_steps,
+                phase = phase.name(),
+                dqn = dqn.is_some(),
+                "resumed from checkpoint"
+            );
+        }
         let frame_path = settings.checkpoint_dir.join("frames.u8");
         let frame_data = if phase == Phase::Encoder {
             Some(std::fs::read(&frame_path).map_err(|e| {
@@ -372,7 +370,12 @@ impl Trainer {
                     };
                     let update_start = Instant::now();
                     let mut batch = Batch::default();
-                    append_chunks(&mut batch, &chunks, version, &self.spec);
+                    if self.dqn.is_some() {
+                        // DQN keeps the chunks packed in its replay memory.
+                        append_lags(&mut batch, &chunks, version);
+                    } else {
+                        append_chunks(&mut batch, &chunks, version, &self.spec);
+                    }
                     let learning_rate = if config.ppo.anneal_lr {
                         let left = 1.0 - self.trained_steps as f64 / config.run.total_steps as f64;
                         config.ppo.learning_rate * left.max(0.0)

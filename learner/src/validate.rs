@@ -171,6 +171,18 @@ impl ChunkRules {
     }
 }
 
+/// A batch's sizes and lags alone, for a learner that uses the chunks as they are (DQN).
+pub fn append_lags(batch: &mut Batch, chunks: &[RolloutChunk], learner_version: u64) {
+    for chunk in chunks {
+        batch.num_steps = chunk.num_steps as usize;
+        batch.num_envs += chunk.num_envs as usize;
+        batch.lags.extend(std::iter::repeat_n(
+            learner_version - chunk.policy_version,
+            chunk.num_envs as usize,
+        ));
+    }
+}
+
 /// Appends validated chunks (time-major) to an env-major batch, unpacking observations.
 pub fn append_chunks(
     batch: &mut Batch,

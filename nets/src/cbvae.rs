@@ -165,12 +165,7 @@ impl CbEncoder {
         let input =
             Tensor::<2>::from_data(TensorData::new(frames.to_vec(), [batch, pixels]), device);
         let (mean, std) = self.encode(input);
-        let to_vec = |t: Tensor<2>| {
-            t.into_data()
-                .try_to_vec::<f32>()
-                .map_err(|e| NetsError::Weights(format!("{e:?}")))
-        };
-        Ok((to_vec(mean)?, to_vec(std)?))
+        Ok((crate::to_cpu(mean)?, crate::to_cpu(std)?))
     }
 }
 

@@ -179,22 +179,8 @@ impl DqnNet {
         centring: Centring,
         device: &Device,
     ) -> Result<Vec<f32>, NetsError> {
-        let expected = batch * shape.iter().product::<usize>();
-        if observations.len() != expected {
-            return Err(NetsError::Shape {
-                what: "observation batch",
-                found: observations.len(),
-                expected,
-            });
-        }
-        let input = Tensor::<4>::from_data(
-            TensorData::new(observations.to_vec(), [batch, shape[0], shape[1], shape[2]]),
-            device,
-        );
-        self.forward(input, noise, centring)
-            .into_data()
-            .try_to_vec::<f32>()
-            .map_err(|e| NetsError::Weights(format!("{e:?}")))
+        let input = crate::observation_batch(observations, batch, shape, device)?;
+        crate::to_cpu(self.forward(input, noise, centring))
     }
 }
 

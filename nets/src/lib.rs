@@ -20,3 +20,34 @@ pub use cbvae::CbVae;
 pub use device::{DeviceChoice, NetsError};
 pub use dqn::{Centring, DqnNet, DqnNoise};
 pub use policy::{PolicyNet, PolicyOutput, NUM_ACTIONS};
+
+/// A batch of CHW observations as a `[batch, c, h, w]` tensor, after checking its length.
+pub(crate) fn observation_batch(
+    observations: &[f32],
+    batch: usize,
+    shape: [usize; 3],
+    device: &Device,
+) -> Result<burn::tensor::Tensor<4>, NetsError> {
+    let expected = batch * shape.iter().product::<usize>();
+    if observations.len() != expected {
+        return Err(NetsError::Shape {
+            what: "observation batch",
+            found: observations.len(),
+            expected,
+        });
+    }
+    Ok(burn::tensor::Tensor::from_data(
+        burn::tensor::TensorData::new(observations.to_vec(), [batch, shape[0], shape[1], shape[2]]),
+        device,
+    ))
+}
+
+/// A tensor's values on the CPU.
+pub(crate) fn to_cpu<const D: usize>(
+    tensor: burn::tensor::Tensor<D>,
+) -> Result<Vec<f32>, NetsError> {
+    tensor
+        .into_data()
+        .try_to_vec::<f32>()
+        .map_err(|e| NetsError::Weights(format!("{e:?}")))
+}

@@ -4,7 +4,7 @@ use burn::module::Module;
 use burn::nn::conv::{Conv2d, Conv2dConfig};
 use burn::nn::{Linear, LinearConfig};
 use burn::tensor::activation::{log_softmax, relu};
-use burn::tensor::{Device, Tensor, TensorData};
+use burn::tensor::{Device, Tensor};
 
 use crate::NetsError;
 
@@ -128,27 +128,11 @@ impl PolicyNet {
         shape: [usize; 3],
         device: &Device,
     ) -> Result<PolicyOutput, NetsError> {
-        let expected = batch * shape.iter().product::<usize>();
-        if observations.len() != expected {
-            return Err(NetsError::Shape {
-                what: "observation batch",
-                found: observations.len(),
-                expected,
-            });
-        }
-        let input = Tensor::<4>::from_data(
-            TensorData::new(observations.to_vec(), [batch, shape[0], shape[1], shape[2]]),
-            device,
-        );
+        let input = crate::observation_batch(observations, batch, shape, device)?;
         let (logits, head) = self.forward_head(input);
         let log_probs = log_softmax(logits, 1);
-        let to_vec = |t: Tensor<2>| {
-            t.into_data()
-                .try_to_vec::<f32>()
-                .map_err(|e| NetsError::Weights(format!("{e:?}")))
-        };
-        let log_probs = to_vec(log_probs)?;
-        let head = to_vec(head)?;
+        let log_probs = crate::to_cpu(log_probs)?;
+        let head = crate::to_cpu(head)?;
         let k = self.value_outputs();
         let values = head
             .chunks_exact(k)
