@@ -19,7 +19,7 @@ use aup_nets::DeviceChoice;
 use aup_proto::clients::{self, CoordinatorClient, LearnerClient};
 use aup_proto::transport::{Token, Transport};
 use aup_proto::v1::{
-    Episode, EpisodeReport, FrameAck, FrameChunk, RegisterRequest, Role, RolloutChunk,
+    Episode, EpisodeReport, FrameAck, FrameChunk, RegisterRequest, Role, RolloutChunk, SubmitAck,
     WeightsRequest,
 };
 use aup_proto::{Phase, RunConfig, SyncMode};
@@ -391,41 +391,62 @@ impl Link {
         wait_ms: u32,
         have: Option<u64>,
     ) -> Result<Option<u64>, ActorError> {
-        let mut backoff = Backoff(0);
-        let mut failures = 0;
-        while !self.stopped() {
-            let mut client = self.session.learner.clone();
+        loop {
             let request = WeightsRequest {
                 header: Some(aup_proto::header(&self.session.run_id)),
                 min_version,
                 wait_ms,
                 have_assets: rollout.assets().to_string(),
             };
-            match self
-                .runtime
-                .block_on(async move { client.get_weights(request).await })
-            {
-                Ok(reply) => {
-                    let weights = reply.into_inner();
-                    if weights.finished {
-                        return Ok(None);
-                    }
-                    if weights.burnpack.is_empty() {
-                        // Nothing newer within the wait. Async: act on. Sync: submit again,
-                        // in case a restarted learner lost the chunk (a repeat is acknowledged
-                        // as already delivered).
-                        match have {
-                            Some(v) => return Ok(Some(v)),
-                            None => continue,
-                        }
-                    }
-                    if have != Some(weights.version) {
-                        rollout.load(&weights)?;
-                    }
-                    rollout.set_training_steps(weights.trained_steps);
-                    return Ok(Some(weights.version));
+            let reply = self.call_learner(
+                move |mut client| {
+                    let request = request.clone();
+                    async move { client.get_weights(request).await }
+                },
+                |_| None,
+            )?;
+            let Some(weights) = reply else {
+                return Ok(None);
+            };
+            if weights.finished {
+                return Ok(None);
+            }
+            if weights.burnpack.is_empty() {
+                // Nothing newer within the wait. Async: act on. Sync: submit again, in case a
+                // restarted learner lost the chunk (a repeat is acknowledged as already
+                // delivered).
+                match have {
+                    Some(v) => return Ok(Some(v)),
+                    None => continue,
                 }
+            }
+            if have != Some(weights.version) {
+                rollout.load(&weights)?;
+            }
+            rollout.set_training_steps(weights.trained_steps);
+            return Ok(Some(weights.version));
+        }
+    }
+
+    /// One learner call, retried with backoff while the learner is away: its reply, what
+    /// `settle` makes of an error that is not worth a retry, or `None` when the actor stops.
+    fn call_learner<R, F>(
+        &mut self,
+        mut call: impl FnMut(LearnerClient) -> F,
+        settle: impl Fn(&tonic::Status) -> Option<R>,
+    ) -> Result<Option<R>, ActorError>
+    where
+        F: std::future::Future<Output = Result<tonic::Response<R>, tonic::Status>>,
+    {
+        let mut backoff = Backoff(0);
+        let mut failures = 0;
+        while !self.stopped() {
+            match self.runtime.block_on(call(self.session.learner.clone())) {
+                Ok(reply) => return Ok(Some(reply.into_inner())),
                 Err(status) => {
+                    if let Some(answer) = settle(&status) {
+                        return Ok(Some(answer));
+                    }
                     if let Retry::Stopped =
                         self.learner_failed(&status, &mut failures, &mut backoff)?
                     {
@@ -443,69 +464,48 @@ impl Link {
         &mut self,
         chunk: RolloutChunk,
     ) -> Result<Option<(bool, u64, bool, bool)>, ActorError> {
-        let mut backoff = Backoff(0);
-        let mut failures = 0;
-        while !self.stopped() {
-            let mut client = self.session.learner.clone();
-            let request = chunk.clone();
-            match self
-                .runtime
-                .block_on(async move { client.submit_rollout(request).await })
-            {
-                Ok(ack) => {
-                    let ack = ack.into_inner();
-                    if !ack.accepted && !ack.finished {
-                        tracing::debug!(slot = self.options.slot, reason = %ack.reason, "chunk not used");
+        let version = chunk.policy_version;
+        let slot = self.options.slot;
+        let ack = self.call_learner(
+            move |mut client| {
+                let request = chunk.clone();
+                async move { client.submit_rollout(request).await }
+            },
+            |status| {
+                let malformed = status.code() == Code::InvalidArgument
+                    && aup_proto::rejection_kind(status) == Some("malformed");
+                // Our own chunk is malformed: a bug worth a loud log, not a dead actor.
+                malformed.then(|| {
+                    tracing::error!(slot, error = %status.message(), "the learner rejected a chunk");
+                    SubmitAck {
+                        learner_version: version,
+                        ..SubmitAck::default()
                     }
-                    return Ok(Some((
-                        ack.accepted,
-                        ack.learner_version,
-                        ack.finished,
-                        ack.backpressure,
-                    )));
-                }
-                Err(status)
-                    if status.code() == Code::InvalidArgument
-                        && aup_proto::rejection_kind(&status) == Some("malformed") =>
-                {
-                    // Our own chunk is malformed: a bug worth a loud log, not a dead actor.
-                    tracing::error!(slot = self.options.slot, error = %status.message(), "the learner rejected a chunk");
-                    return Ok(Some((false, chunk.policy_version, false, false)));
-                }
-                Err(status) => {
-                    if let Retry::Stopped =
-                        self.learner_failed(&status, &mut failures, &mut backoff)?
-                    {
-                        return Ok(None);
-                    }
-                }
+                })
+            },
+        )?;
+        Ok(ack.map(|ack| {
+            if !ack.accepted && !ack.finished {
+                tracing::debug!(slot, reason = %ack.reason, "chunk not used");
             }
-        }
-        Ok(None)
+            (
+                ack.accepted,
+                ack.learner_version,
+                ack.finished,
+                ack.backpressure,
+            )
+        }))
     }
 
     /// Submits explore-phase frames, retrying while the learner is away; `None` when stopped.
     fn submit_frames(&mut self, chunk: FrameChunk) -> Result<Option<FrameAck>, ActorError> {
-        let mut backoff = Backoff(0);
-        let mut failures = 0;
-        while !self.stopped() {
-            let mut client = self.session.learner.clone();
-            let request = chunk.clone();
-            match self
-                .runtime
-                .block_on(async move { client.submit_frames(request).await })
-            {
-                Ok(ack) => return Ok(Some(ack.into_inner())),
-                Err(status) => {
-                    if let Retry::Stopped =
-                        self.learner_failed(&status, &mut failures, &mut backoff)?
-                    {
-                        return Ok(None);
-                    }
-                }
-            }
-        }
-        Ok(None)
+        self.call_learner(
+            move |mut client| {
+                let request = chunk.clone();
+                async move { client.submit_frames(request).await }
+            },
+            |_| None,
+        )
     }
 
     /// Reports pending episodes; on failure they stay pending for the next try (a few quick
