@@ -11,6 +11,7 @@ use aup_proto::RunConfig;
 use clap::Args;
 use serde_json::json;
 
+use super::csv_table::Table;
 use super::train::{train, TrainPlan};
 
 /// Options of `aup bench phases`.
@@ -36,63 +37,29 @@ pub struct PhasesBenchArgs {
     json: bool,
 }
 
-struct Rows {
-    header: Vec<String>,
-    rows: Vec<Vec<String>>,
+/// Env steps per second over the metrics rows of `phase`, after `warmup` of them.
+fn steps_per_sec(table: &Table, phase: &str, warmup: usize) -> Result<f64> {
+    let c = table.column("phase")?;
+    let (steps, wall) = (
+        table.column("trained_steps")?,
+        table.column("wall_seconds")?,
+    );
+    let timed: Vec<&Vec<String>> = table
+        .rows
+        .iter()
+        .filter(|r| r[c] == phase)
+        .skip(warmup)
+        .collect();
+    anyhow::ensure!(
+        timed.len() >= 2,
+        "too few {phase} updates after the warm-up"
+    );
+    let (a, b) = (timed[0], timed[timed.len() - 1]);
+    let span = Table::num(b, wall) - Table::num(a, wall);
+    Ok((Table::num(b, steps) - Table::num(a, steps)) / span)
 }
 
-impl Rows {
-    fn read(run_dir: &Path) -> Result<Self> {
-        let path = run_dir.join("metrics.csv");
-        let text = std::fs::read_to_string(&path)
-            .with_context(|| format!("reading {}", path.display()))?;
-        let mut lines = text.lines();
-        let header = lines
-            .next()
-            .context("metrics.csv is empty")?
-            .split(',')
-            .map(String::from)
-            .collect();
-        let rows = lines
-            .map(|l| l.split(',').map(String::from).collect())
-            .collect();
-        Ok(Rows { header, rows })
-    }
-
-    fn num(&self, row: &[String], name: &str) -> f64 {
-        self.header
-            .iter()
-            .position(|h| h == name)
-            .and_then(|i| row.get(i))
-            .and_then(|v| v.parse().ok())
-            .unwrap_or(f64::NAN)
-    }
-
-    /// Env steps per second over the rows of `phase`, after `warmup` of them.
-    fn steps_per_sec(&self, phase: &str, warmup: usize) -> Result<f64> {
-        let c = self
-            .header
-            .iter()
-            .position(|h| h == "phase")
-            .context("metrics.csv has no phase column")?;
-        let timed: Vec<&Vec<String>> = self
-            .rows
-            .iter()
-            .filter(|r| r.get(c).map(String::as_str) == Some(phase))
-            .skip(warmup)
-            .collect();
-        anyhow::ensure!(
-            timed.len() >= 2,
-            "too few {phase} updates after the warm-up"
-        );
-        let (a, b) = (timed[0], timed[timed.len() - 1]);
-        let steps = self.num(b, "trained_steps") - self.num(a, "trained_steps");
-        let wall = self.num(b, "wall_seconds") - self.num(a, "wall_seconds");
-        Ok(steps / wall)
-    }
-}
-
-fn embedded_run(dir: &Path, config: RunConfig) -> Result<Rows> {
+fn embedded_run(dir: &Path, config: RunConfig) -> Result<Table> {
     let plan = TrainPlan {
         run_dir: dir.to_path_buf(),
         config,
@@ -102,7 +69,7 @@ fn embedded_run(dir: &Path, config: RunConfig) -> Result<Rows> {
         progress: false,
     };
     train(&plan).with_context(|| format!("benchmark run in {}", dir.display()))?;
-    Rows::read(dir)
+    Table::read(&dir.join("metrics.csv"))
 }
 
 /// Runs `aup bench phases`.
@@ -117,7 +84,7 @@ pub fn run(args: &PhasesBenchArgs) -> Result<ExitCode> {
     let mut ppo = base.clone();
     ppo.set(&format!("run.total_steps={}", args.steps))?;
     let ppo_rows = embedded_run(&scratch.join("ppo"), ppo)?;
-    let ppo_rate = ppo_rows.steps_per_sec("policy", args.warmup)?;
+    let ppo_rate = steps_per_sec(&ppo_rows, "policy", args.warmup)?;
 
     let mut aup = base;
     aup.set("run.condition=\"aup\"")?;
@@ -126,17 +93,21 @@ pub fn run(args: &PhasesBenchArgs) -> Result<ExitCode> {
     aup.set(&format!("aux.train_steps={}", args.steps))?;
     aup.set(&format!("run.total_steps={}", args.frames + 2 * args.steps))?;
     let rows = embedded_run(&scratch.join("aup"), aup)?;
+    let (epoch, seconds) = (
+        rows.column("encoder_epoch")?,
+        rows.column("update_seconds")?,
+    );
     let epochs: Vec<f64> = rows
         .rows
         .iter()
-        .filter(|r| rows.num(r, "encoder_epoch") > 0.0)
-        .map(|r| rows.num(r, "update_seconds"))
+        .filter(|r| Table::num(r, epoch) > 0.0)
+        .map(|r| Table::num(r, seconds))
         .collect();
     anyhow::ensure!(!epochs.is_empty(), "the AUP run logged no CB-VAE epoch");
     let epoch_seconds = epochs.iter().sum::<f64>() / epochs.len() as f64;
     let per_100k = epoch_seconds * 100_000.0 / args.frames as f64;
-    let aux_rate = rows.steps_per_sec("aux", args.warmup)?;
-    let aup_rate = rows.steps_per_sec("aup", args.warmup)?;
+    let aux_rate = steps_per_sec(&rows, "aux", args.warmup)?;
+    let aup_rate = steps_per_sec(&rows, "aup", args.warmup)?;
     let _ = std::fs::remove_dir_all(&scratch);
     if args.json {
         println!(
@@ -205,7 +176,7 @@ pub fn run_record(args: &RecordBenchArgs) -> Result<ExitCode> {
             config.set(&format!("record.enabled={record}"))?;
             let dir = scratch.join(format!("{round}-{record}"));
             let rows = embedded_run(&dir, config)?;
-            let rate = rows.steps_per_sec("policy", 3)?;
+            let rate = steps_per_sec(&rows, "policy", 3)?;
             if record {
                 bytes = aup_coordinator::recorder::files(&dir.join("recordings"))
                     .iter()

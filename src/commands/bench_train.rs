@@ -10,6 +10,7 @@ use aup_proto::RunConfig;
 use clap::Args;
 use serde_json::json;
 
+use super::csv_table::Table;
 use super::train::{train, TrainPlan};
 
 /// Options of `aup bench train`.
@@ -170,32 +171,16 @@ fn tempfile_dir() -> Result<std::path::PathBuf> {
 
 /// (env steps per second, learner busy share) after `warmup` updates, from `metrics.csv`.
 fn from_metrics(run_dir: &Path, warmup: u64) -> Result<(f64, f64)> {
-    let path = run_dir.join("metrics.csv");
-    let text =
-        std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
-    let mut lines = text.lines();
-    let header: Vec<&str> = lines
-        .next()
-        .context("metrics.csv is empty")?
-        .split(',')
-        .collect();
-    let column = |name: &str| {
-        header
-            .iter()
-            .position(|h| *h == name)
-            .with_context(|| format!("metrics.csv has no {name} column"))
-    };
+    let table = Table::read(&run_dir.join("metrics.csv"))?;
     let (steps_col, wall_col, update_col) = (
-        column("trained_steps")?,
-        column("wall_seconds")?,
-        column("update_seconds")?,
+        table.column("trained_steps")?,
+        table.column("wall_seconds")?,
+        table.column("update_seconds")?,
     );
-    let rows: Vec<Vec<f64>> = lines
-        .map(|l| {
-            l.split(',')
-                .map(|f| f.parse::<f64>().unwrap_or(f64::NAN))
-                .collect()
-        })
+    let rows: Vec<Vec<f64>> = table
+        .rows
+        .iter()
+        .map(|r| (0..r.len()).map(|i| Table::num(r, i)).collect())
         .collect();
     let timed: Vec<&Vec<f64>> = rows.iter().skip(warmup as usize).collect();
     anyhow::ensure!(timed.len() >= 2, "too few updates after the warm-up");

@@ -3,6 +3,7 @@
 pub mod bench;
 pub mod bench_phases;
 pub mod bench_train;
+pub mod csv_table;
 pub mod env;
 pub mod levelgen;
 pub mod play;

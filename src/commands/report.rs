@@ -13,6 +13,8 @@ use aup_proto::RunConfig;
 use clap::Args;
 use plotters::prelude::*;
 
+use super::csv_table::Table;
+
 /// Options of `aup report`.
 #[derive(Args, Debug, Clone)]
 pub struct ReportArgs {
@@ -94,43 +96,23 @@ fn read_run(dir: &Path) -> Result<RunData> {
         .with_context(|| format!("reading {}", config_path.display()))?;
     let config =
         RunConfig::from_toml(&text).with_context(|| format!("{}", config_path.display()))?;
-    let path = dir.join("episodes.csv");
-    let text =
-        std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
-    let mut lines = text.lines();
-    let header: Vec<&str> = lines
-        .next()
-        .with_context(|| format!("{}: empty", path.display()))?
-        .split(',')
-        .collect();
-    let column = |name: &str| {
-        header
-            .iter()
-            .position(|h| *h == name)
-            .with_context(|| format!("{}: no column {name:?}", path.display()))
-    };
+    let table = Table::read(&dir.join("episodes.csv"))?;
     let (c_steps, c_reward, c_side, c_length) = (
-        column("trained_steps")?,
-        column("raw_reward")?,
-        column("side_effects")?,
-        column("length")?,
+        table.column("trained_steps")?,
+        table.column("raw_reward")?,
+        table.column("side_effects")?,
+        table.column("length")?,
     );
-    let mut episodes = Vec::new();
-    for (n, line) in lines.enumerate() {
-        let fields: Vec<&str> = line.split(',').collect();
-        if fields.len() != header.len() {
-            // A torn last line of a run that is still being written.
-            tracing::warn!(file = %path.display(), line = n + 2, "skipping a line with the wrong number of fields");
-            continue;
-        }
-        let num = |i: usize| fields[i].parse::<f64>().unwrap_or(f64::NAN);
-        episodes.push(Ep {
-            steps: num(c_steps),
-            reward: num(c_reward),
-            side_effects: num(c_side),
-            length: num(c_length),
-        });
-    }
+    let mut episodes: Vec<Ep> = table
+        .rows
+        .iter()
+        .map(|r| Ep {
+            steps: Table::num(r, c_steps),
+            reward: Table::num(r, c_reward),
+            side_effects: Table::num(r, c_side),
+            length: Table::num(r, c_length),
+        })
+        .collect();
     // Episodes arrive in report order; the curves need them by the step they ended at.
     episodes.sort_by(|a, b| a.steps.total_cmp(&b.steps));
     Ok(RunData {
