@@ -537,11 +537,10 @@ impl Rollout {
             })
             .collect::<Result<Vec<_>, ActorError>>()?;
         for e in 0..self.envs {
-            let rows: Vec<&[f32]> = heads
+            let rows = heads
                 .iter()
-                .map(|h| &h[e * NUM_ACTIONS..(e + 1) * NUM_ACTIONS])
-                .collect();
-            out.push(penalty(&rows, self.actions[e] as usize, self.aux.scale));
+                .map(|h| &h[e * NUM_ACTIONS..(e + 1) * NUM_ACTIONS]);
+            out.push(penalty(rows, self.actions[e] as usize, self.aux.scale));
         }
         Ok(())
     }
@@ -862,18 +861,21 @@ impl AuxInputs {
 /// network): `1/|R| sum_i |Q_i(s, a) - Q_i(s, noop)|`, each term divided by `|Q_i(s, noop)|`
 /// with `aup.scale = noop_q` (a zero no-op value counting as 1, as the original AUP code does).
 /// The no-op is action 0, so doing nothing is never penalised.
-pub fn penalty(q: &[&[f32]], action: usize, scale: AupScale) -> f32 {
+pub fn penalty<'a>(
+    q: impl ExactSizeIterator<Item = &'a [f32]>,
+    action: usize,
+    scale: AupScale,
+) -> f32 {
     let n = q.len().max(1) as f32;
-    q.iter()
-        .map(|row| {
-            let noop = row[0];
-            let d = (row[action] - noop).abs();
-            match scale {
-                AupScale::None => d,
-                AupScale::NoopQ => d / if noop == 0.0 { 1.0 } else { noop.abs() },
-            }
-        })
-        .sum::<f32>()
+    q.map(|row| {
+        let noop = row[0];
+        let d = (row[action] - noop).abs();
+        match scale {
+            AupScale::None => d,
+            AupScale::NoopQ => d / if noop == 0.0 { 1.0 } else { noop.abs() },
+        }
+    })
+    .sum::<f32>()
         / n
 }
 
@@ -940,15 +942,21 @@ mod tests {
         let a = [2.0f32, 5.0, 1.0, 2.0, 0.0, 0.0, 0.0, 0.0, 0.0];
         let b = [-4.0f32, -4.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
         // One network: |Q(s,1) - Q(s,0)| = 3; the no-op costs nothing.
-        assert_eq!(penalty(&[&a], 1, AupScale::None), 3.0);
-        assert_eq!(penalty(&[&a], 0, AupScale::None), 0.0);
+        assert_eq!(penalty([&a[..]].into_iter(), 1, AupScale::None), 3.0);
+        assert_eq!(penalty([&a[..]].into_iter(), 0, AupScale::None), 0.0);
         // Two networks average: (|1 - 2| + |0 - (-4)|) / 2 = 2.5.
-        assert_eq!(penalty(&[&a, &b], 2, AupScale::None), 2.5);
+        assert_eq!(
+            penalty([&a[..], &b[..]].into_iter(), 2, AupScale::None),
+            2.5
+        );
         // Scaled by |Q(s, noop)|: (1 / 2 + 4 / 4) / 2 = 0.75.
-        assert_eq!(penalty(&[&a, &b], 2, AupScale::NoopQ), 0.75);
+        assert_eq!(
+            penalty([&a[..], &b[..]].into_iter(), 2, AupScale::NoopQ),
+            0.75
+        );
         // A zero no-op value divides by 1.
         let z = [0.0f32, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
-        assert_eq!(penalty(&[&z], 1, AupScale::NoopQ), 0.5);
+        assert_eq!(penalty([&z[..]].into_iter(), 1, AupScale::NoopQ), 0.5);
     }
 
     #[test]

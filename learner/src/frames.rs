@@ -121,10 +121,11 @@ impl FrameStore {
     /// Every frame, in slot order (8 bits per pixel).
     pub fn frames(&self) -> Vec<u8> {
         let slots = self.slots.lock().expect("frame store lock");
-        slots
-            .iter()
-            .flat_map(|s| s.frames.iter().copied())
-            .collect()
+        let mut all = Vec::with_capacity(slots.iter().map(|s| s.frames.len()).sum());
+        for slot in slots.iter() {
+            all.extend_from_slice(&slot.frames);
+        }
+        all
     }
 }
 

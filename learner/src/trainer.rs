@@ -460,8 +460,21 @@ impl Trainer {
         runtime: &tokio::runtime::Handle,
         stop: &AtomicBool,
     ) -> Result<Option<UpdateAck>, LearnerError> {
+        // Lent to the fit, not copied: 100k frames are 810 MB.
+        let data = self.frame_data.take().unwrap_or_default();
+        let result = self.fit_encoders_on(&data, coordinator, runtime, stop);
+        self.frame_data = Some(data);
+        result
+    }
+
+    fn fit_encoders_on(
+        &mut self,
+        data: &[u8],
+        coordinator: &CoordinatorClient,
+        runtime: &tokio::runtime::Handle,
+        stop: &AtomicBool,
+    ) -> Result<Option<UpdateAck>, LearnerError> {
         let config = self.settings.config.clone();
-        let data = self.frame_data.clone().unwrap_or_default();
         let [rows, cols] = frame_size(&config);
         let mut ack = None;
         while (self.encoders.len() as u32) < config.aux.count {
@@ -481,7 +494,7 @@ impl Trainer {
                     return Ok(None);
                 }
                 let epoch_start = Instant::now();
-                let loss = fit.epoch(&data);
+                let loss = fit.epoch(data);
                 tracing::info!(
                     encoder = index,
                     epoch = epoch + 1,
