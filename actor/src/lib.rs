@@ -421,7 +421,14 @@ impl Link {
                 }
             }
             if have != Some(weights.version) {
+                let started = std::time::Instant::now();
                 rollout.load(&weights)?;
+                tracing::debug!(
+                    slot = self.options.slot,
+                    version = weights.version,
+                    load_ms = started.elapsed().as_secs_f64() * 1e3,
+                    "weights loaded"
+                );
             }
             rollout.set_training_steps(weights.trained_steps);
             return Ok(Some(weights.version));

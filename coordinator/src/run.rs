@@ -438,7 +438,6 @@ impl Run {
     }
 }
 
-/// Writes a file by writing a temporary one beside it and renaming it over.
 /// A metrics log from before the phase columns gets them (empty), so every row has the
 /// header's columns.
 fn upgrade_metrics(path: &Path) -> Result<(), CoordinatorError> {
@@ -460,6 +459,7 @@ fn upgrade_metrics(path: &Path) -> Result<(), CoordinatorError> {
     write_atomic(path, out.as_bytes())
 }
 
+/// Writes a file by writing a temporary one beside it and renaming it over.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CoordinatorError> {
     let tmp = path.with_extension("tmp");
     let io = |source| CoordinatorError::Io {

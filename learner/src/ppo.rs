@@ -47,10 +47,6 @@ impl Batch {
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }
-
-    fn obs_len(&self) -> usize {
-        self.obs_shape.iter().product()
-    }
 }
 
 /// Advantages and value targets, env-major like the batch.
@@ -172,20 +168,23 @@ impl Ppo {
         let config = self.config.clone();
         let (advantages, targets) = advantages(batch, &config);
         let n = batch.len();
-        let obs_len = batch.obs_len();
         let mut totals = UpdateStats::default();
         let mut minibatch_count = 0usize;
         let mut index: Vec<usize> = (0..n).collect();
-        let mut mb_obs: Vec<f32> = Vec::with_capacity(n * obs_len);
+        // The batch goes to the device once; each minibatch is a gather there, not three
+        // copies of its rows on the host.
+        let observations =
+            aup_nets::observation_batch(&batch.observations, n, batch.obs_shape, &self.device)
+                .expect("a batch's observations match its shape");
         for _epoch in 0..config.epochs {
             self.rng.shuffle(&mut index);
             for range in minibatch_ranges(n, &config) {
                 let rows = &index[range];
                 let m = rows.len();
-                mb_obs.clear();
-                for &i in rows {
-                    mb_obs.extend_from_slice(&batch.observations[i * obs_len..(i + 1) * obs_len]);
-                }
+                let picked = Tensor::<1, Int>::from_data(
+                    TensorData::new(rows.iter().map(|&i| i as i64).collect::<Vec<_>>(), [m]),
+                    &self.device,
+                );
                 let pick = |v: &[f32]| -> Vec<f32> { rows.iter().map(|&i| v[i]).collect() };
                 let mut mb_adv = pick(&advantages);
                 if config.normalize_advantages && m > 1 {
@@ -199,8 +198,7 @@ impl Ppo {
                 let actions: Vec<i64> = rows.iter().map(|&i| batch.actions[i] as i64).collect();
                 let stats = self.minibatch_step(
                     MinibatchInput {
-                        observations: &mb_obs,
-                        shape: batch.obs_shape,
+                        observations: observations.clone().select(0, picked),
                         actions,
                         old_log_probs: pick(&batch.log_probs),
                         old_values: pick(&batch.values),
@@ -232,12 +230,12 @@ impl Ppo {
     }
 
     /// The losses of one minibatch without a step (for tests that compare devices).
-    pub fn losses(&self, input: MinibatchInput<'_>) -> UpdateStats {
+    pub fn losses(&self, input: MinibatchInput) -> UpdateStats {
         let (_, stats) = self.loss(&input);
         stats
     }
 
-    fn minibatch_step(&mut self, input: MinibatchInput<'_>, learning_rate: f64) -> UpdateStats {
+    fn minibatch_step(&mut self, input: MinibatchInput, learning_rate: f64) -> UpdateStats {
         let (loss, mut stats) = self.loss(&input);
         let mut grads = GradientsParams::from_grads(loss.backward(), &self.net);
         let norm = global_grad_norm(&self.net, &grads);
@@ -253,16 +251,12 @@ impl Ppo {
         stats
     }
 
-    fn loss(&self, input: &MinibatchInput<'_>) -> (Tensor<1>, UpdateStats) {
+    fn loss(&self, input: &MinibatchInput) -> (Tensor<1>, UpdateStats) {
         let c = &self.config;
         let m = input.actions.len();
-        let [channels, height, width] = input.shape;
         let device = &self.device;
         let vector = |v: &[f32]| Tensor::<1>::from_data(TensorData::new(v.to_vec(), [m]), device);
-        let observations = Tensor::<4>::from_data(
-            TensorData::new(input.observations.to_vec(), [m, channels, height, width]),
-            device,
-        );
+        let observations = input.observations.clone();
         let actions =
             Tensor::<2, Int>::from_data(TensorData::new(input.actions.clone(), [m, 1]), device);
         let old_log_probs = vector(&input.old_log_probs);
@@ -333,11 +327,9 @@ impl Ppo {
 }
 
 /// One minibatch's inputs, gathered from the batch.
-pub struct MinibatchInput<'a> {
-    /// CHW observations, one after another.
-    pub observations: &'a [f32],
-    /// `[channels, height, width]`.
-    pub shape: [usize; 3],
+pub struct MinibatchInput {
+    /// CHW observations `[m, channels, height, width]`, on the learner's device.
+    pub observations: Tensor<4>,
     /// a_t (0-8).
     pub actions: Vec<i64>,
     /// log pi_behaviour(a_t | s_t).
@@ -604,9 +596,15 @@ mod tests {
             let device = choice.training_device().unwrap();
             let net = weights::from_bytes(PolicyNet::new(15, 25, 25, &device), &bytes).unwrap();
             let ppo = Ppo::new(net, device, PpoConfig::default(), Pcg64::from_seed(1));
+            let observations = aup_nets::observation_batch(
+                &batch.observations,
+                batch.len(),
+                batch.obs_shape,
+                &ppo.device,
+            )
+            .unwrap();
             let stats = ppo.losses(MinibatchInput {
-                observations: &batch.observations,
-                shape: batch.obs_shape,
+                observations,
                 actions: batch.actions.iter().map(|&a| a as i64).collect(),
                 old_log_probs: batch.log_probs.clone(),
                 old_values: batch.values.clone(),

@@ -335,6 +335,8 @@ impl Trainer {
         let mut last_checkpoint = String::new();
         let mut finished = self.trained_steps >= config.run.total_steps;
         while !finished && !stop.load(Ordering::Relaxed) {
+            // The lambda the weights went out with before the coordinator answered, if they did.
+            let mut foreseen: Option<f64> = None;
             let ack = match self.phase {
                 Phase::Explore => {
                     if !self.frames.complete() {
@@ -368,6 +370,7 @@ impl Trainer {
                     else {
                         continue;
                     };
+                    tracing::debug!(version, chunks = chunks.len(), "batch complete");
                     let update_start = Instant::now();
                     let mut batch = Batch::default();
                     if self.dqn.is_some() {
@@ -394,6 +397,17 @@ impl Trainer {
                     last_update = Instant::now();
                     self.intake.advance(self.version);
                     let done = self.trained_steps >= config.run.total_steps;
+                    // The coordinator's answer is a pure function of the counters (the same
+                    // schedule): when it cannot end the run or change the phase, the weights go
+                    // out now, and the report, the checkpoint and the logs overlap the
+                    // actors' next rollout instead of delaying it.
+                    if !done {
+                        foreseen = self.foresee();
+                        if let Some(lambda) = foreseen {
+                            self.lambda = lambda;
+                            self.publish(false)?;
+                        }
+                    }
                     let checkpoint_name =
                         if self.version.is_multiple_of(config.learner.checkpoint_every) || done {
                             let name = self.write_checkpoint()?;
@@ -425,15 +439,27 @@ impl Trainer {
             let next = RunPhase::try_from(ack.phase)
                 .ok()
                 .and_then(|p| Phase::from_wire(p, ack.aux_index));
+            let phase_changes = matches!(next, Some(next) if next != self.phase);
+            if foreseen.is_some() && !finished && !phase_changes && foreseen != Some(ack.lambda) {
+                // The coordinator disagrees with the weights already out: a new version
+                // replaces them, and chunks played with the foreseen lambda go stale.
+                tracing::warn!(foreseen = ?foreseen, lambda = ack.lambda, "lambda differs from the schedule's");
+                self.version += 1;
+                self.intake.advance(self.version);
+                foreseen = None;
+            }
             self.lambda = ack.lambda;
             match next {
                 Some(next) if next != self.phase && !finished => {
                     self.enter(next)?;
                     last_checkpoint = self.write_checkpoint()?;
+                    foreseen = None;
                 }
                 _ => {}
             }
-            self.publish(finished)?;
+            if foreseen.is_none() || finished {
+                self.publish(finished)?;
+            }
         }
         if stop.load(Ordering::Relaxed) && !finished {
             // Interrupted: keep what was learnt since the last checkpoint. The intake stays
@@ -638,6 +664,14 @@ impl Trainer {
         })
     }
 
+    /// The lambda of the next version when the schedule keeps the current phase after this
+    /// update; `None` when the phase changes (the coordinator's answer is awaited then).
+    fn foresee(&self) -> Option<f64> {
+        let schedule = self.settings.config.schedule();
+        let phase = schedule.phase_at(self.trained_steps, self.encoders.len() as u32);
+        (phase == self.phase).then(|| schedule.lambda_at(self.trained_steps))
+    }
+
     fn publish(&self, finished: bool) -> Result<(), LearnerError> {
         let encoder = match self.phase {
             Phase::Aux(i) => self.encoders.get(i as usize).cloned().unwrap_or_default(),
@@ -669,6 +703,7 @@ impl Trainer {
             assets,
         };
         self.weights_tx.send_replace(Arc::new(published));
+        tracing::debug!(version = self.version, finished, "weights published");
         Ok(())
     }
 

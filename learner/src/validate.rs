@@ -195,6 +195,11 @@ pub fn append_chunks(
     let obs_len = spec.unpacked_len();
     let packed_len = spec.packed_len();
     batch.obs_shape = [spec.channels.len(), spec.view_height, spec.view_width];
+    let samples: usize = chunks
+        .iter()
+        .map(|c| (c.num_envs * c.num_steps) as usize)
+        .sum();
+    batch.observations.reserve(samples * obs_len);
     for chunk in chunks {
         let (envs, steps) = (chunk.num_envs as usize, chunk.num_steps as usize);
         batch.num_steps = steps;

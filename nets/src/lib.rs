@@ -22,7 +22,7 @@ pub use dqn::{Centring, DqnNet, DqnNoise};
 pub use policy::{PolicyNet, PolicyOutput, NUM_ACTIONS};
 
 /// A batch of CHW observations as a `[batch, c, h, w]` tensor, after checking its length.
-pub(crate) fn observation_batch(
+pub fn observation_batch(
     observations: &[f32],
     batch: usize,
     shape: [usize; 3],

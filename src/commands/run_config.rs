@@ -37,10 +37,11 @@ pub struct ConfigArgs {
     /// Envs per actor (actors.envs_per_actor).
     #[arg(long)]
     pub envs_per_actor: Option<u32>,
-    /// The learner's device: flex, libtorch, ndarray, cuda, wgpu (learner.device).
+    /// The run's device: flex, libtorch, ndarray, cuda, wgpu (learner.device, and
+    /// actors.device unless --actor-device is given).
     #[arg(long)]
     pub device: Option<String>,
-    /// The actors' device (actors.device).
+    /// The actors' device (actors.device), when it differs from --device.
     #[arg(long)]
     pub actor_device: Option<String>,
 }
@@ -83,6 +84,11 @@ impl ConfigArgs {
         }
         if let Some(device) = &self.device {
             overrides.push(format!("learner.device={}", quoted(device)));
+            if self.actor_device.is_none() {
+                // libtorch actors infer 1.5-2x faster than flex ones; a user who names the
+                // run's device expects every role on it.
+                overrides.push(format!("actors.device={}", quoted(device)));
+            }
         }
         if let Some(device) = &self.actor_device {
             overrides.push(format!("actors.device={}", quoted(device)));
@@ -161,5 +167,25 @@ mod tests {
             ..ConfigArgs::default()
         };
         assert!(bad.resolve(None).is_err());
+    }
+
+    #[test]
+    fn device_names_every_role_unless_the_actors_get_their_own() {
+        // ndarray is not in the test build: resolving fails wherever it is left.
+        let run_device = ConfigArgs {
+            set: vec!["actors.device=\"ndarray\"".into()],
+            device: Some("flex".into()),
+            ..ConfigArgs::default()
+        };
+        let config = run_device.resolve(None).unwrap();
+        assert_eq!(config.actors.device, "flex");
+        assert_eq!(config.learner.device, "flex");
+        let own = ConfigArgs {
+            device: Some("flex".into()),
+            actor_device: Some("ndarray".into()),
+            ..ConfigArgs::default()
+        };
+        let error = format!("{:#}", own.resolve(None).unwrap_err());
+        assert!(error.contains("actors.device"), "{error}");
     }
 }

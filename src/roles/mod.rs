@@ -13,10 +13,10 @@ use std::net::SocketAddr;
 use anyhow::{Context, Result};
 use aup_proto::transport::{check_bind, CheckToken, MemoryNetwork, Token, MEMORY_SCHEME};
 use tokio::io::DuplexStream;
-use tokio_stream::wrappers::{TcpListenerStream, UnboundedReceiverStream};
+use tokio_stream::wrappers::UnboundedReceiverStream;
 use tonic::server::NamedService;
 use tonic::service::interceptor::InterceptedService;
-use tonic::transport::server::Router;
+use tonic::transport::server::{Router, TcpIncoming};
 use tonic::transport::Server;
 
 /// Where a role listens.
@@ -36,7 +36,7 @@ pub struct Bound {
 }
 
 enum Incoming {
-    Tcp(TcpListenerStream),
+    Tcp(TcpIncoming),
     Memory(UnboundedReceiverStream<Result<DuplexStream, std::io::Error>>),
 }
 
@@ -52,7 +52,10 @@ impl Listen {
                 let local = listener.local_addr()?;
                 Ok(Bound {
                     address: local.to_string(),
-                    incoming: Incoming::Tcp(TcpListenerStream::new(listener)),
+                    // `Server::tcp_nodelay` only reaches sockets the server accepts itself: these
+                    // need their own. With Nagle on, a reply written in two parts (a long poll's
+                    // weights) waited ~40 ms for the peer's delayed ACK.
+                    incoming: Incoming::Tcp(TcpIncoming::from(listener).with_nodelay(Some(true))),
                 })
             }
             Listen::Memory(network, name) => {
@@ -76,7 +79,6 @@ pub fn server_builder() -> Server {
     Server::builder()
         .initial_stream_window_size(Some(WINDOW_BYTES))
         .initial_connection_window_size(Some(2 * WINDOW_BYTES))
-        .tcp_nodelay(true)
         .http2_keepalive_interval(Some(std::time::Duration::from_secs(10)))
         .http2_keepalive_timeout(Some(std::time::Duration::from_secs(20)))
 }
