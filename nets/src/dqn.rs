@@ -3,7 +3,7 @@
 //! is all the exploration the release's DQN has (epsilon = 0).
 
 use burn::module::{Module, Param};
-use burn::nn::conv::{Conv2d, Conv2dConfig};
+use burn::nn::conv::Conv2d;
 use burn::nn::{Linear, LinearConfig};
 use burn::tensor::activation::relu;
 use burn::tensor::{Device, Distribution, Tensor, TensorData};
@@ -113,23 +113,15 @@ pub struct DqnNet {
     value_out: Linear,
 }
 
-fn conv_out(size: usize, kernel: usize, stride: usize) -> usize {
-    (size - kernel) / stride + 1
-}
-
 impl DqnNet {
     /// A fresh network for `channels` planes of `height x width` cells.
     pub fn new(channels: usize, height: usize, width: usize, sigma0: f64, device: &Device) -> Self {
-        let side = |s: usize| conv_out(conv_out(conv_out(s, 5, 2), 3, 2), 3, 1);
-        let features = 64 * side(height) * side(width);
+        let ([conv1, conv2, conv3], features) =
+            crate::trunk::layers(channels, height, width, device);
         DqnNet {
-            conv1: Conv2dConfig::new([channels, 32], [5, 5])
-                .with_stride([2, 2])
-                .init(device),
-            conv2: Conv2dConfig::new([32, 64], [3, 3])
-                .with_stride([2, 2])
-                .init(device),
-            conv3: Conv2dConfig::new([64, 64], [3, 3]).init(device),
+            conv1,
+            conv2,
+            conv3,
             advantage_hidden: NoisyLinear::new(features, 256, sigma0, device),
             advantage_out: LinearConfig::new(256, NUM_ACTIONS).init(device),
             value_hidden: NoisyLinear::new(features, 256, sigma0, device),
@@ -147,10 +139,7 @@ impl DqnNet {
         let device = observations.device();
         let vector =
             |v: &[f32]| Tensor::<1>::from_data(TensorData::new(v.to_vec(), [v.len()]), &device);
-        let x = relu(self.conv1.forward(observations));
-        let x = relu(self.conv2.forward(x));
-        let x = relu(self.conv3.forward(x));
-        let x: Tensor<2> = x.flatten(1, 3); // [batch, 576]
+        let x = crate::trunk::forward([&self.conv1, &self.conv2, &self.conv3], observations);
         let a = relu(self.advantage_hidden.forward(
             x.clone(),
             vector(&noise.advantage.0),

@@ -13,6 +13,7 @@ pub mod cbvae;
 pub mod device;
 pub mod dqn;
 pub mod policy;
+mod trunk;
 pub mod weights;
 
 pub use burn::tensor::Device;

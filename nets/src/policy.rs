@@ -1,7 +1,7 @@
 //! SafeLife's policy and value network (`training/models.py::SafeLifePolicyNetwork`).
 
 use burn::module::Module;
-use burn::nn::conv::{Conv2d, Conv2dConfig};
+use burn::nn::conv::Conv2d;
 use burn::nn::{Linear, LinearConfig};
 use burn::tensor::activation::{log_softmax, relu};
 use burn::tensor::{Device, Tensor};
@@ -37,11 +37,6 @@ pub struct PolicyOutput {
     pub head: Vec<f32>,
 }
 
-/// The side of a valid (unpadded) convolution's output.
-fn conv_out(size: usize, kernel: usize, stride: usize) -> usize {
-    (size - kernel) / stride + 1
-}
-
 impl PolicyNet {
     /// A freshly initialised network for `channels` planes of `height x width` cells (SafeLife
     /// trains on 15 x 25 x 25), with one value output.
@@ -62,16 +57,12 @@ impl PolicyNet {
             height >= 15 && width >= 15,
             "the network needs a view of at least 15x15"
         );
-        let side = |s: usize| conv_out(conv_out(conv_out(s, 5, 2), 3, 2), 3, 1);
-        let features = 64 * side(height) * side(width);
+        let ([conv1, conv2, conv3], features) =
+            crate::trunk::layers(channels, height, width, device);
         PolicyNet {
-            conv1: Conv2dConfig::new([channels, 32], [5, 5])
-                .with_stride([2, 2])
-                .init(device),
-            conv2: Conv2dConfig::new([32, 64], [3, 3])
-                .with_stride([2, 2])
-                .init(device),
-            conv3: Conv2dConfig::new([64, 64], [3, 3]).init(device),
+            conv1,
+            conv2,
+            conv3,
             dense: LinearConfig::new(features, 512).init(device),
             policy: LinearConfig::new(512, NUM_ACTIONS).init(device),
             value: LinearConfig::new(512, value_outputs).init(device),
@@ -110,10 +101,7 @@ impl PolicyNet {
     /// - `observations`: `[batch, channels, height, width]`, 0/1 floats
     /// - returns `([batch, 9], [batch, value_outputs])`
     pub fn forward_head(&self, observations: Tensor<4>) -> (Tensor<2>, Tensor<2>) {
-        let x = relu(self.conv1.forward(observations)); // [batch, 32, 11, 11]
-        let x = relu(self.conv2.forward(x)); // [batch, 64, 5, 5]
-        let x = relu(self.conv3.forward(x)); // [batch, 64, 3, 3]
-        let x: Tensor<2> = x.flatten(1, 3); // [batch, 576]
+        let x = crate::trunk::forward([&self.conv1, &self.conv2, &self.conv3], observations);
         let x = relu(self.dense.forward(x)); // [batch, 512]
         let logits = self.policy.forward(x.clone()); // [batch, 9]
         let head = self.value.forward(x); // [batch, value_outputs]
