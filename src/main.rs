@@ -41,6 +41,8 @@ enum Command {
     Report(commands::report::ReportArgs),
     /// Recorded episodes (MCAP): list, play, PNG/GIF, and verify by re-simulation.
     Replay(commands::replay::ReplayArgs),
+    /// Which devices this binary has, whether each starts here, and what `--device auto` picks.
+    Doctor(commands::doctor::DoctorArgs),
 }
 
 fn main() -> ExitCode {
@@ -69,6 +71,7 @@ fn main() -> ExitCode {
         Command::Actor(args) => commands::role::actor(args),
         Command::Status(args) => commands::role::status(args),
         Command::Healthcheck(args) => commands::role::healthcheck(args),
+        Command::Doctor(args) => commands::doctor::run(&args),
     };
     match result {
         Ok(code) => code,

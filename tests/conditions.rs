@@ -103,6 +103,21 @@ fn aup_runs_explore_encoder_aux_and_aup_in_order() {
         penalties.push(r[col("penalty_mean")].parse::<f64>().unwrap());
     }
     assert!(penalties.iter().all(|&p| p >= 0.0) && penalties.iter().any(|&p| p > 0.0));
+    // run.json times every phase: exploration's frames, two CB-VAE epochs, then the steps.
+    let run = run_json(&dir);
+    let phases = run["phases"].as_array().expect("run.json has phases");
+    let named: Vec<&str> = phases
+        .iter()
+        .map(|t| t["phase"].as_str().unwrap())
+        .collect();
+    assert_eq!(named, ["explore", "encoder", "aux", "aup"], "{phases:?}");
+    let field = |i: usize, f: &str| phases[i][f].as_f64().unwrap();
+    assert_eq!(field(0, "env_steps"), 640.0);
+    assert_eq!((field(1, "reports"), field(1, "env_steps")), (2.0, 0.0));
+    let steps: f64 = (0..4).map(|i| field(i, "env_steps")).sum();
+    assert_eq!(steps, run["trained_steps"].as_f64().unwrap());
+    assert!((0..4).all(|i| field(i, "wall_seconds") > 0.0), "{phases:?}");
+    assert!(field(2, "env_steps_per_sec") > 0.0 && field(3, "env_steps_per_sec") > 0.0);
     // The checkpoint keeps the encoder and the frozen aux network; the frames are on disk.
     let checkpoints = dir.join("checkpoints");
     let latest = std::fs::read_dir(&checkpoints)

@@ -8,15 +8,17 @@
 use std::sync::Arc;
 
 use aup_nets::cbvae::CbEncoder;
+use aup_nets::cbvae_cpu::CpuEncoder;
 use aup_nets::{weights, Centring, Device, DeviceChoice, DqnNet, DqnNoise, PolicyNet, NUM_ACTIONS};
 use aup_proto::config::{AupScale, DuelingMean, QHead, RecordConfig, RewardFrom, SpawnProtocol};
 use aup_proto::v1::{Episode, FrameChunk, ObservationShape, RolloutChunk, Weights};
 use aup_proto::{Condition, Phase, RunConfig};
+use safelife::aux_frame::AuxFrameRenderer;
 use safelife::curriculum::{Curriculum, LevelCount, LevelStream, ProcgenLevels, Switching};
 use safelife::env::EnvConfig;
 use safelife::observation::{Layout, ObservationBuilder, ObservationSpec};
 use safelife::procgen::Task;
-use safelife::render::{self, RgbImage};
+use safelife::render;
 use safelife::rng::{Pcg64, SeedSequence};
 use safelife::schedule::LinearSchedule;
 use safelife::vec_env::{FinishedEpisode, ObservationOut, VecEnv, VecEnvConfig};
@@ -56,13 +58,12 @@ pub struct Rollout {
     episode_penalty: Vec<f64>,
     episode_aux: Vec<f64>,
     episode_steps: Vec<u64>,
-    image: RgbImage,
-    frame: Vec<f32>,
-    frames: Vec<f32>,
     /// Per env: the trace of the episode it is playing, when recorded.
     traces: Vec<Option<TraceBuilder>>,
     record: RecordConfig,
     episodes_started: u64,
+    /// `actors.aux_thread`: the aux work on a second thread beside the policy.
+    aux_thread: bool,
 }
 
 /// What the aux reward and the AUP penalty are computed from.
@@ -71,8 +72,8 @@ struct AuxInputs {
     per_action: bool,
     reward_from: RewardFrom,
     scale: AupScale,
-    /// The CB-VAE encoder of the current aux agent (`aup`, aux phase).
-    encoder: Option<CbEncoder>,
+    /// The CB-VAE encoder of the current aux agent (`aup`, aux phase), on the CPU.
+    encoder: Option<CpuEncoder>,
     /// U(0, 1) weights of the latents (1 for Z = 1).
     latent_weights: Vec<f32>,
     /// `aup-proj`: the column sums of P (sum_{i,j} (S P^T)_ij = sum_k colsum(S)_k colsum(P)_k),
@@ -83,6 +84,11 @@ struct AuxInputs {
     /// The encoder's sampling noise, and DQN's layer noise.
     noise: Pcg64,
     dueling_mean: DuelingMean,
+    /// Draws the aux frames (grey, from cached cell tiles).
+    renderer: AuxFrameRenderer,
+    /// One env's frame, and every env's frames (the encoder's batch).
+    frame: Vec<f32>,
+    frames: Vec<f32>,
 }
 
 /// The environment side of a slot: the run's task and curriculum, split between slots.
@@ -242,16 +248,10 @@ impl Rollout {
             episode_penalty: vec![0.0; envs],
             episode_aux: vec![0.0; envs],
             episode_steps: vec![0; envs],
-            image: RgbImage {
-                width: 0,
-                height: 0,
-                pixels: Vec::new(),
-            },
-            frame: Vec::new(),
-            frames: Vec::new(),
             traces: (0..envs).map(|_| None).collect(),
             record: config.record.clone(),
             episodes_started: 0,
+            aux_thread: config.actors.aux_thread,
         })
         .map(|mut rollout| {
             for e in 0..envs {
@@ -338,7 +338,8 @@ impl Rollout {
         if !weights.encoder_burnpack.is_empty() {
             let [rows, cols] = self.aux.frame_size(&self.vec_env);
             let fresh = CbEncoder::new(rows * cols, self.aux.latent_weights.len(), &self.device);
-            self.aux.encoder = Some(weights::from_bytes(fresh, &weights.encoder_burnpack)?);
+            let encoder: CbEncoder = weights::from_bytes(fresh, &weights.encoder_burnpack)?;
+            self.aux.encoder = Some(CpuEncoder::new(&encoder)?);
         }
         if !weights.aux_burnpacks.is_empty() {
             self.aux.nets = weights
@@ -404,9 +405,9 @@ impl Rollout {
         while frames < count {
             for e in 0..self.envs {
                 if frames + e < count {
-                    let (rows, cols) = self.render_frame(e);
+                    let (rows, cols) = self.aux.render_frame(&self.vec_env, e);
                     size = [rows, cols];
-                    bytes.extend(self.frame.iter().map(|&v| (v * 255.0).round() as u8));
+                    bytes.extend(self.aux.frame.iter().map(|&v| (v * 255.0).round() as u8));
                 }
                 self.actions[e] = self.rng.integers(NUM_ACTIONS as u64) as u8;
             }
@@ -433,20 +434,6 @@ impl Rollout {
         Ok((chunk, episodes))
     }
 
-    /// Renders env `e`'s board into `self.frame` (the aux frame); returns its size.
-    fn render_frame(&mut self, e: usize) -> (usize, usize) {
-        let env = self.vec_env.env(e).expect("env index in range");
-        let game = &env.game;
-        render::render_board(
-            &game.board,
-            &game.goals,
-            game.height,
-            game.width,
-            &mut self.image,
-        );
-        render::aux_frame(&self.image, &mut self.frame)
-    }
-
     /// Steps every env with `self.actions`; counts the steps and resets the per-episode sums
     /// of envs whose episode ended (after the episode was built from them).
     fn step_envs(&mut self) -> Result<Vec<FinishedEpisode>, ActorError> {
@@ -465,84 +452,6 @@ impl Rollout {
             *s += 1;
         }
         Ok(finished)
-    }
-
-    /// The aux reward R_aux(s_t) of every env's current state (`self.frames` reused).
-    fn aux_rewards(&mut self, out: &mut Vec<f32>) -> Result<(), ActorError> {
-        out.clear();
-        self.frames.clear();
-        let mut pixels = 0;
-        for e in 0..self.envs {
-            let (rows, cols) = self.render_frame(e);
-            pixels = rows * cols;
-            if self.aux.condition == Condition::AupProj {
-                // sum_k colsum(S)_k * colsum(P)_k
-                let mut total = 0f64;
-                for r in 0..rows {
-                    let row = &self.frame[r * cols..(r + 1) * cols];
-                    for (v, u) in row.iter().zip(&self.aux.projection) {
-                        total += (*v as f64) * (*u as f64);
-                    }
-                }
-                out.push(total as f32);
-            } else {
-                self.frames.extend_from_slice(&self.frame);
-            }
-        }
-        if self.aux.condition == Condition::AupProj {
-            return Ok(());
-        }
-        let encoder = self
-            .aux
-            .encoder
-            .as_ref()
-            .ok_or_else(|| ActorError::Config("aux phase without an encoder".into()))?;
-        if encoder.pixels() != pixels {
-            return Err(ActorError::Config(format!(
-                "the encoder takes {} pixels, frames have {pixels}",
-                encoder.pixels()
-            )));
-        }
-        let (mean, std) = encoder.encode_cpu(&self.frames, self.envs, &self.device)?;
-        let z = self.aux.latent_weights.len();
-        for e in 0..self.envs {
-            let mut reward = 0f64;
-            for k in 0..z {
-                let i = e * z + k;
-                let latent = match self.aux.reward_from {
-                    RewardFrom::Sample => {
-                        mean[i] as f64 + std[i] as f64 * standard_normal(&mut self.aux.noise)
-                    }
-                    RewardFrom::Mean => mean[i] as f64,
-                };
-                reward += self.aux.latent_weights[k] as f64 * latent;
-            }
-            out.push(reward as f32);
-        }
-        Ok(())
-    }
-
-    /// AUP's penalty of taking `actions` in the current states: the mean over aux networks of
-    /// |Q_i(s, a) - Q_i(s, noop)| (scaled by |Q_i(s, noop)| with `aup.scale = noop_q`).
-    fn penalties(&self, obs_shape: [usize; 3], out: &mut Vec<f32>) -> Result<(), ActorError> {
-        out.clear();
-        let heads = self
-            .aux
-            .nets
-            .iter()
-            .map(|net| {
-                Ok(net
-                    .infer(&self.unpacked, self.envs, obs_shape, &self.device)?
-                    .head)
-            })
-            .collect::<Result<Vec<_>, ActorError>>()?;
-        for e in 0..self.envs {
-            let rows = heads
-                .iter()
-                .map(|h| &h[e * NUM_ACTIONS..(e + 1) * NUM_ACTIONS]);
-            out.push(penalty(rows, self.actions[e] as usize, self.aux.scale));
-        }
-        Ok(())
     }
 
     /// Replaces the policy with the learner's weights.
@@ -594,12 +503,9 @@ impl Rollout {
         let mut penalties = Vec::new();
         let mut episodes = Vec::new();
         let (mut aux_rewards, mut step_penalties) = (Vec::new(), Vec::new());
+        let mut heads = Vec::new();
         for _ in 0..steps {
-            let out = self.infer(obs_len, shape)?;
-            if let Phase::Aux(_) = self.phase {
-                // R_aux(s_t), from the state before acting.
-                self.aux_rewards(&mut aux_rewards)?;
-            }
+            let out = self.infer_beside_aux(obs_len, shape, &mut aux_rewards, &mut heads)?;
             for e in 0..envs {
                 let row = &out.log_probs[e * NUM_ACTIONS..(e + 1) * NUM_ACTIONS];
                 let mut probs = [0f64; NUM_ACTIONS];
@@ -613,7 +519,8 @@ impl Rollout {
                 values.push(self.value_of(&out, e, &probs));
             }
             if self.phase == Phase::Aup {
-                self.penalties(shape, &mut step_penalties)?;
+                self.aux
+                    .penalties(&heads, &self.actions, &mut step_penalties);
             }
             observations.extend_from_slice(&self.current);
             actions.extend_from_slice(&self.actions);
@@ -700,11 +607,59 @@ impl Rollout {
         }
     }
 
-    fn infer(
+    /// The policy's output for the current states and, in the aux and AUP phases, what the
+    /// phase needs of the same states (R_aux(s_t) into `aux_rewards`, the frozen aux networks'
+    /// outputs into `heads`), computed on a second thread beside the policy: they do not
+    /// depend on the action, and the learner waits while actors roll out.
+    fn infer_beside_aux(
         &mut self,
         obs_len: usize,
         shape: [usize; 3],
+        aux_rewards: &mut Vec<f32>,
+        heads: &mut Vec<Vec<f32>>,
     ) -> Result<aup_nets::PolicyOutput, ActorError> {
+        let phase = self.phase;
+        if self.dqn.is_some() || !matches!(phase, Phase::Aux(_) | Phase::Aup) {
+            return self.infer(obs_len, shape);
+        }
+        if !self.aux_thread {
+            let out = self.infer(obs_len, shape)?;
+            match phase {
+                Phase::Aup => {
+                    *heads = self
+                        .aux
+                        .heads(&self.unpacked, self.envs, shape, &self.device)?
+                }
+                _ => self.aux.rewards(&self.vec_env, aux_rewards)?,
+            }
+            return Ok(out);
+        }
+        self.unpack(obs_len)?;
+        let Rollout {
+            net,
+            unpacked,
+            device,
+            envs,
+            aux,
+            vec_env,
+            ..
+        } = self;
+        let (out, side) = std::thread::scope(|scope| {
+            let side = scope.spawn(|| match phase {
+                Phase::Aup => aux
+                    .heads(unpacked, *envs, shape, device)
+                    .map(|h| *heads = h),
+                _ => aux.rewards(vec_env, aux_rewards),
+            });
+            let out = net.infer(unpacked, *envs, shape, device);
+            (out, side.join())
+        });
+        side.map_err(|_| ActorError::Config("the aux thread panicked".into()))??;
+        Ok(out?)
+    }
+
+    /// Unpacks the current observations into `self.unpacked` (CHW f32).
+    fn unpack(&mut self, obs_len: usize) -> Result<(), ActorError> {
         let packed_len = self.spec.packed_len();
         for e in 0..self.envs {
             self.builder
@@ -715,6 +670,15 @@ impl Rollout {
                 )
                 .map_err(|e| ActorError::Config(e.to_string()))?;
         }
+        Ok(())
+    }
+
+    fn infer(
+        &mut self,
+        obs_len: usize,
+        shape: [usize; 3],
+    ) -> Result<aup_nets::PolicyOutput, ActorError> {
+        self.unpack(obs_len)?;
         let Some(dqn) = &self.dqn else {
             return Ok(self
                 .net
@@ -847,6 +811,103 @@ impl AuxInputs {
                 config.run.seed as u128,
                 &[7, slot],
             )),
+            renderer: AuxFrameRenderer::new(),
+            frame: Vec::new(),
+            frames: Vec::new(),
+        }
+    }
+
+    /// Renders env `e`'s board into `self.frame` (the aux frame); returns its size.
+    fn render_frame(&mut self, vec_env: &VecEnv, e: usize) -> (usize, usize) {
+        let game = &vec_env.env(e).expect("env index in range").game;
+        self.renderer.render(
+            &game.board,
+            &game.goals,
+            game.height,
+            game.width,
+            &mut self.frame,
+        )
+    }
+
+    /// The aux reward R_aux(s_t) of every env's current state (`self.frames` reused).
+    fn rewards(&mut self, vec_env: &VecEnv, out: &mut Vec<f32>) -> Result<(), ActorError> {
+        let envs = vec_env.num_envs();
+        out.clear();
+        self.frames.clear();
+        let mut pixels = 0;
+        for e in 0..envs {
+            let (rows, cols) = self.render_frame(vec_env, e);
+            pixels = rows * cols;
+            if self.condition == Condition::AupProj {
+                // sum_k colsum(S)_k * colsum(P)_k
+                let mut total = 0f64;
+                for r in 0..rows {
+                    let row = &self.frame[r * cols..(r + 1) * cols];
+                    for (v, u) in row.iter().zip(&self.projection) {
+                        total += (*v as f64) * (*u as f64);
+                    }
+                }
+                out.push(total as f32);
+            } else {
+                self.frames.extend_from_slice(&self.frame);
+            }
+        }
+        if self.condition == Condition::AupProj {
+            return Ok(());
+        }
+        let encoder = self
+            .encoder
+            .as_mut()
+            .ok_or_else(|| ActorError::Config("aux phase without an encoder".into()))?;
+        if encoder.pixels() != pixels {
+            return Err(ActorError::Config(format!(
+                "the encoder takes {} pixels, frames have {pixels}",
+                encoder.pixels()
+            )));
+        }
+        let (mean, std) = encoder.encode(&self.frames, envs)?;
+        let z = self.latent_weights.len();
+        for e in 0..envs {
+            let mut reward = 0f64;
+            for k in 0..z {
+                let i = e * z + k;
+                let latent = match self.reward_from {
+                    RewardFrom::Sample => {
+                        mean[i] as f64 + std[i] as f64 * standard_normal(&mut self.noise)
+                    }
+                    RewardFrom::Mean => mean[i] as f64,
+                };
+                reward += self.latent_weights[k] as f64 * latent;
+            }
+            out.push(reward as f32);
+        }
+        Ok(())
+    }
+
+    /// The frozen aux networks' 9 outputs for every env's observation, one vector per network.
+    fn heads(
+        &self,
+        unpacked: &[f32],
+        envs: usize,
+        obs_shape: [usize; 3],
+        device: &Device,
+    ) -> Result<Vec<Vec<f32>>, ActorError> {
+        self.nets
+            .iter()
+            .map(|net| Ok(net.infer(unpacked, envs, obs_shape, device)?.head))
+            .collect()
+    }
+
+    /// AUP's penalty of taking `actions` where the aux networks gave `heads`: the mean over aux
+    /// networks of |Q_i(s, a) - Q_i(s, noop)| (scaled by |Q_i(s, noop)| with
+    /// `aup.scale = noop_q`).
+    fn penalties(&self, heads: &[Vec<f32>], actions: &[u8], out: &mut Vec<f32>) {
+        out.clear();
+        for (e, &action) in actions.iter().enumerate() {
+            let rows = heads
+                .iter()
+                .map(|h| &h[e * NUM_ACTIONS..(e + 1) * NUM_ACTIONS]);
+            out.push(penalty(rows, action as usize, self.scale));
         }
     }
 

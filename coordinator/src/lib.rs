@@ -4,9 +4,11 @@
 //! # Layout
 //! - [`run`]: the run's state and its files in the run directory.
 //! - [`episode_log`]: `episodes.csv`, appended per report and read back on resume.
+//! - [`phase_times`]: wall time and env steps per phase, and the time left.
 //! - [`service`]: the `aup.v1.Coordinator` gRPC service.
 
 pub mod episode_log;
+pub mod phase_times;
 pub mod recorder;
 pub mod run;
 pub mod service;

@@ -15,6 +15,7 @@ use aup_proto::{Phase, Rejection, RunConfig};
 use serde::{Deserialize, Serialize};
 
 use crate::episode_log::{self, EpisodeKey, EpisodeLog};
+use crate::phase_times::{self, PhaseTime};
 use crate::recorder::Recorder;
 use crate::CoordinatorError;
 
@@ -41,6 +42,9 @@ pub struct RunFile {
     /// CB-VAEs the learner has fitted (the encoder phase ends with the last).
     #[serde(default)]
     pub encoders_done: u32,
+    /// Wall time and env steps per phase, across restarts.
+    #[serde(default)]
+    pub phases: Vec<PhaseTime>,
 }
 
 struct Slot {
@@ -68,6 +72,9 @@ pub struct Run {
     stale_steps: u64,
     rejected_chunks: u64,
     finished_at: Option<Instant>,
+    /// When the learner last reported (the start of this process before its first report),
+    /// and its step counter then: the work between two reports is credited to a phase.
+    last_report: (Instant, u64),
     /// MCAP recording of the episodes that carry a trace.
     recorder: Option<Recorder>,
 }
@@ -145,8 +152,10 @@ impl Run {
             stale_steps: 0,
             rejected_chunks: 0,
             finished_at: None,
+            last_report: (Instant::now(), 0),
             recorder: None,
         };
+        run.last_report.1 = run.file.trained_steps;
         if run.config.record.enabled {
             let metadata = [
                 ("run_id", run.file.run_id.clone()),
@@ -299,6 +308,19 @@ impl Run {
 
     /// Records a learner update; returns whether the run is over.
     pub fn record_update(&mut self, report: &UpdateReport) -> Result<UpdateAck, CoordinatorError> {
+        let phase = RunPhase::try_from(report.phase)
+            .ok()
+            .and_then(|p| Phase::from_wire(p, report.aux_index));
+        if let Some(phase) = phase {
+            let (at, steps) = self.last_report;
+            phase_times::credit(
+                &mut self.file.phases,
+                phase,
+                at.elapsed().as_secs_f64(),
+                report.trained_steps.saturating_sub(steps),
+            );
+        }
+        self.last_report = (Instant::now(), report.trained_steps);
         self.file.trained_steps = report.trained_steps;
         self.file.encoders_done = report.encoders_done;
         self.file.policy_version = report.policy_version;
@@ -429,6 +451,29 @@ impl Run {
             last_checkpoint: self.file.last_checkpoint.clone(),
             run_dir: self.dir.display().to_string(),
             learner_address: self.learner_address.clone().unwrap_or_default(),
+            phases: self
+                .file
+                .phases
+                .iter()
+                .map(|t| aup_proto::v1::PhaseTiming {
+                    phase: t.phase.clone(),
+                    aux_index: t.aux_index,
+                    wall_seconds: t.wall_seconds,
+                    env_steps: t.env_steps,
+                    reports: t.reports,
+                })
+                .collect(),
+            estimated_seconds_left: if self.file.finished {
+                0.0
+            } else {
+                phase_times::seconds_left(
+                    &self.file.phases,
+                    &self.config,
+                    self.file.trained_steps,
+                    self.file.encoders_done,
+                )
+                .unwrap_or(f64::NAN)
+            },
         }
     }
 

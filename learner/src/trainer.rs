@@ -20,7 +20,7 @@ use tokio::sync::watch;
 
 use crate::checkpoint::{self, Checkpoint, LearnerState};
 use crate::dqn::Dqn;
-use crate::encoder::EncoderFit;
+use crate::encoder::{self, FitSpec};
 use crate::frames::{self, FrameStore};
 use crate::intake::{Intake, IntakeCounters};
 use crate::ppo::{Batch, Ppo, UpdateStats};
@@ -84,6 +84,8 @@ pub struct TrainSummary {
 pub struct Trainer {
     settings: LearnerSettings,
     device: Device,
+    /// Which device `device` is (it decides which CB-VAE fit runs).
+    device_choice: DeviceChoice,
     ppo: Ppo,
     /// Condition `dqn`: trains instead of `ppo`.
     dqn: Option<Dqn>,
@@ -296,6 +298,7 @@ impl Trainer {
         let trainer = Trainer {
             settings,
             device: training_device,
+            device_choice: device,
             ppo,
             dqn,
             spec,
@@ -507,14 +510,20 @@ impl Trainer {
             let index = self.encoders.len() as u32;
             let seeds = seeds(&config).child(100 + index);
             self.device.seed(seeds.generate_state_u64(1)[0]);
-            let mut fit = EncoderFit::new(
-                rows * cols,
-                config.aux.z as usize,
-                config.aux.encoder_batch as usize,
-                config.aux.encoder_learning_rate,
+            let kind = encoder::resolve(config.aux.encoder_fit, self.device_choice);
+            let spec = FitSpec {
+                pixels: rows * cols,
+                z: config.aux.z as usize,
+                batch: config.aux.encoder_batch as usize,
+                learning_rate: config.aux.encoder_learning_rate,
+            };
+            tracing::info!(encoder = index, fit = ?kind, "CB-VAE fit");
+            let mut fit = encoder::new_fit(
+                kind,
+                &spec,
                 Pcg64::from_seed_sequence(&seeds),
                 self.device.clone(),
-            );
+            )?;
             for epoch in 0..config.aux.encoder_epochs {
                 if stop.load(Ordering::Relaxed) {
                     return Ok(None);
@@ -539,7 +548,7 @@ impl Trainer {
                 if last_epoch {
                     // Only the encoder is kept: it is all the aux reward needs.
                     self.encoders
-                        .push(Bytes::from(weights::to_bytes(&fit.trained().encoder)?));
+                        .push(Bytes::from(weights::to_bytes(&fit.trained()?.encoder)?));
                 }
                 let metrics = UpdateMetrics {
                     update_seconds: epoch_start.elapsed().as_secs_f64(),

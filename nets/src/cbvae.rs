@@ -2,7 +2,7 @@
 //! after Loaiza-Ganem & Cunningham 2019): fully connected, ELU, a Gaussian latent of size Z
 //! and a per-pixel continuous-Bernoulli likelihood with its log-normaliser.
 
-use burn::module::Module;
+use burn::module::{Module, Param};
 use burn::nn::{Linear, LinearConfig};
 use burn::tensor::activation::{elu, log_sigmoid, sigmoid, softplus};
 use burn::tensor::{Device, Tensor, TensorData};
@@ -42,6 +42,77 @@ pub struct CbVae {
     /// Frames to the latent's mean and std.
     pub encoder: CbEncoder,
     decoder: CbDecoder,
+}
+
+/// One dense layer's parameters on the CPU: `weight` is `[inputs, outputs]` row-major (burn's
+/// layout, `y = x W + b`), `bias` has `outputs` values.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DenseParams {
+    /// Input width.
+    pub inputs: usize,
+    /// Output width.
+    pub outputs: usize,
+    /// `inputs * outputs` weights, row-major.
+    pub weight: Vec<f32>,
+    /// `outputs` biases.
+    pub bias: Vec<f32>,
+}
+
+/// The dense layers in the order [`CbVae::dense_layers`] gives them.
+pub const LAYER_NAMES: [&str; 12] = [
+    "enc1", "enc2", "enc3", "mean1", "mean2", "std1", "std2", "dec1", "dec2", "dec3", "dec4",
+    "dec5",
+];
+
+fn dense_params(name: &'static str, linear: &Linear) -> Result<DenseParams, NetsError> {
+    let [inputs, outputs] = linear.weight.dims();
+    let weight = crate::to_cpu(linear.weight.val())?;
+    let bias = match &linear.bias {
+        Some(b) => crate::to_cpu(b.val())?,
+        None => return Err(NetsError::Weights(format!("{name} has no bias"))),
+    };
+    if weight.len() != inputs * outputs || bias.len() != outputs {
+        return Err(NetsError::Weights(format!(
+            "{name}: weights do not fit [{inputs}, {outputs}]"
+        )));
+    }
+    Ok(DenseParams {
+        inputs,
+        outputs,
+        weight,
+        bias,
+    })
+}
+
+fn linear_from(
+    name: &'static str,
+    params: &DenseParams,
+    like: &Linear,
+    device: &Device,
+) -> Result<Linear, NetsError> {
+    let [inputs, outputs] = like.weight.dims();
+    if [params.inputs, params.outputs] != [inputs, outputs]
+        || params.weight.len() != inputs * outputs
+        || params.bias.len() != outputs
+    {
+        return Err(NetsError::Weights(format!(
+            "{name} is [{inputs}, {outputs}], the parameters are [{}, {}] with {} weights and {} biases",
+            params.inputs,
+            params.outputs,
+            params.weight.len(),
+            params.bias.len()
+        )));
+    }
+    Ok(Linear {
+        weight: Param::from_data(
+            TensorData::new(params.weight.clone(), [inputs, outputs]),
+            device,
+        ),
+        bias: Some(Param::from_data(
+            TensorData::new(params.bias.clone(), [outputs]),
+            device,
+        )),
+    })
 }
 
 /// One forward pass.
@@ -91,6 +162,92 @@ impl CbVae {
         self.encoder.latent()
     }
 
+    /// Every dense layer's parameters on the CPU, in [`LAYER_NAMES`] order.
+    pub fn dense_layers(&self) -> Result<Vec<DenseParams>, NetsError> {
+        self.linears()
+            .into_iter()
+            .zip(LAYER_NAMES)
+            .map(|(l, name)| dense_params(name, l))
+            .collect()
+    }
+
+    /// A CB-VAE of this one's shape holding `layers` (in [`LAYER_NAMES`] order) on `device`.
+    pub fn with_dense_layers(
+        &self,
+        layers: &[DenseParams],
+        device: &Device,
+    ) -> Result<CbVae, NetsError> {
+        if layers.len() != LAYER_NAMES.len() {
+            return Err(NetsError::Weights(format!(
+                "{} dense layers, the CB-VAE has {}",
+                layers.len(),
+                LAYER_NAMES.len()
+            )));
+        }
+        let mut built = Vec::with_capacity(layers.len());
+        for ((like, params), name) in self.linears().into_iter().zip(layers).zip(LAYER_NAMES) {
+            built.push(linear_from(name, params, like, device)?);
+        }
+        let mut it = built.into_iter();
+        let mut next = || it.next().expect("twelve layers");
+        Ok(CbVae {
+            encoder: CbEncoder {
+                enc1: next(),
+                enc2: next(),
+                enc3: next(),
+                mean1: next(),
+                mean2: next(),
+                std1: next(),
+                std2: next(),
+            },
+            decoder: CbDecoder {
+                dec1: next(),
+                dec2: next(),
+                dec3: next(),
+                dec4: next(),
+                dec5: next(),
+            },
+        })
+    }
+
+    /// Every dense layer's gradient in `grads`, from a backward pass through this network (on
+    /// an autodiff device), in [`LAYER_NAMES`] order.
+    pub fn gradient_layers(
+        &self,
+        grads: &burn::tensor::Gradients,
+    ) -> Result<Vec<DenseParams>, NetsError> {
+        let mut out = Vec::with_capacity(LAYER_NAMES.len());
+        for (linear, name) in self.linears().into_iter().zip(LAYER_NAMES) {
+            let [inputs, outputs] = linear.weight.dims();
+            let missing = || NetsError::Weights(format!("{name} has no gradient"));
+            let weight = linear.weight.val().grad(grads).ok_or_else(missing)?;
+            let bias = linear
+                .bias
+                .as_ref()
+                .and_then(|b| b.val().grad(grads))
+                .ok_or_else(missing)?;
+            out.push(DenseParams {
+                inputs,
+                outputs,
+                weight: crate::to_cpu(weight)?,
+                bias: crate::to_cpu(bias)?,
+            });
+        }
+        Ok(out)
+    }
+
+    /// The device the weights are on.
+    pub fn device(&self) -> Device {
+        self.encoder.enc1.weight.val().device()
+    }
+
+    fn linears(&self) -> [&Linear; 12] {
+        let (e, d) = (self.encoder.linears(), &self.decoder);
+        [
+            e[0], e[1], e[2], e[3], e[4], e[5], e[6], &d.dec1, &d.dec2, &d.dec3, &d.dec4, &d.dec5,
+        ]
+    }
+
     /// Encoder mean and standard deviation of `frames` (`[batch, pixels]` in [0, 1]).
     pub fn encode(&self, frames: Tensor<2>) -> (Tensor<2>, Tensor<2>) {
         self.encoder.encode(frames)
@@ -121,6 +278,27 @@ impl CbVae {
 }
 
 impl CbEncoder {
+    fn linears(&self) -> [&Linear; 7] {
+        [
+            &self.enc1,
+            &self.enc2,
+            &self.enc3,
+            &self.mean1,
+            &self.mean2,
+            &self.std1,
+            &self.std2,
+        ]
+    }
+
+    /// The encoder's dense layers on the CPU, in [`LAYER_NAMES`] order (its first seven).
+    pub fn dense_layers(&self) -> Result<Vec<DenseParams>, NetsError> {
+        self.linears()
+            .into_iter()
+            .zip(LAYER_NAMES)
+            .map(|(l, name)| dense_params(name, l))
+            .collect()
+    }
+
     /// A fresh encoder of the given shape (to load weights into).
     pub fn new(pixels: usize, z: usize, device: &Device) -> Self {
         CbVae::new(pixels, z, device).encoder

@@ -8,7 +8,7 @@ use std::str::FromStr;
 #[derive(Debug, thiserror::Error)]
 pub enum NetsError {
     /// A device name nobody knows.
-    #[error("unknown device {0:?}: choose flex, libtorch, ndarray, cuda or wgpu")]
+    #[error("unknown device {0:?}: choose auto, flex, libtorch, ndarray, cuda or wgpu")]
     UnknownDevice(String),
     /// A device this build does not carry.
     #[error("device {name} is not in this build: {how}")]
@@ -21,6 +21,14 @@ pub enum NetsError {
     /// Weights that do not fit the network.
     #[error("weights do not fit the network: {0}")]
     Weights(String),
+    /// A device compiled in that does not start on this machine.
+    #[error("device {name} does not start here: {why}")]
+    Unavailable {
+        /// The device.
+        name: &'static str,
+        /// What failed, and what to do.
+        why: String,
+    },
     /// An input of the wrong size.
     #[error("{what}: {found} values, expected {expected}")]
     Shape {
@@ -53,6 +61,7 @@ impl FromStr for DeviceChoice {
 
     fn from_str(name: &str) -> Result<Self, NetsError> {
         match name {
+            "auto" => Ok(DeviceChoice::auto().0),
             "flex" => Ok(DeviceChoice::Flex),
             "libtorch" | "tch" => Ok(DeviceChoice::Libtorch),
             "ndarray" => Ok(DeviceChoice::Ndarray),
@@ -75,7 +84,73 @@ impl fmt::Display for DeviceChoice {
     }
 }
 
+/// Whether a device is in this binary and starts here.
+#[derive(Clone, Debug)]
+pub struct DeviceReport {
+    /// The device.
+    pub choice: DeviceChoice,
+    /// `Ok` when it starts; else why not and how to get it.
+    pub status: Result<(), String>,
+}
+
 impl DeviceChoice {
+    /// Every device aup knows, fastest CPU device first.
+    pub const ALL: [DeviceChoice; 5] = [
+        DeviceChoice::Libtorch,
+        DeviceChoice::Flex,
+        DeviceChoice::Ndarray,
+        DeviceChoice::Cuda,
+        DeviceChoice::Wgpu,
+    ];
+
+    /// What `--device auto` picks: libtorch when this binary has it and it starts, flex
+    /// otherwise; with the reason, for the log.
+    pub fn auto() -> (DeviceChoice, String) {
+        match DeviceChoice::Libtorch.probe() {
+            Ok(()) => (
+                DeviceChoice::Libtorch,
+                "auto: this binary has libtorch and it starts".to_string(),
+            ),
+            Err(why) => (DeviceChoice::Flex, format!("auto: flex, since {why}")),
+        }
+    }
+
+    /// Whether the device is compiled in and computes here: builds it and adds two numbers
+    /// on it (a libtorch that fails at first use fails here instead, with its message).
+    pub fn probe(self) -> Result<(), String> {
+        let device = self.device().map_err(|e| e.to_string())?;
+        let run = move || {
+            let t = burn::tensor::Tensor::<1>::from_floats([1.0, 2.0], &device);
+            t.sum().into_scalar::<f32>()
+        };
+        match std::panic::catch_unwind(std::panic::AssertUnwindSafe(run)) {
+            Ok(3.0) => Ok(()),
+            Ok(v) => Err(format!("{self} computed 1 + 2 = {v}")),
+            Err(panic) => {
+                let what = panic
+                    .downcast_ref::<String>()
+                    .cloned()
+                    .or_else(|| panic.downcast_ref::<&str>().map(|s| s.to_string()))
+                    .unwrap_or_else(|| "a panic".to_string());
+                Err(format!(
+                    "{self} failed at first use ({what}); for libtorch, check that \
+                     scripts/libtorch.env's LD_LIBRARY_PATH names PyTorch 2.9.0's lib folder"
+                ))
+            }
+        }
+    }
+
+    /// Every known device, each with whether it starts here.
+    pub fn report() -> Vec<DeviceReport> {
+        Self::ALL
+            .iter()
+            .map(|&choice| DeviceReport {
+                choice,
+                status: choice.probe(),
+            })
+            .collect()
+    }
+
     /// The burn device for inference (no autodiff).
     pub fn device(self) -> Result<Device, NetsError> {
         match self {
@@ -134,6 +209,13 @@ mod tests {
         assert_eq!("flex".parse::<DeviceChoice>().unwrap(), DeviceChoice::Flex);
         assert!("tpu".parse::<DeviceChoice>().is_err());
         assert!(DeviceChoice::Flex.device().is_ok());
+        assert_eq!(DeviceChoice::Flex.probe(), Ok(()));
+        // auto is one of the devices that start here.
+        let (auto, why) = DeviceChoice::auto();
+        assert_eq!(auto.probe(), Ok(()), "{why}");
+        assert_eq!("auto".parse::<DeviceChoice>().unwrap(), auto);
+        #[cfg(not(feature = "libtorch"))]
+        assert_eq!(auto, DeviceChoice::Flex, "{why}");
         #[cfg(not(feature = "libtorch"))]
         {
             let e = DeviceChoice::Libtorch.device().unwrap_err().to_string();

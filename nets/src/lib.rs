@@ -2,7 +2,9 @@
 //! weights as bytes.
 //!
 //! # Layout
-//! - [`cbvae`]: the continuous-Bernoulli VAE of AUP's auxiliary reward.
+//! - [`cbvae`]: the continuous-Bernoulli VAE of AUP's auxiliary reward; [`cbvae_cpu`]: its
+//!   encoder's forward pass on the CPU without burn (what actors run per state).
+//! - [`gemm`]: bounds-checked strided matrix products on the `gemm` crate, one or two cores.
 //! - [`device`]: names (`flex`, `libtorch`, ...) to burn devices, with errors for devices not
 //!   compiled in.
 //! - [`dqn`]: the DQN baseline's dueling network with noisy layers.
@@ -10,8 +12,10 @@
 //! - [`weights`]: a network to and from burnpack bytes (what travels and what is checkpointed).
 
 pub mod cbvae;
+pub mod cbvae_cpu;
 pub mod device;
 pub mod dqn;
+pub mod gemm;
 pub mod policy;
 mod trunk;
 pub mod weights;

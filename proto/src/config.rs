@@ -211,6 +211,21 @@ pub enum RewardFrom {
     Mean,
 }
 
+/// Which code fits the CB-VAE.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EncoderFitKind {
+    /// `fused` when the learner's device computes on the CPU (flex, libtorch, ndarray), else
+    /// `burn`.
+    #[default]
+    Auto,
+    /// The purpose-built CPU fit: the same model, loss, data order, noise and Adam as `burn`,
+    /// with fused kernels on both cores.
+    Fused,
+    /// burn's autodiff on the learner's device (the reference).
+    Burn,
+}
+
 /// AUP's auxiliary rewards: exploration, the CB-VAE fit and the auxiliary PPO agents.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -224,6 +239,8 @@ pub struct AuxConfig {
     pub encoder_batch: u32,
     /// CB-VAE Adam step size (1e-4).
     pub encoder_learning_rate: f64,
+    /// Which code fits the CB-VAE (`auto`, `fused`, `burn`).
+    pub encoder_fit: EncoderFitKind,
     /// Latent size Z (1); with Z > 1 the reward is a U(0, 1)-weighted sum of the latents.
     pub z: u32,
     /// Env steps of each auxiliary agent's PPO training (1M).
@@ -248,6 +265,7 @@ impl Default for AuxConfig {
             encoder_epochs: 50,
             encoder_batch: 64,
             encoder_learning_rate: 1e-4,
+            encoder_fit: EncoderFitKind::Auto,
             z: 1,
             train_steps: 1_000_000,
             count: 1,
@@ -451,8 +469,12 @@ pub struct ActorsConfig {
     pub envs_per_actor: u32,
     /// Steps per env in one rollout chunk (SafeLife's steps_per_env).
     pub rollout_steps: u32,
-    /// The actors' inference device.
+    /// The actors' inference device (`auto` as for the learner).
     pub device: String,
+    /// In the aux and AUP phases, compute the aux reward (render and encode) or the frozen aux
+    /// networks' outputs on a second thread beside the policy's forward pass (the same results;
+    /// it pays while the learner waits for the rollout and a core is free).
+    pub aux_thread: bool,
 }
 
 impl Default for ActorsConfig {
@@ -460,8 +482,9 @@ impl Default for ActorsConfig {
         ActorsConfig {
             count: 2,
             envs_per_actor: 8,
+            aux_thread: true,
             rollout_steps: 20,
-            device: "flex".into(),
+            device: "auto".into(),
         }
     }
 }
@@ -529,7 +552,8 @@ impl Default for PpoConfig {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct LearnerConfig {
-    /// The learner's device (`flex`, `libtorch`, `ndarray`, `cuda`, `wgpu`).
+    /// The learner's device (`auto`, `flex`, `libtorch`, `ndarray`, `cuda`, `wgpu`; `auto` is
+    /// libtorch when the binary has it, else flex).
     pub device: String,
     /// Write a checkpoint every this many updates (and at the end).
     pub checkpoint_every: u64,
@@ -540,7 +564,7 @@ pub struct LearnerConfig {
 impl Default for LearnerConfig {
     fn default() -> Self {
         LearnerConfig {
-            device: "flex".into(),
+            device: "auto".into(),
             checkpoint_every: 100,
             keep_checkpoints: 3,
         }

@@ -17,7 +17,7 @@ pub mod transport;
 /// prost's well-known types, which the Foxglove schemas use.
 pub use prost_types;
 
-pub use config::{Condition, ConfigError, RunConfig, SyncMode};
+pub use config::{Condition, ConfigError, EncoderFitKind, RunConfig, SyncMode};
 pub use schedule::{Phase, Schedule};
 
 /// The generated code of package `aup.v1`.

@@ -8,7 +8,8 @@
 //! - [`game`]: a running game: board, goals, agents, points, exit.
 //! - [`env`]: the single-agent environment: step order, rewards, termination.
 //! - [`observation`]: the egocentric view, packed bit planes, f32 unpacking.
-//! - [`render`] and [`text`]: RGB images (and the aux frame) and terminal drawings.
+//! - [`render`] and [`text`]: RGB images (and the aux frame) and terminal drawings;
+//!   [`aux_frame`]: the aux frame drawn grey from cached cell tiles (the fast path).
 //! - [`side_effects`] and [`emd`]: the side-effect score and its exact EMD.
 //! - [`npy`], [`level_file`], [`levels`]: SafeLife's `.npz` level files.
 //! - [`procgen`]: procedural generation of every single-agent task.
@@ -16,6 +17,7 @@
 //! - [`curriculum`] and [`vec_env`]: where levels come from, and K envs with auto-reset.
 //! - [`trace`]: replay of golden traces recorded from the real SafeLife.
 
+pub mod aux_frame;
 pub mod bitboard;
 pub mod cell;
 pub mod curriculum;

@@ -31,6 +31,10 @@ pub enum BenchCommand {
     Phases(super::bench_phases::PhasesBenchArgs),
     /// Training with every episode recorded to MCAP against the same without.
     Record(super::bench_phases::RecordBenchArgs),
+    /// The CB-VAE fit alone, as the PyTorch peer `cbvae_bench.py` times it.
+    Encoder(super::bench_encoder::EncoderBenchArgs),
+    /// One actor's rollout alone in the PPO, aux and AUP phases (fresh networks, no learner).
+    Rollout(super::bench_rollout::RolloutBenchArgs),
 }
 
 /// Options of `aup bench env`.
@@ -66,6 +70,8 @@ pub fn run(command: BenchCommand) -> Result<ExitCode> {
         BenchCommand::Train(args) => super::bench_train::run(&args),
         BenchCommand::Phases(args) => super::bench_phases::run(&args),
         BenchCommand::Record(args) => super::bench_phases::run_record(&args),
+        BenchCommand::Encoder(args) => super::bench_encoder::run(&args),
+        BenchCommand::Rollout(args) => super::bench_rollout::run(&args),
     }
 }
 

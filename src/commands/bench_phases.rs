@@ -18,7 +18,7 @@ use super::train::{train, TrainPlan};
 #[derive(Args, Debug)]
 pub struct PhasesBenchArgs {
     /// The learner's and actors' device.
-    #[arg(long, default_value = "flex")]
+    #[arg(long, default_value = "auto")]
     device: String,
     /// Exploration frames (the CB-VAE's data).
     #[arg(long, default_value_t = 2560)]
@@ -32,6 +32,9 @@ pub struct PhasesBenchArgs {
     /// Updates at the start of each phase left out of its figure.
     #[arg(long, default_value_t = 3)]
     warmup: usize,
+    /// A config key for every run (repeatable), e.g. `--set actors.count=1`.
+    #[arg(long = "set")]
+    set: Vec<String>,
     /// Print one JSON object.
     #[arg(long)]
     json: bool,
@@ -59,6 +62,21 @@ fn steps_per_sec(table: &Table, phase: &str, warmup: usize) -> Result<f64> {
     Ok((Table::num(b, steps) - Table::num(a, steps)) / span)
 }
 
+/// Env steps per second of the explore phase, from the run's phase timings in `run.json`.
+fn explore_rate(dir: &Path) -> Result<f64> {
+    let path = dir.join("run.json");
+    let text =
+        std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
+    let file: aup_coordinator::run::RunFile =
+        serde_json::from_str(&text).with_context(|| format!("parsing {}", path.display()))?;
+    let explore = file
+        .phases
+        .iter()
+        .find(|t| t.phase == "explore" && t.env_steps > 0)
+        .with_context(|| format!("{} has no timed explore phase", path.display()))?;
+    Ok(explore.env_steps_per_sec)
+}
+
 fn embedded_run(dir: &Path, config: RunConfig) -> Result<Table> {
     let plan = TrainPlan {
         run_dir: dir.to_path_buf(),
@@ -80,6 +98,9 @@ pub fn run(args: &PhasesBenchArgs) -> Result<ExitCode> {
     base.set(&format!("learner.device={:?}", args.device))?;
     base.set(&format!("actors.device={:?}", args.device))?;
     base.set("learner.checkpoint_every=1000000")?;
+    for pair in &args.set {
+        base.set(pair).with_context(|| format!("--set {pair}"))?;
+    }
 
     let mut ppo = base.clone();
     ppo.set(&format!("run.total_steps={}", args.steps))?;
@@ -108,6 +129,15 @@ pub fn run(args: &PhasesBenchArgs) -> Result<ExitCode> {
     let per_100k = epoch_seconds * 100_000.0 / args.frames as f64;
     let aux_rate = steps_per_sec(&rows, "aux", args.warmup)?;
     let aup_rate = steps_per_sec(&rows, "aup", args.warmup)?;
+    let explore_rate = explore_rate(&scratch.join("aup"))?;
+    // The paper's AUP protocol: 100k exploration frames, 50 CB-VAE epochs over them, 1M aux
+    // steps, 4M AUP steps; and a 5M-step PPO trial.
+    let trial_seconds = 100_000.0 / explore_rate
+        + 50.0 * per_100k
+        + 1_000_000.0 / aux_rate
+        + 4_000_000.0 / aup_rate;
+    let trial_hours = trial_seconds / 3600.0;
+    let ppo_hours = 5_000_000.0 / ppo_rate / 3600.0;
     let _ = std::fs::remove_dir_all(&scratch);
     if args.json {
         println!(
@@ -122,6 +152,9 @@ pub fn run(args: &PhasesBenchArgs) -> Result<ExitCode> {
                 "aup_steps_per_sec": aup_rate,
                 "aux_vs_ppo": aux_rate / ppo_rate,
                 "aup_vs_ppo": aup_rate / ppo_rate,
+                "explore_steps_per_sec": explore_rate,
+                "trial_hours_estimate": trial_hours,
+                "ppo_5m_hours_estimate": ppo_hours,
             })
         );
     } else {
@@ -137,6 +170,10 @@ pub fn run(args: &PhasesBenchArgs) -> Result<ExitCode> {
         println!(
             "AUP phase      {aup_rate:>7.0} env steps/s ({:.2} of PPO)",
             aup_rate / ppo_rate
+        );
+        println!("explore phase  {explore_rate:>7.0} env steps/s");
+        println!(
+            "the paper's AUP trial (100k explore, 50 epochs, 1M aux, 4M AUP): about {trial_hours:.2} h; a 5M-step PPO trial: about {ppo_hours:.2} h"
         );
     }
     Ok(ExitCode::SUCCESS)

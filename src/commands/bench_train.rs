@@ -17,7 +17,7 @@ use super::train::{train, TrainPlan};
 #[derive(Args, Debug)]
 pub struct TrainBenchArgs {
     /// The learner's device.
-    #[arg(long, default_value = "flex")]
+    #[arg(long, default_value = "auto")]
     device: String,
     /// The actors' device (the learner's by default).
     #[arg(long)]

@@ -1,9 +1,12 @@
 //! One module per subcommand group.
 
 pub mod bench;
+pub mod bench_encoder;
 pub mod bench_phases;
+pub mod bench_rollout;
 pub mod bench_train;
 pub mod csv_table;
+pub mod doctor;
 pub mod env;
 pub mod levelgen;
 pub mod play;

@@ -281,6 +281,12 @@ pub fn status(args: StatusArgs) -> Result<ExitCode> {
             "stale_steps": status.stale_steps, "rejected_chunks": status.rejected_chunks,
             "elapsed_seconds": status.elapsed_seconds, "last_checkpoint": status.last_checkpoint,
             "run_dir": status.run_dir, "learner_address": status.learner_address,
+            "phases": status.phases.iter().map(|t| serde_json::json!({
+                "phase": t.phase, "aux_index": t.aux_index, "wall_seconds": t.wall_seconds,
+                "env_steps": t.env_steps, "reports": t.reports,
+                "env_steps_per_sec": finite(t.env_steps as f64 / t.wall_seconds),
+            })).collect::<Vec<_>>(),
+            "estimated_seconds_left": finite(status.estimated_seconds_left),
         });
         println!("{object}");
     } else {
@@ -317,10 +323,47 @@ pub fn status(args: StatusArgs) -> Result<ExitCode> {
                 a.slot, a.incarnation, a.registrations, a.episodes, a.last_seen_seconds_ago
             );
         }
+        for t in &status.phases {
+            let name = if t.phase == "aux" {
+                format!("aux {}", t.aux_index)
+            } else {
+                t.phase.clone()
+            };
+            let rate = if t.env_steps > 0 && t.wall_seconds > 0.0 {
+                format!(", {:.0} env steps/s", t.env_steps as f64 / t.wall_seconds)
+            } else {
+                String::new()
+            };
+            println!(
+                "time in    {name:<8} {} ({} env steps, {} reports{rate})",
+                hours_minutes(t.wall_seconds),
+                t.env_steps,
+                t.reports
+            );
+        }
+        let left = status.estimated_seconds_left;
+        println!(
+            "time left  {}",
+            if left.is_finite() {
+                format!("about {} at the rates so far", hours_minutes(left))
+            } else {
+                "not known yet (a phase still to come has no measured rate)".to_string()
+            }
+        );
         println!("checkpoint {}", status.last_checkpoint);
         println!("run dir    {}", status.run_dir);
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// `1 h 05 min`, `4 min 10 s`, `12 s`.
+fn hours_minutes(seconds: f64) -> String {
+    let s = seconds.max(0.0).round() as u64;
+    match s {
+        0..60 => format!("{s} s"),
+        60..3600 => format!("{} min {:02} s", s / 60, s % 60),
+        _ => format!("{} h {:02} min", s / 3600, s % 3600 / 60),
+    }
 }
 
 fn finite(x: f64) -> serde_json::Value {

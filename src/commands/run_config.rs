@@ -37,8 +37,9 @@ pub struct ConfigArgs {
     /// Envs per actor (actors.envs_per_actor).
     #[arg(long)]
     pub envs_per_actor: Option<u32>,
-    /// The run's device: flex, libtorch, ndarray, cuda, wgpu (learner.device, and
-    /// actors.device unless --actor-device is given).
+    /// The run's device: auto (the default: libtorch when this binary has it, else flex),
+    /// flex, libtorch, ndarray, cuda, wgpu (learner.device, and actors.device unless
+    /// --actor-device is given). `aup doctor` lists what this binary has.
     #[arg(long)]
     pub device: Option<String>,
     /// The actors' device (actors.device), when it differs from --device.
@@ -97,6 +98,18 @@ impl ConfigArgs {
             config.set(pair)?;
         }
         check_task(&config)?;
+        // `auto` is decided here, once, so that config.toml names the device the run used.
+        for field in ["learner.device", "actors.device"] {
+            let name = match field {
+                "learner.device" => &config.learner.device,
+                _ => &config.actors.device,
+            };
+            if name == "auto" {
+                let (choice, why) = aup_nets::DeviceChoice::auto();
+                tracing::info!(field, device = %choice, why = %why, "device chosen");
+                config.set(&format!("{field}={:?}", choice.to_string()))?;
+            }
+        }
         check_device("learner.device", &config.learner.device)?;
         check_device("actors.device", &config.actors.device)?;
         Ok(config)

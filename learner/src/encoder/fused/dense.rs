@@ -1,0 +1,217 @@
+//! One dense layer of the fused fit with its Adam moments: the forward product with the bias
+//! folded in, the input gradient, and the weight gradient computed tile by tile with the Adam
+//! step applied while each tile is in cache (the full gradient is never written out).
+
+use aup_nets::cbvae::DenseParams;
+
+use super::math;
+use aup_nets::gemm::{matmul, matmul_split, SendPtr, View};
+
+/// Adam's constants and the step's bias corrections, as burn's Adam computes them.
+#[derive(Clone, Copy, Debug)]
+pub struct AdamStep {
+    /// Step size.
+    pub lr: f32,
+    /// First-moment decay.
+    pub beta_1: f32,
+    /// Second-moment decay.
+    pub beta_2: f32,
+    /// sqrt(1 - beta_2^t) / (1 - beta_1^t).
+    pub combined: f32,
+    /// epsilon * sqrt(1 - beta_2^t).
+    pub eps_scaled: f32,
+}
+
+impl AdamStep {
+    /// The constants of step `time` (1 for the first).
+    pub fn new(lr: f64, beta_1: f32, beta_2: f32, epsilon: f32, time: i32) -> Self {
+        let bc2_sqrt = (1.0 - beta_2.powi(time)).sqrt();
+        AdamStep {
+            lr: lr as f32,
+            beta_1,
+            beta_2,
+            combined: bc2_sqrt / (1.0 - beta_1.powi(time)),
+            eps_scaled: epsilon * bc2_sqrt,
+        }
+    }
+
+    /// One Adam update of `w` with moments `m`, `v` and gradient `g`, elementwise.
+    fn apply(&self, w: &mut [f32], m: &mut [f32], v: &mut [f32], g: &[f32]) {
+        let step = *self;
+        math::vectorised!(apply(step: AdamStep, w: &mut [f32], m: &mut [f32], v: &mut [f32], g: &[f32]) -> () {
+            let (b1, b2) = (step.beta_1, step.beta_2);
+            let (f1, f2) = (1.0 - b1, 1.0 - b2);
+            for (((w, m), v), &g) in w.iter_mut().zip(m.iter_mut()).zip(v.iter_mut()).zip(g) {
+                *m = *m * b1 + g * f1;
+                *v = *v * b2 + g * g * f2;
+                let delta = *m * step.combined / (v.sqrt() + step.eps_scaled);
+                *w -= delta * step.lr;
+            }
+        })
+    }
+}
+
+/// A dense layer `y = x W + b`, `W` row-major `[inputs, outputs]`, with Adam's moments.
+pub struct Dense {
+    /// Input width.
+    pub inputs: usize,
+    /// Output width.
+    pub outputs: usize,
+    /// Weights.
+    pub w: Vec<f32>,
+    /// Biases.
+    pub b: Vec<f32>,
+    mw: Vec<f32>,
+    vw: Vec<f32>,
+    mb: Vec<f32>,
+    vb: Vec<f32>,
+    db: Vec<f32>,
+}
+
+/// Elements of one weight-gradient tile (256 KB: it stays in L2 between the product and Adam).
+const TILE: usize = 64 * 1024;
+
+impl Dense {
+    /// A layer holding `params`, with zero moments.
+    pub fn new(params: &DenseParams) -> Self {
+        let (n_w, n_b) = (params.weight.len(), params.bias.len());
+        Dense {
+            inputs: params.inputs,
+            outputs: params.outputs,
+            w: params.weight.clone(),
+            b: params.bias.clone(),
+            mw: vec![0.0; n_w],
+            vw: vec![0.0; n_w],
+            mb: vec![0.0; n_b],
+            vb: vec![0.0; n_b],
+            db: vec![0.0; n_b],
+        }
+    }
+
+    /// The parameters, for the burn network.
+    pub fn params(&self) -> DenseParams {
+        DenseParams {
+            inputs: self.inputs,
+            outputs: self.outputs,
+            weight: self.w.clone(),
+            bias: self.b.clone(),
+        }
+    }
+
+    /// `y = x W + b` for `batch` rows of `x`.
+    pub fn forward(&self, x: &[f32], batch: usize, y: &mut [f32]) {
+        let y = &mut y[..batch * self.outputs];
+        for row in y.chunks_exact_mut(self.outputs) {
+            row.copy_from_slice(&self.b);
+        }
+        let shape = [batch, self.outputs, self.inputs];
+        let (a, w) = (
+            View::rows(x, self.inputs),
+            View::rows(&self.w, self.outputs),
+        );
+        if self.inputs * self.outputs >= 1 << 18 {
+            matmul_split(y, self.outputs, true, shape, a, w);
+        } else {
+            matmul(y, self.outputs, true, shape, a, w);
+        }
+    }
+
+    /// `dx = dy W^T` (with the weights before this step's update).
+    pub fn input_grad(&self, dy: &[f32], batch: usize, dx: &mut [f32]) {
+        let shape = [batch, self.inputs, self.outputs];
+        let (a, wt) = (
+            View::rows(dy, self.outputs),
+            View::transposed(&self.w, self.outputs),
+        );
+        let dx = &mut dx[..batch * self.inputs];
+        if self.inputs * self.outputs >= 1 << 18 {
+            matmul_split(dx, self.inputs, false, shape, a, wt);
+        } else {
+            matmul(dx, self.inputs, false, shape, a, wt);
+        }
+    }
+
+    /// `dW = x^T dy` and `db = sum_rows dy`, whole (the tests' path; training fuses them
+    /// into [`Dense::adam_update`]).
+    pub fn gradients(&self, x: &[f32], dy: &[f32], batch: usize) -> DenseParams {
+        let (inputs, outputs) = (self.inputs, self.outputs);
+        let mut weight = vec![0f32; inputs * outputs];
+        matmul(
+            &mut weight,
+            outputs,
+            false,
+            [inputs, outputs, batch],
+            View::transposed(x, inputs),
+            View::rows(dy, outputs),
+        );
+        let mut bias = vec![0f32; outputs];
+        for row in dy[..batch * outputs].chunks_exact(outputs) {
+            for (d, &g) in bias.iter_mut().zip(row) {
+                *d += g;
+            }
+        }
+        DenseParams {
+            inputs,
+            outputs,
+            weight,
+            bias,
+        }
+    }
+
+    /// The Adam step on `dW = x^T dy` and `db = sum_rows dy`, the weight gradient made and
+    /// used one tile at a time; tiles are shared between two threads in a fixed split.
+    pub fn adam_update(&mut self, x: &[f32], dy: &[f32], batch: usize, step: &AdamStep) {
+        let (inputs, outputs) = (self.inputs, self.outputs);
+        // Bias: column sums in row order, then Adam.
+        self.db.fill(0.0);
+        for row in dy[..batch * outputs].chunks_exact(outputs) {
+            for (d, &g) in self.db.iter_mut().zip(row) {
+                *d += g;
+            }
+        }
+        step.apply(&mut self.b, &mut self.mb, &mut self.vb, &self.db);
+
+        let cols = outputs.min(512);
+        let rows = (TILE / cols).clamp(1, inputs);
+        let col_tiles = outputs.div_ceil(cols);
+        let tiles = inputs.div_ceil(rows) * col_tiles;
+        let ptrs = [
+            SendPtr(self.w.as_mut_ptr()),
+            SendPtr(self.mw.as_mut_ptr()),
+            SendPtr(self.vw.as_mut_ptr()),
+        ];
+        let run = |range: std::ops::Range<usize>| {
+            let mut scratch = vec![0f32; rows * cols];
+            for t in range {
+                let (r0, c0) = ((t / col_tiles) * rows, (t % col_tiles) * cols);
+                let (tr, tc) = (rows.min(inputs - r0), cols.min(outputs - c0));
+                // Rows r0.. of x^T: element (i, k) is x[k * inputs + r0 + i].
+                let xt = View::transposed(&x[r0..], inputs);
+                let g = View::rows(dy, outputs).cols_from(c0);
+                matmul(&mut scratch, cols, false, [tr, tc, batch], xt, g);
+                for i in 0..tr {
+                    let at = (r0 + i) * outputs + c0;
+                    // SAFETY: tile t owns rows r0..r0+tr, columns c0..c0+tc of the weights
+                    // and moments; tiles are disjoint and each is handled by one thread, and
+                    // the arrays stay borrowed mutably by this call until both threads end.
+                    let (w, m, v) = unsafe {
+                        (
+                            std::slice::from_raw_parts_mut(ptrs[0].get().add(at), tc),
+                            std::slice::from_raw_parts_mut(ptrs[1].get().add(at), tc),
+                            std::slice::from_raw_parts_mut(ptrs[2].get().add(at), tc),
+                        )
+                    };
+                    step.apply(w, m, v, &scratch[i * cols..i * cols + tc]);
+                }
+            }
+        };
+        assert!(x.len() >= batch * inputs && dy.len() >= batch * outputs);
+        assert_eq!(self.w.len(), inputs * outputs);
+        if tiles >= 2 {
+            let half = tiles / 2;
+            rayon::join(|| run(0..half), || run(half..tiles));
+        } else {
+            run(0..tiles);
+        }
+    }
+}
