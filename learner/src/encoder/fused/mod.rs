@@ -120,8 +120,8 @@ impl FusedFit {
         self.layers[MEAN2].outputs
     }
 
-    /// The loss of one minibatch (`x` is `[rows, pixels]` in [0, 1], `noise` `[rows, z]`)
-    /// and, by `sink`, its Adam step or its gradients.
+    /// The summed loss of the minibatch in the input buffer (`rows` frames in [0, 1]) under
+    /// `noise` (`[rows, z]`) and, by `sink`, its Adam step or its gradients.
     fn minibatch(&mut self, rows: usize, noise: &[f32], mut sink: Sink<'_>) -> f64 {
         let (p, z) = (self.pixels(), self.latent());
         let l = &mut self.layers;
