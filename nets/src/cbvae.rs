@@ -84,6 +84,17 @@ fn dense_params(name: &'static str, linear: &Linear) -> Result<DenseParams, Nets
     })
 }
 
+/// The parameters of `linears`, named by [`LAYER_NAMES`] in order.
+fn params_of<'a>(
+    linears: impl IntoIterator<Item = &'a Linear>,
+) -> Result<Vec<DenseParams>, NetsError> {
+    linears
+        .into_iter()
+        .zip(LAYER_NAMES)
+        .map(|(l, name)| dense_params(name, l))
+        .collect()
+}
+
 fn linear_from(
     name: &'static str,
     params: &DenseParams,
@@ -164,11 +175,7 @@ impl CbVae {
 
     /// Every dense layer's parameters on the CPU, in [`LAYER_NAMES`] order.
     pub fn dense_layers(&self) -> Result<Vec<DenseParams>, NetsError> {
-        self.linears()
-            .into_iter()
-            .zip(LAYER_NAMES)
-            .map(|(l, name)| dense_params(name, l))
-            .collect()
+        params_of(self.linears())
     }
 
     /// A CB-VAE of this one's shape holding `layers` (in [`LAYER_NAMES`] order) on `device`.
@@ -292,11 +299,7 @@ impl CbEncoder {
 
     /// The encoder's dense layers on the CPU, in [`LAYER_NAMES`] order (its first seven).
     pub fn dense_layers(&self) -> Result<Vec<DenseParams>, NetsError> {
-        self.linears()
-            .into_iter()
-            .zip(LAYER_NAMES)
-            .map(|(l, name)| dense_params(name, l))
-            .collect()
+        params_of(self.linears())
     }
 
     /// A fresh encoder of the given shape (to load weights into).

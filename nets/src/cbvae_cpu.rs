@@ -3,7 +3,7 @@
 //! state of the aux phase, where burn's per-call overhead costs as much as the product.
 
 use crate::cbvae::{CbEncoder, DenseParams};
-use crate::gemm::{matmul, matmul_split, View};
+use crate::gemm::affine;
 use crate::NetsError;
 
 /// A frozen encoder, for inference on the CPU.
@@ -14,20 +14,9 @@ pub struct CpuEncoder {
 }
 
 fn dense(layer: &DenseParams, x: &[f32], batch: usize, y: &mut Vec<f32>, elu: bool) {
-    y.clear();
-    for _ in 0..batch {
-        y.extend_from_slice(&layer.bias);
-    }
-    let shape = [batch, layer.outputs, layer.inputs];
-    let (a, w) = (
-        View::rows(x, layer.inputs),
-        View::rows(&layer.weight, layer.outputs),
-    );
-    if layer.inputs * layer.outputs >= 1 << 20 {
-        matmul_split(y, layer.outputs, true, shape, a, w);
-    } else {
-        matmul(y, layer.outputs, true, shape, a, w);
-    }
+    y.resize(batch * layer.outputs, 0.0);
+    let shape = [layer.inputs, layer.outputs];
+    affine(x, batch, &layer.weight, &layer.bias, shape, y);
     if elu {
         for v in y.iter_mut() {
             if *v <= 0.0 {

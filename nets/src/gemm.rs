@@ -109,6 +109,29 @@ pub fn matmul_split(
 }
 
 /// Checks that a product's output and both factors hold every element it touches (m, n > 0).
+/// `y = x W + b` for `batch` rows of `x` (`inputs` wide), `W` row-major `[inputs, outputs]`;
+/// large layers use both cores.
+pub fn affine(
+    x: &[f32],
+    batch: usize,
+    weight: &[f32],
+    bias: &[f32],
+    [inputs, outputs]: [usize; 2],
+    y: &mut [f32],
+) {
+    let y = &mut y[..batch * outputs];
+    for row in y.chunks_exact_mut(outputs) {
+        row.copy_from_slice(bias);
+    }
+    let shape = [batch, outputs, inputs];
+    let (a, w) = (View::rows(x, inputs), View::rows(weight, outputs));
+    if inputs * outputs >= 1 << 18 {
+        matmul_split(y, outputs, true, shape, a, w);
+    } else {
+        matmul(y, outputs, true, shape, a, w);
+    }
+}
+
 fn check(len: usize, ldc: usize, [m, n, k]: [usize; 3], a: View<'_>, b: View<'_>) {
     assert!(
         n <= ldc && (m - 1) * ldc + n <= len,

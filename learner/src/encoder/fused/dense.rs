@@ -5,7 +5,7 @@
 use aup_nets::cbvae::DenseParams;
 
 use super::math;
-use aup_nets::gemm::{matmul, matmul_split, SendPtr, View};
+use aup_nets::gemm::{affine, matmul, matmul_split, SendPtr, View};
 
 /// Adam's constants and the step's bias corrections, as burn's Adam computes them.
 #[derive(Clone, Copy, Debug)]
@@ -66,6 +66,9 @@ pub struct Dense {
     mb: Vec<f32>,
     vb: Vec<f32>,
     db: Vec<f32>,
+    /// One weight-gradient tile per thread, kept between steps (a fresh 256 KB buffer per
+    /// layer and step would be mapped and faulted in anew each time).
+    scratch: [Vec<f32>; 2],
 }
 
 /// Elements of one weight-gradient tile (256 KB: it stays in L2 between the product and Adam).
@@ -85,6 +88,7 @@ impl Dense {
             mb: vec![0.0; n_b],
             vb: vec![0.0; n_b],
             db: vec![0.0; n_b],
+            scratch: Default::default(),
         }
     }
 
@@ -100,20 +104,7 @@ impl Dense {
 
     /// `y = x W + b` for `batch` rows of `x`.
     pub fn forward(&self, x: &[f32], batch: usize, y: &mut [f32]) {
-        let y = &mut y[..batch * self.outputs];
-        for row in y.chunks_exact_mut(self.outputs) {
-            row.copy_from_slice(&self.b);
-        }
-        let shape = [batch, self.outputs, self.inputs];
-        let (a, w) = (
-            View::rows(x, self.inputs),
-            View::rows(&self.w, self.outputs),
-        );
-        if self.inputs * self.outputs >= 1 << 18 {
-            matmul_split(y, self.outputs, true, shape, a, w);
-        } else {
-            matmul(y, self.outputs, true, shape, a, w);
-        }
+        affine(x, batch, &self.w, &self.b, [self.inputs, self.outputs], y);
     }
 
     /// `dx = dy W^T` (with the weights before this step's update).
@@ -180,15 +171,15 @@ impl Dense {
             SendPtr(self.mw.as_mut_ptr()),
             SendPtr(self.vw.as_mut_ptr()),
         ];
-        let run = |range: std::ops::Range<usize>| {
-            let mut scratch = vec![0f32; rows * cols];
+        let run = |range: std::ops::Range<usize>, scratch: &mut Vec<f32>| {
+            scratch.resize(rows * cols, 0.0);
             for t in range {
                 let (r0, c0) = ((t / col_tiles) * rows, (t % col_tiles) * cols);
                 let (tr, tc) = (rows.min(inputs - r0), cols.min(outputs - c0));
                 // Rows r0.. of x^T: element (i, k) is x[k * inputs + r0 + i].
                 let xt = View::transposed(&x[r0..], inputs);
                 let g = View::rows(dy, outputs).cols_from(c0);
-                matmul(&mut scratch, cols, false, [tr, tc, batch], xt, g);
+                matmul(scratch, cols, false, [tr, tc, batch], xt, g);
                 for i in 0..tr {
                     let at = (r0 + i) * outputs + c0;
                     // SAFETY: tile t owns rows r0..r0+tr, columns c0..c0+tc of the weights
@@ -207,11 +198,12 @@ impl Dense {
         };
         assert!(x.len() >= batch * inputs && dy.len() >= batch * outputs);
         assert_eq!(self.w.len(), inputs * outputs);
+        let [first, second] = &mut self.scratch;
         if tiles >= 2 {
             let half = tiles / 2;
-            rayon::join(|| run(0..half), || run(half..tiles));
+            rayon::join(|| run(0..half, first), || run(half..tiles, second));
         } else {
-            run(0..tiles);
+            run(0..tiles, first);
         }
     }
 }
