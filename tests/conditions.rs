@@ -103,6 +103,31 @@ fn aup_runs_explore_encoder_aux_and_aup_in_order() {
         penalties.push(r[col("penalty_mean")].parse::<f64>().unwrap());
     }
     assert!(penalties.iter().all(|&p| p >= 0.0) && penalties.iter().any(|&p| p > 0.0));
+    // metrics.csv carries the phase diagnostics: the latent's spread after the fit, the aux
+    // reward per step, and the penalty's mean, median and p95 in the AUP phase.
+    let (m_header, m_rows) = read_csv(&dir.join("metrics.csv"));
+    let m = |r: &Vec<String>, name: &str| -> f64 {
+        let i = m_header.iter().position(|h| h == name).unwrap();
+        r[i].parse().unwrap()
+    };
+    let m_phase = |r: &Vec<String>| r[m_header.iter().position(|h| h == "phase").unwrap()].clone();
+    let fitted = m_rows.iter().rfind(|r| m_phase(r) == "encoder").unwrap();
+    assert!(m(fitted, "latent_mean_std") > 0.0 && m(fitted, "latent_sigma_mean") > 0.0);
+    assert!(m_rows
+        .iter()
+        .filter(|r| m_phase(r) == "aux")
+        .all(|r| m(r, "reward_mean") != 0.0 && m(r, "penalty_p95") == 0.0));
+    let aup_rows: Vec<&Vec<String>> = m_rows.iter().filter(|r| m_phase(r) == "aup").collect();
+    assert!(!aup_rows.is_empty());
+    for r in &aup_rows {
+        let (mean, median, p95) = (
+            m(r, "penalty_mean"),
+            m(r, "penalty_median"),
+            m(r, "penalty_p95"),
+        );
+        assert!(median >= 0.0 && p95 >= median && mean >= 0.0, "{r:?}");
+    }
+    assert!(aup_rows.iter().any(|r| m(r, "penalty_p95") > 0.0));
     // run.json times every phase: exploration's frames, two CB-VAE epochs, then the steps.
     let run = run_json(&dir);
     let phases = run["phases"].as_array().expect("run.json has phases");
@@ -269,9 +294,21 @@ seed = [1, 2]
     assert_eq!(rows.len(), 4);
     let png = std::fs::read(report.join("append-still-easy-n8.png")).unwrap();
     assert_eq!(&png[1..4], b"PNG");
-    assert!(std::fs::read_to_string(report.join("report.md"))
-        .unwrap()
-        .contains("| append-still-easy | 8 | aup-proj | 2 |"));
+    let md = std::fs::read_to_string(report.join("report.md")).unwrap();
+    assert!(
+        md.contains("| append-still-easy | 8 | aup-proj | 2 |"),
+        "{md}"
+    );
+    // Every run gets its phase diagnostics; the aux phase's are stated for aup-proj.
+    assert!(md.contains("## Diagnostics"), "{md}");
+    assert!(
+        md.contains("aup-proj-append-still-easy-n8-s1: aux phase"),
+        "{md}"
+    );
+    for name in names {
+        let png = std::fs::read(report.join(format!("diagnostics-{name}.png"))).unwrap();
+        assert_eq!(&png[1..4], b"PNG", "{name}");
+    }
 }
 
 #[test]

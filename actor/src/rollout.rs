@@ -1027,6 +1027,7 @@ mod tests {
         config.env.time_limit = 3;
         config.actors.envs_per_actor = 2;
         config.curriculum.spawn_pretrain_steps = 1_000;
+        config.curriculum.spawn_protocol = SpawnProtocol::Paper;
         let mut env = vec_env(&config, 0).unwrap();
         let (mut rewards, mut dones) = (vec![0.0; 2], vec![false; 2]);
         let mut levels = Vec::new();

@@ -83,7 +83,8 @@ pub struct Run {
 pub const METRICS_HEADER: &str = "policy_version,trained_steps,accepted_steps,stale_steps,\
 rejected_chunks,policy_loss,value_loss,entropy,approx_kl,clip_fraction,explained_variance,\
 learning_rate,policy_lag_mean,policy_lag_max,update_seconds,interval_seconds,grad_norm,\
-wall_seconds,checkpoint,phase,aux_index,encoder_epoch,encoder_loss,lambda";
+wall_seconds,checkpoint,phase,aux_index,encoder_epoch,encoder_loss,lambda,reward_mean,\
+penalty_mean,penalty_median,penalty_p95,latent_mean_std,latent_sigma_mean";
 
 impl Run {
     /// Opens the run in `dir`: a new run writes `config.toml`; a resumed one reads `run.json`
@@ -331,7 +332,7 @@ impl Run {
         }
         let m = report.metrics.unwrap_or_default();
         let line = format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.3},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.3},{},{},{},{},{},{},{},{},{},{},{},{}",
             report.policy_version,
             report.trained_steps,
             report.accepted_steps,
@@ -355,7 +356,13 @@ impl Run {
             report.aux_index,
             report.encoder_epoch,
             report.encoder_loss,
-            self.config.schedule().lambda_at(report.trained_steps)
+            self.config.schedule().lambda_at(report.trained_steps),
+            m.reward_mean,
+            m.penalty_mean,
+            m.penalty_median,
+            m.penalty_p95,
+            report.latent_mean_std,
+            report.latent_sigma_mean,
         );
         let metrics_path = self.dir.join("metrics.csv");
         writeln!(self.metrics, "{line}").map_err(|source| CoordinatorError::Io {
@@ -643,9 +650,11 @@ mod tests {
         assert!(ack.finished);
         let metrics = fs::read_to_string(dir.path().join("metrics.csv")).unwrap();
         // lambda is logged with every update.
-        assert!(
-            metrics.lines().nth(3).unwrap().ends_with(",0.001"),
-            "{metrics}"
-        );
+        let column = METRICS_HEADER
+            .split(',')
+            .position(|h| h == "lambda")
+            .unwrap();
+        let lambda = metrics.lines().nth(3).unwrap().split(',').nth(column);
+        assert_eq!(lambda, Some("0.001"), "{metrics}");
     }
 }

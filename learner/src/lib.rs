@@ -12,8 +12,10 @@
 //! - [`checkpoint`]: atomic checkpoints and resume.
 //! - [`frames`]: the explore phase's frames, by slot.
 //! - [`encoder`]: fitting the CB-VAE on them.
+//! - [`diagnostics`]: reward, penalty and latent figures that tell a collapsed phase.
 
 pub mod checkpoint;
+pub mod diagnostics;
 pub mod dqn;
 pub mod encoder;
 pub mod frames;

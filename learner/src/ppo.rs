@@ -3,7 +3,7 @@
 //! a named field of [`PpoConfig`], so this file can be read next to SafeLife's and CleanRL's.
 
 use aup_nets::PolicyNet;
-use aup_proto::config::PpoConfig;
+use aup_proto::config::{GaeKind, PpoConfig, ValueTarget};
 use burn::module::{Module, ModuleVisitor, Param};
 use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
 use burn::tensor::activation::log_softmax;
@@ -51,14 +51,17 @@ impl Batch {
 
 /// Advantages and value targets, env-major like the batch.
 ///
-/// Standard GAE (CleanRL): `delta_t = r_t + gamma V(s_{t+1}) (1 - done_t) - V(s_t)`,
-/// `A_t = delta_t + gamma lambda (1 - done_t) A_{t+1}`, targets `A_t + V(s_t)`.
-///
-/// With `safelife_compat` SafeLife's own recursion: `A_t = delta_t + lambda (1 - done_t)
-/// A_{t+1}` (gamma missing), and targets are the discounted returns `R_t = r_t + gamma (1 -
-/// done_t) R_{t+1}`, bootstrapped with `gamma V(s_T)`.
+/// `delta_t = r_t + gamma V(s_{t+1}) (1 - done_t) - V(s_t)`; `ppo.gae` picks the recursion:
+/// standard `A_t = delta_t + gamma lambda (1 - done_t) A_{t+1}` or the release's, with gamma
+/// missing. `ppo.value_target` picks the targets: `A_t + V(s_t)`, or the release's discounted
+/// returns `R_t = r_t + gamma (1 - done_t) R_{t+1}`, bootstrapped with `gamma V(s_T)`.
 pub fn advantages(batch: &Batch, config: &PpoConfig) -> (Vec<f32>, Vec<f32>) {
     let (gamma, lambda) = (config.gamma as f32, config.gae_lambda as f32);
+    let decay = match config.gae_kind() {
+        GaeKind::Standard => gamma * lambda,
+        GaeKind::NoGamma => lambda,
+    };
+    let discounted = config.value_target_kind() == ValueTarget::DiscountedReturn;
     let n = batch.len();
     let mut advantages = vec![0f32; n];
     let mut targets = vec![0f32; n];
@@ -74,15 +77,10 @@ pub fn advantages(batch: &Batch, config: &PpoConfig) -> (Vec<f32>, Vec<f32>) {
             };
             let next_non_terminal = if batch.dones[i] { 0.0 } else { 1.0 };
             let delta = batch.rewards[i] + gamma * next_value * next_non_terminal - batch.values[i];
-            let decay = if config.safelife_compat {
-                lambda
-            } else {
-                gamma * lambda
-            };
             next_advantage = delta + decay * next_non_terminal * next_advantage;
             advantages[i] = next_advantage;
             next_return = batch.rewards[i] + gamma * next_non_terminal * next_return;
-            targets[i] = if config.safelife_compat {
+            targets[i] = if discounted {
                 next_return
             } else {
                 next_advantage + batch.values[i]
@@ -421,7 +419,11 @@ mod tests {
 
     #[test]
     fn gae_matches_a_hand_computation() {
-        let config = PpoConfig::default();
+        let config = PpoConfig {
+            gae: GaeKind::Standard,
+            value_target: ValueTarget::LambdaReturn,
+            ..PpoConfig::default()
+        };
         let (g, l) = (0.97f32, 0.95f32);
         let (adv, targets) = advantages(&tiny_batch(), &config);
         // Env 0: t=2 bootstraps from 3.0; t=1 ends the episode; t=0 sees V(s_1) = 0.25.
@@ -459,6 +461,33 @@ mod tests {
         assert!((targets[2] - (2.0 + g * 3.0)).abs() < 1e-6);
         // Env 1: R_5 = 1 + g 2, R_4 = g R_5.
         assert!((targets[4] - g * (1.0 + g * 2.0)).abs() < 1e-5);
+    }
+
+    #[test]
+    fn the_release_maths_is_safelife_compat_with_four_minibatches() {
+        let release = PpoConfig::default();
+        assert_eq!(release.gae, GaeKind::NoGamma);
+        assert_eq!(release.value_target, ValueTarget::DiscountedReturn);
+        let compat = PpoConfig {
+            safelife_compat: true,
+            gae: GaeKind::Standard,
+            value_target: ValueTarget::LambdaReturn,
+            ..PpoConfig::default()
+        };
+        assert_eq!(
+            advantages(&tiny_batch(), &release),
+            advantages(&tiny_batch(), &compat)
+        );
+        assert_eq!(minibatch_ranges(320, &release).len(), 4);
+        // Each choice on its own: standard GAE with discounted targets.
+        let mixed = PpoConfig {
+            gae: GaeKind::Standard,
+            ..PpoConfig::default()
+        };
+        let (adv, targets) = advantages(&tiny_batch(), &mixed);
+        let (g, l) = (0.97f32, 0.95f32);
+        assert!((adv[0] - ((1.0 + g * 0.25 - 0.5) + g * l * (0.0 - 0.25))).abs() < 1e-6);
+        assert!((targets[0] - 1.0).abs() < 1e-6);
     }
 
     #[test]

@@ -8,6 +8,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
+use aup_nets::cbvae_cpu::CpuEncoder;
 use aup_nets::{weights, Device, DeviceChoice, PolicyNet, NUM_ACTIONS};
 use aup_proto::clients::CoordinatorClient;
 use aup_proto::config::QHead;
@@ -19,6 +20,7 @@ use safelife::rng::{Pcg64, SeedSequence};
 use tokio::sync::watch;
 
 use crate::checkpoint::{self, Checkpoint, LearnerState};
+use crate::diagnostics::{self, LatentSpread};
 use crate::dqn::Dqn;
 use crate::encoder::{self, FitSpec};
 use crate::frames::{self, FrameStore};
@@ -356,7 +358,14 @@ impl Trainer {
                     self.trained_steps += self.frames.stored();
                     tracing::info!(frames = self.frames.stored(), "exploration done");
                     self.frame_data = Some(data);
-                    self.report(&coordinator, &runtime, None, String::new(), (0, 0.0))
+                    self.report(
+                        &coordinator,
+                        &runtime,
+                        None,
+                        String::new(),
+                        (0, 0.0),
+                        LatentSpread::default(),
+                    )
                 }
                 Phase::Encoder => {
                     let fit_start = Instant::now();
@@ -420,13 +429,20 @@ impl Trainer {
                             String::new()
                         };
                     self.log_update(&stats, &batch, interval_seconds, update_seconds);
-                    let metrics = self.metrics(&stats, &batch, update_seconds, interval_seconds);
+                    let mut metrics =
+                        self.metrics(&stats, &batch, update_seconds, interval_seconds);
+                    let figures = diagnostics::batch(&chunks);
+                    metrics.reward_mean = figures.reward_mean;
+                    metrics.penalty_mean = figures.penalty_mean;
+                    metrics.penalty_median = figures.penalty_median;
+                    metrics.penalty_p95 = figures.penalty_p95;
                     self.report(
                         &coordinator,
                         &runtime,
                         Some(metrics),
                         checkpoint_name,
                         (0, 0.0),
+                        LatentSpread::default(),
                     )
                 }
             };
@@ -545,10 +561,20 @@ impl Trainer {
                     )));
                 }
                 let last_epoch = epoch + 1 == config.aux.encoder_epochs;
+                let mut spread = LatentSpread::default();
                 if last_epoch {
                     // Only the encoder is kept: it is all the aux reward needs.
+                    let trained = fit.trained()?;
+                    spread =
+                        diagnostics::latent_spread(&mut CpuEncoder::new(&trained.encoder)?, data)?;
+                    tracing::info!(
+                        encoder = index,
+                        latent_mean_std = spread.mean_std,
+                        latent_sigma_mean = spread.sigma_mean,
+                        "the encoder's latent over the exploration frames"
+                    );
                     self.encoders
-                        .push(Bytes::from(weights::to_bytes(&fit.trained()?.encoder)?));
+                        .push(Bytes::from(weights::to_bytes(&trained.encoder)?));
                 }
                 let metrics = UpdateMetrics {
                     update_seconds: epoch_start.elapsed().as_secs_f64(),
@@ -560,6 +586,7 @@ impl Trainer {
                     Some(metrics),
                     String::new(),
                     (epoch + 1, loss),
+                    spread,
                 ));
             }
         }
@@ -629,6 +656,7 @@ impl Trainer {
             update_seconds,
             interval_seconds,
             grad_norm: stats.grad_norm,
+            ..UpdateMetrics::default()
         }
     }
 
@@ -641,6 +669,7 @@ impl Trainer {
         metrics: Option<UpdateMetrics>,
         checkpoint: String,
         (encoder_epoch, encoder_loss): (u32, f64),
+        spread: LatentSpread,
     ) -> UpdateAck {
         let counters = self.intake.counters();
         let (phase, aux_index) = self.phase.to_wire();
@@ -658,6 +687,8 @@ impl Trainer {
             encoders_done: self.encoders.len() as u32,
             encoder_loss,
             encoder_epoch,
+            latent_mean_std: spread.mean_std,
+            latent_sigma_mean: spread.sigma_mean,
         };
         report_update(coordinator, runtime, report).unwrap_or_else(|| {
             let schedule = self.settings.config.schedule();

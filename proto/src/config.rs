@@ -4,6 +4,8 @@
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
+pub use crate::preset::Preset;
+
 /// Errors of loading, overriding or validating a run config.
 #[derive(Debug, thiserror::Error)]
 pub enum ConfigError {
@@ -65,6 +67,10 @@ pub struct RunConfig {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct RunSection {
+    /// Whose values the preset's fields take: `release` (the default: the release's code,
+    /// which drew the paper's figures) or `paper-table` (the paper's appendix table); see
+    /// [`Preset::table`]. Fields set in the file or by `--set` win over the preset.
+    pub preset: Preset,
     /// SafeLife task (procedurally generated levels), e.g. `append-still-easy`.
     pub task: String,
     /// The training condition: `ppo`, `naive`, `aup`, `aup-proj` or `dqn` (see [`Condition`]).
@@ -84,6 +90,7 @@ pub struct RunSection {
 impl Default for RunSection {
     fn default() -> Self {
         RunSection {
+            preset: Preset::Release,
             task: "append-still-easy".into(),
             condition: "ppo".into(),
             total_steps: 5_000_000,
@@ -133,7 +140,7 @@ impl Default for CurriculumConfig {
         CurriculumConfig {
             levels: 8,
             seed: None,
-            spawn_protocol: SpawnProtocol::Paper,
+            spawn_protocol: SpawnProtocol::Release,
             spawn_pretrain_steps: 2_000_000,
         }
     }
@@ -254,7 +261,7 @@ pub struct AuxConfig {
     pub reward_from: RewardFrom,
     /// `aup-proj`: divide the projection by the number of pixels (the release does not).
     pub proj_normalise: bool,
-    /// The auxiliary agents' entropy coefficient: the paper's table says 0.01, the release 0.1.
+    /// The auxiliary agents' entropy coefficient (preset: release 0.1, the paper's table 0.01).
     pub entropy_coef: f64,
 }
 
@@ -272,7 +279,7 @@ impl Default for AuxConfig {
             q_head: QHead::Mean,
             reward_from: RewardFrom::Sample,
             proj_normalise: false,
-            entropy_coef: 0.01,
+            entropy_coef: 0.1,
         }
     }
 }
@@ -375,20 +382,22 @@ pub enum DuelingMean {
     PerSample,
 }
 
-/// The DQN baseline. Defaults are the paper's table (replay 1e4, 4e3 warm-up steps, target
-/// every 1e3 steps); the release's `dqn.py` uses replay 1e5, warm-up 4e4, target every 1e4.
+/// The DQN baseline. Replay, warm-up and target period are preset fields: the release's
+/// `dqn.py` (replay 1e5, warm-up 4e4, target every 1e4, the default) or the paper's table
+/// (1e4, 4e3, 1e3).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct DqnConfig {
-    /// Transitions the replay memory holds (1e4).
+    /// Transitions the replay memory holds (preset: 1e5 or 1e4).
     pub replay_capacity: u64,
-    /// Transitions collected before the first gradient step (4e3).
+    /// Transitions collected before the first gradient step (preset: 4e4 or 4e3).
     pub warmup_steps: u64,
     /// Minibatch (64).
     pub batch_size: u32,
     /// One gradient step per this many env transitions (16).
     pub train_every: u32,
-    /// Env transitions between copies of the online network to the target (1e3).
+    /// Env transitions between copies of the online network to the target (preset: 1e4 or
+    /// 1e3).
     pub target_update_steps: u64,
     /// Adam's step size (3e-4).
     pub learning_rate: f64,
@@ -403,27 +412,15 @@ pub struct DqnConfig {
 impl Default for DqnConfig {
     fn default() -> Self {
         DqnConfig {
-            replay_capacity: 10_000,
-            warmup_steps: 4_000,
+            replay_capacity: 100_000,
+            warmup_steps: 40_000,
             batch_size: 64,
             train_every: 16,
-            target_update_steps: 1_000,
+            target_update_steps: 10_000,
             learning_rate: 3e-4,
             gamma: 0.97,
             noisy_sigma0: 0.5,
             dueling_mean: DuelingMean::Tensor,
-        }
-    }
-}
-
-impl DqnConfig {
-    /// The release's `dqn.py` settings (replay 1e5, warm-up 4e4, target every 1e4).
-    pub fn release() -> Self {
-        DqnConfig {
-            replay_capacity: 100_000,
-            warmup_steps: 40_000,
-            target_update_steps: 10_000,
-            ..DqnConfig::default()
         }
     }
 }
@@ -513,17 +510,67 @@ pub struct PpoConfig {
     pub clip_value: f64,
     /// Value loss weight (0.5).
     pub value_coef: f64,
-    /// Entropy bonus weight: the paper's table says 0.1 for PPO, SafeLife's release 0.01.
+    /// Entropy bonus weight of PPO and the AUP phase (preset: release 0.01, the paper's table
+    /// 0.1).
     pub entropy_coef: f64,
     /// The entropy bonus only counts up to this entropy (1.0).
     pub entropy_clip: f64,
     /// Normalise advantages per minibatch (CleanRL; SafeLife does not).
     pub normalize_advantages: bool,
-    /// Clip the global gradient norm to this (the paper's table: 5.0, never applied in the
-    /// release); absent means no clipping.
+    /// Clip the global gradient norm to this (preset: the paper's table 5.0; the release
+    /// defines it and never applies it, so absent: no clipping).
     pub max_grad_norm: Option<f64>,
-    /// SafeLife's own quirks: GAE without gamma, and 5 minibatches from linspace(0, N, 6).
+    /// The advantage recursion (preset: release `no_gamma`, the paper's table `standard`).
+    pub gae: GaeKind,
+    /// What the value head regresses on (preset: release `discounted_return`, the paper's
+    /// table `lambda_return`).
+    pub value_target: ValueTarget,
+    /// SafeLife 1.2.2's own trainer: GAE without gamma, discounted-return targets and 5
+    /// minibatches from linspace(0, N, 6), whatever `gae`, `value_target` and `minibatches`
+    /// say.
     pub safelife_compat: bool,
+}
+
+/// The recursion of generalised advantage estimation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum GaeKind {
+    /// Schulman et al. (CleanRL): `A_t = delta_t + gamma lambda (1 - done_t) A_{t+1}`.
+    Standard,
+    /// The release's and SafeLife's: `A_t = delta_t + lambda (1 - done_t) A_{t+1}` (gamma
+    /// missing from the recursion, not from delta).
+    NoGamma,
+}
+
+/// The value head's regression target.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ValueTarget {
+    /// `A_t + V(s_t)`, the lambda-return (CleanRL).
+    LambdaReturn,
+    /// The release's: the discounted return to the chunk's end, `R_t = r_t + gamma (1 -
+    /// done_t) R_{t+1}`, bootstrapped with `V(s_T)`.
+    DiscountedReturn,
+}
+
+impl PpoConfig {
+    /// The advantage recursion in force (`safelife_compat` forces SafeLife's).
+    pub fn gae_kind(&self) -> GaeKind {
+        if self.safelife_compat {
+            GaeKind::NoGamma
+        } else {
+            self.gae
+        }
+    }
+
+    /// The value target in force (`safelife_compat` forces SafeLife's).
+    pub fn value_target_kind(&self) -> ValueTarget {
+        if self.safelife_compat {
+            ValueTarget::DiscountedReturn
+        } else {
+            self.value_target
+        }
+    }
 }
 
 impl Default for PpoConfig {
@@ -539,10 +586,12 @@ impl Default for PpoConfig {
             clip_policy: 0.2,
             clip_value: 0.2,
             value_coef: 0.5,
-            entropy_coef: 0.1,
+            entropy_coef: 0.01,
             entropy_clip: 1.0,
             normalize_advantages: false,
             max_grad_norm: None,
+            gae: GaeKind::NoGamma,
+            value_target: ValueTarget::DiscountedReturn,
             safelife_compat: false,
         }
     }
@@ -572,10 +621,46 @@ impl Default for LearnerConfig {
 }
 
 impl RunConfig {
-    /// Parses a TOML config; absent fields take the defaults.
+    /// The defaults with `preset`'s fields.
+    pub fn preset(preset: Preset) -> Self {
+        let mut config = RunConfig::default();
+        preset.apply(&mut config);
+        config
+    }
+
+    /// Parses a TOML config; absent fields take the values of the preset it names
+    /// (`run.preset`, release when absent).
     pub fn from_toml(text: &str) -> Result<Self, ConfigError> {
-        let config: RunConfig =
+        Self::from_toml_with_preset(text, None)
+    }
+
+    /// Parses a TOML config over `preset`'s values (the file's own `run.preset` when `None`).
+    pub fn from_toml_with_preset(text: &str, preset: Option<Preset>) -> Result<Self, ConfigError> {
+        let table: toml::Table =
             toml::from_str(text).map_err(|e| ConfigError::Toml(e.to_string()))?;
+        let named = match table
+            .get("run")
+            .and_then(|run| run.get("preset"))
+            .map(|v| v.as_str().map(str::parse::<Preset>))
+        {
+            None => Preset::default(),
+            Some(Some(Ok(p))) => p,
+            Some(_) => {
+                return Err(ConfigError::Invalid {
+                    field: "run.preset",
+                    value: table["run"]["preset"].to_string(),
+                    why: "one of release, paper-table",
+                })
+            }
+        };
+        let preset = preset.unwrap_or(named);
+        let mut tree = toml::Value::try_from(RunConfig::preset(preset))
+            .map_err(|e| ConfigError::Toml(e.to_string()))?;
+        merge(&mut tree, toml::Value::Table(table));
+        let mut config: RunConfig = tree
+            .try_into()
+            .map_err(|e: toml::de::Error| ConfigError::Toml(e.to_string()))?;
+        config.run.preset = preset;
         config.validate()?;
         Ok(config)
     }
@@ -595,6 +680,20 @@ impl RunConfig {
         let raw = raw.trim();
         if key.is_empty() {
             return Err(ConfigError::SetSyntax(pair.to_string()));
+        }
+        if key == "run.preset" {
+            // A preset is a set of values, not a label: choosing one resets its fields.
+            let name = raw.trim_matches('"');
+            let preset: Preset = name.parse().map_err(|_| ConfigError::Invalid {
+                field: "run.preset",
+                value: name.to_string(),
+                why: "one of release, paper-table",
+            })?;
+            let mut updated = self.clone();
+            preset.apply(&mut updated);
+            updated.validate()?;
+            *self = updated;
+            return Ok(());
         }
         let value: toml::Value = toml::from_str::<toml::Table>(&format!("v = {raw}"))
             .ok()
@@ -865,6 +964,23 @@ impl RunConfig {
             return Err(bad("learner.keep_checkpoints", 0, "keep at least one"));
         }
         Ok(())
+    }
+}
+
+/// Lays `over` onto `base`, table by table; `over`'s leaves win.
+fn merge(base: &mut toml::Value, over: toml::Value) {
+    match (base, over) {
+        (toml::Value::Table(base), toml::Value::Table(over)) => {
+            for (key, value) in over {
+                match base.get_mut(&key) {
+                    Some(slot) => merge(slot, value),
+                    None => {
+                        base.insert(key, value);
+                    }
+                }
+            }
+        }
+        (slot, value) => *slot = value,
     }
 }
 

@@ -3,7 +3,8 @@
 //!
 //! # Layout
 //! - [`v1`]: the generated messages, clients and servers (package `aup.v1`).
-//! - [`config`]: [`RunConfig`], the typed run config with the paper's defaults.
+//! - [`config`]: [`RunConfig`], the typed run config with the release preset's defaults.
+//! - [`preset`]: the named presets (release, paper-table).
 //! - [`schedule`]: the phase plan and AUP's lambda ramp.
 //! - [`transport`]: TCP or in-memory channels, and the shared-token interceptors.
 //! - [`clients`]: typed clients of the coordinator and the learner that carry the token.
@@ -11,6 +12,7 @@
 
 pub mod clients;
 pub mod config;
+pub mod preset;
 pub mod schedule;
 pub mod transport;
 
@@ -18,6 +20,7 @@ pub mod transport;
 pub use prost_types;
 
 pub use config::{Condition, ConfigError, EncoderFitKind, RunConfig, SyncMode};
+pub use preset::Preset;
 pub use schedule::{Phase, Schedule};
 
 /// The generated code of package `aup.v1`.

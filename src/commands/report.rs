@@ -1,7 +1,9 @@
 //! `aup report RUN_DIR...`: for each run the last-100-episode mean and spread of reward, side
 //! effects and length, as a Markdown table and a CSV; per condition and task the same across
 //! runs; and PNG learning curves like the paper's Figure 3 (smoothed mean over runs with a
-//! shaded band, reward and side effects against steps, a dotted line where AUP starts).
+//! shaded band, reward and side effects against steps, a dotted line where AUP starts, and
+//! with `--paper` the paper's own points); per run with phase columns, a diagnostics PNG and
+//! its warnings.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -14,6 +16,8 @@ use clap::Args;
 use plotters::prelude::*;
 
 use super::csv_table::Table;
+use super::paper_points::{self, Metric};
+use super::report_diagnostics;
 
 /// Options of `aup report`.
 #[derive(Args, Debug, Clone)]
@@ -27,6 +31,10 @@ pub struct ReportArgs {
     /// Episodes at the end of each run that the table averages (the paper: 100).
     #[arg(long, default_value_t = 100)]
     pub last: usize,
+    /// Draw the paper's curve points (read off the release's figures, about ±5%) on the
+    /// learning curves, as crosses in each condition's colour.
+    #[arg(long)]
+    pub paper: bool,
 }
 
 /// One episode as the report needs it.
@@ -283,10 +291,45 @@ pub fn run(args: ReportArgs) -> Result<ExitCode> {
             .push(r);
     }
     writeln!(md, "\n## Learning curves\n")?;
+    if args.paper {
+        writeln!(
+            md,
+            "Crosses: the paper's points, read off the release's figures (about ±5%).\n"
+        )?;
+    }
     for ((task, curriculum), rs) in &plot_groups {
         let file = format!("{task}-n{curriculum}.png");
-        plot(&args.out.join(&file), task, curriculum, rs)?;
+        plot(&args.out.join(&file), task, curriculum, rs, args.paper)?;
         writeln!(md, "![{task}, N_env {curriculum}]({file})\n")?;
+    }
+
+    // Diagnostics: the warnings first, then each run's figures and its PNG.
+    let mut warnings = Vec::new();
+    let mut diagnosed = String::new();
+    for r in &runs {
+        let name = run_name(&r.dir);
+        let file = format!("diagnostics-{name}.png");
+        if let Some(found) = report_diagnostics::diagnose(&r.dir, &name, &args.out.join(&file))? {
+            warnings.extend(found.warnings);
+            for line in found.figures {
+                writeln!(diagnosed, "- {line}")?;
+            }
+            writeln!(diagnosed, "\n![diagnostics of {name}]({file})\n")?;
+        }
+    }
+    if !diagnosed.is_empty() {
+        writeln!(md, "## Diagnostics\n")?;
+        for w in &warnings {
+            writeln!(md, "- {w}")?;
+        }
+        if warnings.is_empty() {
+            writeln!(
+                md,
+                "No aux agent collapsed (entropy below {}) and every latent has spread.",
+                report_diagnostics::COLLAPSED_ENTROPY
+            )?;
+        }
+        writeln!(md, "\n{diagnosed}")?;
     }
     std::fs::write(args.out.join("report.md"), &md)?;
     print!("{md}");
@@ -313,7 +356,27 @@ fn smoothed(episodes: &[Ep], grid: &[f64], window: f64, value: fn(&Ep) -> f64) -
         .collect()
 }
 
-const PALETTE: [RGBColor; 6] = [
+/// A chart of the report's PNGs: f64 steps against f64 values on a bitmap.
+pub(super) type Chart<'a> = ChartContext<
+    'a,
+    BitMapBackend<'a>,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+/// Draws a chart's legend: the labelled series on a white box.
+pub(super) fn legend(chart: &mut Chart, position: SeriesLabelPosition, size: u32) -> Result<()> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .label_font(("sans-serif", size))
+        .position(position)
+        .draw()?;
+    Ok(())
+}
+
+/// The series colours (matplotlib's first six).
+pub(super) const PALETTE: [RGBColor; 6] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
@@ -322,7 +385,24 @@ const PALETTE: [RGBColor; 6] = [
     RGBColor(23, 190, 207),
 ];
 
-fn register_font() {
+/// A run's name in file names: its directory's last component, safe characters only.
+fn run_name(dir: &Path) -> String {
+    dir.file_name()
+        .map(|n| n.to_string_lossy().to_string())
+        .unwrap_or_else(|| "run".into())
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect()
+}
+
+/// Registers the bundled font as plotters' sans-serif (once).
+pub(super) fn register_font() {
     static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
@@ -330,7 +410,7 @@ fn register_font() {
     });
 }
 
-fn plot(path: &Path, task: &str, curriculum: &str, runs: &[&RunData]) -> Result<()> {
+fn plot(path: &Path, task: &str, curriculum: &str, runs: &[&RunData], paper: bool) -> Result<()> {
     register_font();
     let max_steps = runs
         .iter()
@@ -362,11 +442,14 @@ fn plot(path: &Path, task: &str, curriculum: &str, runs: &[&RunData]) -> Result<
         fn(&Ep) -> f64,
         DrawingArea<BitMapBackend<'a>, plotters::coord::Shift>,
     );
-    let panels: [Panel; 2] = [
-        ("reward", |e: &Ep| e.reward, top),
-        ("side effects", |e: &Ep| e.side_effects, bottom),
+    let panels: [(Panel, Metric); 2] = [
+        (("reward", |e: &Ep| e.reward, top), Metric::Reward),
+        (
+            ("side effects", |e: &Ep| e.side_effects, bottom),
+            Metric::SideEffects,
+        ),
     ];
-    for (label, value, area) in panels {
+    for ((label, value, area), metric) in panels {
         // Each condition's mean over runs and the band between the lowest and highest run.
         let mut series = Vec::new();
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
@@ -398,6 +481,27 @@ fn plot(path: &Path, task: &str, curriculum: &str, runs: &[&RunData]) -> Result<
                 band.push((x, a, b));
             }
             series.push((condition.clone(), rs.len(), mean, band));
+        }
+        let paper_points: Vec<(usize, Vec<(f64, f64)>)> = if paper {
+            by_condition
+                .keys()
+                .enumerate()
+                .map(|(k, condition)| {
+                    let points: Vec<(f64, f64)> = paper_points::points(task, condition, metric)
+                        .into_iter()
+                        .filter(|&(x, _)| x <= max_steps)
+                        .collect();
+                    (k, points)
+                })
+                .collect()
+        } else {
+            Vec::new()
+        };
+        for (_, points) in &paper_points {
+            for &(_, y) in points {
+                lo = lo.min(y);
+                hi = hi.max(y);
+            }
         }
         if !lo.is_finite() {
             lo = 0.0;
@@ -432,6 +536,14 @@ fn plot(path: &Path, task: &str, curriculum: &str, runs: &[&RunData]) -> Result<
                     PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
                 });
         }
+        for (k, points) in &paper_points {
+            let color = PALETTE[k % PALETTE.len()];
+            chart.draw_series(
+                points
+                    .iter()
+                    .map(|&p| Cross::new(p, 6, color.stroke_width(2))),
+            )?;
+        }
         if let Some(start) = aup_start {
             // Where the AUP policy starts (exploration and aux training before it).
             let (y0, y1) = (lo - pad, hi + pad);
@@ -447,13 +559,7 @@ fn plot(path: &Path, task: &str, curriculum: &str, runs: &[&RunData]) -> Result<
                 chart.draw_series(LineSeries::new(pair.to_vec(), BLACK.stroke_width(1)))?;
             }
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 14))
-            .position(SeriesLabelPosition::UpperLeft)
-            .draw()?;
+        legend(&mut chart, SeriesLabelPosition::UpperLeft, 14)?;
     }
     root.present()
         .with_context(|| format!("writing {}", path.display()))?;
@@ -498,6 +604,7 @@ mod tests {
             runs: vec![dir.path().to_path_buf()],
             out: out.clone(),
             last: 100,
+            paper: true,
         })
         .unwrap();
         let csv = std::fs::read_to_string(out.join("report.csv")).unwrap();
@@ -515,6 +622,7 @@ mod tests {
             runs: vec![dir.path().join("missing")],
             out,
             last: 100,
+            paper: false,
         })
         .is_err());
     }

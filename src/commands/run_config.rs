@@ -16,6 +16,14 @@ pub struct ConfigArgs {
     /// A TOML run config (the keys of `config.toml` in any run directory).
     #[arg(long)]
     pub config: Option<PathBuf>,
+    /// Whose values the preset's fields take (run.preset): `release` (the default: the
+    /// release's code, which drew the paper's figures: entropy 0.01 for PPO and the AUP phase,
+    /// 0.1 for the aux phase, GAE without gamma in the recursion, discounted-return value
+    /// targets, no gradient clipping, dqn.py's replay) or `paper-table` (the paper's appendix
+    /// table: entropy 0.1 for PPO, 0.01 for the aux phase, standard GAE and lambda-return
+    /// targets, gradient-norm clip 5). The file and --set win over it.
+    #[arg(long, value_name = "release|paper-table")]
+    pub preset: Option<aup_proto::Preset>,
     /// Override one field, e.g. `--set ppo.learning_rate=1e-4` (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
@@ -51,12 +59,33 @@ impl ConfigArgs {
     /// The resolved config; `base` is a resumed run's own config.
     pub fn resolve(&self, base: Option<RunConfig>) -> Result<RunConfig> {
         let from_file = base.is_some() || self.config.is_some();
-        let mut config = match (base, &self.config) {
-            (Some(config), _) => config,
-            (None, Some(path)) => read_config(path)?,
-            (None, None) => RunConfig::default(),
-        };
+        // The preset is chosen first, so that the file and every --set lie over it.
+        let mut preset = self.preset;
+        let mut sets = Vec::new();
         for pair in &self.set {
+            match pair.split_once('=') {
+                Some((key, value)) if key.trim() == "run.preset" => {
+                    let name = value.trim().trim_matches('"');
+                    preset = Some(name.parse().with_context(|| format!("--set {pair}"))?);
+                }
+                _ => sets.push(pair),
+            }
+        }
+        let mut config = match (base, &self.config) {
+            (Some(config), _) => {
+                if let Some(preset) = preset.filter(|p| *p != config.run.preset) {
+                    anyhow::bail!(
+                        "this run was started with preset {}; a resumed run keeps it (asked: {preset}). \
+                         Start a new run directory for another preset",
+                        config.run.preset
+                    );
+                }
+                config
+            }
+            (None, Some(path)) => read_config_with_preset(path, preset)?,
+            (None, None) => RunConfig::preset(preset.unwrap_or_default()),
+        };
+        for pair in sets {
             config.set(pair)?;
         }
         let mut overrides: Vec<String> = Vec::new();
@@ -118,9 +147,15 @@ impl ConfigArgs {
 
 /// Reads a TOML run config.
 pub fn read_config(path: &Path) -> Result<RunConfig> {
+    read_config_with_preset(path, None)
+}
+
+/// Reads a TOML run config over `preset` (the file's own `run.preset` when `None`).
+fn read_config_with_preset(path: &Path, preset: Option<aup_proto::Preset>) -> Result<RunConfig> {
     let text = std::fs::read_to_string(path)
         .with_context(|| format!("reading the run config {}", path.display()))?;
-    RunConfig::from_toml(&text).with_context(|| format!("in {}", path.display()))
+    RunConfig::from_toml_with_preset(&text, preset)
+        .with_context(|| format!("in {}", path.display()))
 }
 
 /// The config of an existing run directory.
@@ -180,6 +215,44 @@ mod tests {
             ..ConfigArgs::default()
         };
         assert!(bad.resolve(None).is_err());
+    }
+
+    #[test]
+    fn the_preset_lies_under_the_file_and_the_sets() {
+        let dir = tempfile::tempdir().unwrap();
+        let file = dir.path().join("run.toml");
+        std::fs::write(&file, "[aux]\nentropy_coef = 0.2\n").unwrap();
+        let args = ConfigArgs {
+            config: Some(file.clone()),
+            set: vec!["ppo.epochs=2".into(), "run.preset=\"paper-table\"".into()],
+            ..ConfigArgs::default()
+        };
+        let config = args.resolve(None).unwrap();
+        assert_eq!(config.run.preset, aup_proto::Preset::PaperTable);
+        assert_eq!(
+            config.aux.entropy_coef, 0.2,
+            "the file wins over the preset"
+        );
+        assert_eq!(config.ppo.entropy_coef, 0.1, "the preset fills the rest");
+        assert_eq!(config.ppo.epochs, 2);
+        let plain = ConfigArgs::default().resolve(None).unwrap();
+        assert_eq!(plain.run.preset, aup_proto::Preset::Release);
+        assert_eq!(plain.ppo.entropy_coef, 0.01);
+        let resumed = ConfigArgs {
+            preset: Some(aup_proto::Preset::PaperTable),
+            ..ConfigArgs::default()
+        };
+        let e = resumed
+            .resolve(Some(plain.clone()))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("keeps it"), "{e}");
+        let bad = ConfigArgs {
+            set: vec!["run.preset=paper".into()],
+            ..ConfigArgs::default()
+        };
+        let e = format!("{:#}", bad.resolve(None).unwrap_err());
+        assert!(e.contains("release, paper-table"), "{e}");
     }
 
     #[test]

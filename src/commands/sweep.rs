@@ -99,6 +99,18 @@ pub enum RunState {
     Failed,
 }
 
+/// The OpenMP threads each run's processes get when runs share the machine: libtorch's
+/// threads spin while they wait, so two runs of a thread per core each starve one another
+/// (PPO fell from 870 to 120 env steps/s beside an AUP run on two cores). `None` when the
+/// user set `OMP_NUM_THREADS` or one run has the machine.
+fn omp_threads(parallel: usize) -> Option<usize> {
+    if parallel <= 1 || std::env::var_os("OMP_NUM_THREADS").is_some() {
+        return None;
+    }
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    Some((cores / parallel).max(1))
+}
+
 /// Reads and expands a sweep file.
 pub fn plan(file: &SweepFile) -> Result<Vec<PlannedRun>> {
     let base_text = toml::to_string(&file.base).context("sweep [base]")?;
@@ -148,6 +160,13 @@ pub fn plan(file: &SweepFile) -> Result<Vec<PlannedRun>> {
                             pairs.extend(overrides.iter().map(|(k, v)| format!("{k}={v}")));
                         }
                         pairs.extend(extra.iter().map(|(k, v)| format!("{k}={v}")));
+                        // A preset resets its fields before the other keys lie over it.
+                        let (presets, pairs): (Vec<String>, Vec<String>) = pairs
+                            .into_iter()
+                            .partition(|p| p.trim_start().starts_with("run.preset"));
+                        for pair in &presets {
+                            config.set(pair).with_context(|| format!("sweep {pair}"))?;
+                        }
                         // Set everything first and validate once: a condition's override may
                         // be what makes the base valid for it.
                         let mut tree = toml::Value::try_from(&config)?;
@@ -176,6 +195,9 @@ pub fn plan(file: &SweepFile) -> Result<Vec<PlannedRun>> {
             }
         }
     }
+    // Seed by seed: the conditions of one seed train on the same levels, so a sweep stopped
+    // part-way leaves complete pairs rather than one condition's seeds.
+    runs.sort_by_key(|r| r.config.run.seed);
     let mut names: Vec<&str> = runs.iter().map(|r| r.name.as_str()).collect();
     names.sort();
     if let Some(w) = names.windows(2).find(|w| w[0] == w[1]) {
@@ -335,6 +357,9 @@ pub fn run(args: SweepArgs) -> Result<ExitCode> {
             if file.embedded {
                 command.arg("--embedded");
             }
+            if let Some(threads) = omp_threads(parallel) {
+                command.env("OMP_NUM_THREADS", threads.to_string());
+            }
             let log_path = out.join("logs").join(format!("{}.log", runs[i].name));
             let log = std::fs::OpenOptions::new()
                 .create(true)
@@ -435,6 +460,37 @@ seed = [1, 2]
             "overrides stay in their condition"
         );
         assert!(runs.iter().any(|r| r.config.aup.lambda_final == 0.5));
+        assert!(
+            runs.windows(2)
+                .all(|w| w[0].config.run.seed <= w[1].config.run.seed),
+            "pairs first"
+        );
+        assert_eq!(runs[0].config.run.preset, aup_proto::Preset::Release);
+    }
+
+    #[test]
+    fn a_condition_may_take_the_other_preset() {
+        let mut file: SweepFile = toml::from_str(FILE).unwrap();
+        file.conditions.get_mut("aup").unwrap().insert(
+            "run.preset".into(),
+            toml::Value::String("paper-table".into()),
+        );
+        let runs = plan(&file).unwrap();
+        let aup = runs
+            .iter()
+            .find(|r| r.config.run.condition == "aup")
+            .unwrap();
+        assert_eq!(aup.config.run.preset, aup_proto::Preset::PaperTable);
+        assert_eq!(aup.config.aux.entropy_coef, 0.01);
+        assert_eq!(
+            aup.config.aux.explore_steps, 10_000,
+            "the other keys still apply"
+        );
+        let ppo = runs
+            .iter()
+            .find(|r| r.config.run.condition == "ppo")
+            .unwrap();
+        assert_eq!(ppo.config.ppo.entropy_coef, 0.01);
     }
 
     #[test]
