@@ -16,6 +16,11 @@
 //! - [`schedule`], [`wrappers`]: SafeLife's reward wrappers and their schedules.
 //! - [`curriculum`] and [`vec_env`]: where levels come from, and K envs with auto-reset.
 //! - [`trace`]: replay of golden traces recorded from the real SafeLife.
+//!
+//! The main types are re-exported here: [`SafeLifeEnv`], [`EnvConfig`], [`Game`], [`Level`],
+//! [`Action`], [`generate`] and [`Task`], [`Pcg64`], [`SideEffectScore`], [`VecEnv`].
+//!
+#![doc = include_str!("../README.md")]
 
 pub mod aux_frame;
 pub mod bitboard;
@@ -38,3 +43,11 @@ pub mod text;
 pub mod trace;
 pub mod vec_env;
 pub mod wrappers;
+
+pub use env::{EnvConfig, SafeLifeEnv, StepOutcome};
+pub use game::{Game, Level};
+pub use physics::Action;
+pub use procgen::{generate, Task};
+pub use rng::Pcg64;
+pub use side_effects::SideEffectScore;
+pub use vec_env::VecEnv;

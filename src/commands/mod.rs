@@ -13,6 +13,7 @@ pub mod paper_points;
 pub mod play;
 pub mod replay;
 pub mod report;
+pub mod report_at;
 pub mod report_diagnostics;
 pub mod role;
 pub mod run_config;

@@ -17,7 +17,7 @@ use plotters::prelude::*;
 
 use super::csv_table::Table;
 use super::paper_points::{self, Metric};
-use super::report_diagnostics;
+use super::{report_at, report_diagnostics};
 
 /// Options of `aup report`.
 #[derive(Args, Debug, Clone)]
@@ -35,26 +35,37 @@ pub struct ReportArgs {
     /// learning curves, as crosses in each condition's colour.
     #[arg(long)]
     pub paper: bool,
+    /// Global steps at which to table each run too (comma-separated, e.g.
+    /// 500000,1000000,2000000,3000000,5000000): the last `--last` episodes before each, beside
+    /// the paper's value there; also written to `report-at.csv`.
+    #[arg(long, value_delimiter = ',')]
+    pub at: Vec<u64>,
 }
 
 /// One episode as the report needs it.
 #[derive(Clone, Copy, Debug)]
-struct Ep {
-    steps: f64,
-    reward: f64,
-    side_effects: f64,
-    length: f64,
+pub(super) struct Ep {
+    /// The global step at which it ended.
+    pub steps: f64,
+    /// Raw SafeLife reward.
+    pub reward: f64,
+    /// Side effects (life-green).
+    pub side_effects: f64,
+    /// Steps.
+    pub length: f64,
 }
 
 /// One run's data.
-struct RunData {
+pub(super) struct RunData {
     dir: PathBuf,
-    config: RunConfig,
-    episodes: Vec<Ep>,
+    /// Its resolved config.
+    pub config: RunConfig,
+    /// Its episodes, by the step they ended at.
+    pub episodes: Vec<Ep>,
 }
 
 /// Mean and sample standard deviation of the finite values (NaN when there are none).
-fn mean_sd(values: impl Iterator<Item = f64>) -> (f64, f64, usize) {
+pub(super) fn mean_sd(values: impl Iterator<Item = f64>) -> (f64, f64, usize) {
     let v: Vec<f64> = values.filter(|x| x.is_finite()).collect();
     if v.is_empty() {
         return (f64::NAN, f64::NAN, 0);
@@ -130,7 +141,8 @@ fn read_run(dir: &Path) -> Result<RunData> {
     })
 }
 
-fn curriculum_name(config: &RunConfig) -> String {
+/// N_env as the tables write it (`inf` for a fresh level every episode).
+pub(super) fn curriculum_name(config: &RunConfig) -> String {
     match config.curriculum.levels {
         0 => "inf".to_string(),
         n => n.to_string(),
@@ -256,6 +268,11 @@ pub fn run(args: ReportArgs) -> Result<ExitCode> {
     }
     if !ratios.is_empty() {
         writeln!(md, "\n{ratios}")?;
+    }
+    if !args.at.is_empty() {
+        let (section, csv) = report_at::tables(&runs, &args.at, args.last)?;
+        writeln!(md, "\n{section}")?;
+        std::fs::write(args.out.join("report-at.csv"), csv)?;
     }
     writeln!(md, "\n## Runs\n")?;
     writeln!(
@@ -605,6 +622,7 @@ mod tests {
             out: out.clone(),
             last: 100,
             paper: true,
+            at: vec![60_000, 1_000_000],
         })
         .unwrap();
         let csv = std::fs::read_to_string(out.join("report.csv")).unwrap();
@@ -618,11 +636,20 @@ mod tests {
         );
         let png = std::fs::read(out.join("append-still-easy-n8.png")).unwrap();
         assert_eq!(&png[1..4], b"PNG");
+        // At 60k steps PPO has 60 episodes: 50 of reward 0, then 10 of 10.
+        assert!(
+            md.contains("| append-still-easy | 8 | ppo | 0.06M | 1/1 | 1.67 |"),
+            "{md}"
+        );
+        assert!(md.contains("| ppo | 1.00M | 0/1 | - |"), "{md}");
+        let at = std::fs::read_to_string(out.join("report-at.csv")).unwrap();
+        assert_eq!(at.lines().count(), 3, "{at}");
         assert!(run(ReportArgs {
             runs: vec![dir.path().join("missing")],
             out,
             last: 100,
             paper: false,
+            at: Vec::new(),
         })
         .is_err());
     }
