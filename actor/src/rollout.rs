@@ -454,18 +454,6 @@ impl Rollout {
         Ok(finished)
     }
 
-    /// Replaces the policy with the learner's weights.
-    pub fn load_weights(&mut self, burnpack: &[u8]) -> Result<(), ActorError> {
-        let fresh = PolicyNet::new(
-            self.spec.channels.len(),
-            self.spec.view_height,
-            self.spec.view_width,
-            &self.device,
-        );
-        self.net = weights::from_bytes(fresh, burnpack)?;
-        Ok(())
-    }
-
     /// Moves the env schedules (exit difficulty) to the run's step counter.
     pub fn set_training_steps(&mut self, steps: u64) {
         self.vec_env.set_training_steps(steps);
@@ -988,10 +976,13 @@ mod tests {
         assert_eq!(rollout.env_steps(), 10);
         // The same seed gives the same chunk.
         let mut again = Rollout::new(&config, 1, DeviceChoice::Flex).unwrap();
-        let weights = weights::to_bytes(&rollout_net(&rollout)).unwrap();
+        let weights = Weights {
+            burnpack: weights::to_bytes(&rollout_net(&rollout)).unwrap().into(),
+            ..Weights::default()
+        };
         let mut first = Rollout::new(&config, 1, DeviceChoice::Flex).unwrap();
-        first.load_weights(&weights).unwrap();
-        again.load_weights(&weights).unwrap();
+        first.load(&weights).unwrap();
+        again.load(&weights).unwrap();
         assert_eq!(
             first.collect("run", 1, 0, 0).unwrap().0,
             again.collect("run", 1, 0, 0).unwrap().0

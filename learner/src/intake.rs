@@ -216,19 +216,9 @@ impl Intake {
         self.ready.notify_all();
     }
 
-    /// Whether the run is finished.
-    pub fn is_finished(&self) -> bool {
-        self.pending.lock().expect("intake lock").finished
-    }
-
     /// The counters so far.
     pub fn counters(&self) -> IntakeCounters {
         self.pending.lock().expect("intake lock").counters
-    }
-
-    /// The learner's version.
-    pub fn version(&self) -> u64 {
-        self.pending.lock().expect("intake lock").version
     }
 }
 

@@ -719,18 +719,19 @@ mod tests {
     use super::*;
     use proptest::prelude::*;
 
-    // SAFELIFE_LEVELS_DIR, then ../shared next to the crate (or its workspace), then /work.
+    // SAFELIFE_LEVELS_DIR, then ../shared beside the crate or beside its workspace.
     fn levels_dir() -> Option<PathBuf> {
         let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
         let candidates = [
             std::env::var_os("SAFELIFE_LEVELS_DIR").map(PathBuf::from),
             Some(manifest.join("../shared/safelife-levels")),
             Some(manifest.join("../../shared/safelife-levels")),
-            Some(PathBuf::from("/work/shared/safelife-levels")),
         ];
         let found = candidates.into_iter().flatten().find(|p| p.is_dir());
         if found.is_none() {
-            println!("skipping: /work/shared/safelife-levels absent");
+            println!(
+                "skipping: no SafeLife levels (set SAFELIFE_LEVELS_DIR, or put shared/safelife-levels beside the workspace)"
+            );
         }
         found
     }

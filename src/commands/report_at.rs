@@ -35,7 +35,7 @@ fn paper(task: &str, condition: &str, metric: Metric, step: f64) -> String {
 }
 
 /// The Markdown section and the CSV (one row per run and step).
-pub fn tables(runs: &[RunData], steps: &[u64], last: usize) -> Result<(String, String)> {
+pub(super) fn tables(runs: &[RunData], steps: &[u64], last: usize) -> Result<(String, String)> {
     let mut csv = String::from(
         "condition,task,curriculum,seed,step,reward_mean,side_effects_mean,length_mean,episodes\n",
     );
