@@ -8,7 +8,7 @@
 #   scripts/carry-run.sh unpack docs/results/repro-ase-5m/aup-append-still-easy-n8-s1 /var/tmp/aup-runs/repro-ase-5m/aup-append-still-easy-n8-s1
 #
 # A run still exploring or fitting its CB-VAE cannot be carried: its 100k frames
-# (checkpoints/frames.u8, 810 MB) are not committed, so it would start over.
+# (checkpoints/frames.u8, 810 MB, needed only until the fit ends) are not committed.
 set -euo pipefail
 usage() { echo "usage: $0 pack RUN_DIR DEST | unpack SRC RUN_DIR" >&2; exit 2; }
 [ $# -eq 3 ] || usage
@@ -17,11 +17,12 @@ logs=(config.toml run.json episodes.csv metrics.csv)
 case "$mode" in
 pack)
     [ -f "$from/run.json" ] || { echo "$from: no run.json, not a run directory" >&2; exit 1; }
-    if [ -f "$from/checkpoints/frames.u8" ]; then
-        echo "$from is still exploring or fitting its CB-VAE (checkpoints/frames.u8): nothing a new machine could resume; its logs only" >&2
+    newest=$(ls -d "$from"/checkpoints/update-* 2>/dev/null | sort | tail -n 1 || true)
+    # A checkpoint of the encoder phase needs the exploration frames (checkpoints/frames.u8),
+    # which stay behind; one without a phase is the explore phase's. Either starts over.
+    if [ -n "$newest" ] && ! grep -Eq '"phase": *"(aux|aup|policy)"' "$newest/state.json"; then
+        echo "$from is still exploring or fitting its CB-VAE: a new machine could not resume it; its logs only" >&2
         newest=""
-    else
-        newest=$(ls -d "$from"/checkpoints/update-* 2>/dev/null | sort | tail -n 1 || true)
     fi
     mkdir -p "$to"
     for f in "${logs[@]}"; do [ -f "$from/$f" ] && cp "$from/$f" "$to/$f"; done
