@@ -145,11 +145,6 @@ impl ConfigArgs {
     }
 }
 
-/// Reads a TOML run config.
-pub fn read_config(path: &Path) -> Result<RunConfig> {
-    read_config_with_preset(path, None)
-}
-
 /// Reads a TOML run config over `preset` (the file's own `run.preset` when `None`).
 fn read_config_with_preset(path: &Path, preset: Option<aup_proto::Preset>) -> Result<RunConfig> {
     let text = std::fs::read_to_string(path)
@@ -167,7 +162,31 @@ pub fn read_run_config(run_dir: &Path) -> Result<RunConfig> {
             run_dir.display()
         );
     }
-    read_config(&path)
+    let text = std::fs::read_to_string(&path)
+        .with_context(|| format!("reading the run config {}", path.display()))?;
+    RunConfig::from_toml(&predating_presets(&text)?)
+        .with_context(|| format!("in {}", path.display()))
+}
+
+/// A run's config.toml written before presets existed names every field but `run.preset`,
+/// `ppo.gae` and `ppo.value_target`; it trained with standard GAE and lambda-return targets,
+/// which it keeps on resume (the release preset would change its maths mid-run).
+fn predating_presets(text: &str) -> Result<String> {
+    let mut table: toml::Table = toml::from_str(text).context("run config")?;
+    let has_preset = table.get("run").and_then(|run| run.get("preset")).is_some();
+    if has_preset {
+        return Ok(text.to_string());
+    }
+    if let Some(toml::Value::Table(ppo)) = table.get_mut("ppo") {
+        for (key, old) in [("gae", "standard"), ("value_target", "lambda_return")] {
+            ppo.entry(key)
+                .or_insert_with(|| toml::Value::String(old.into()));
+        }
+        tracing::info!(
+            "config.toml predates presets: its PPO keeps standard GAE and lambda-return targets"
+        );
+    }
+    Ok(toml::to_string(&table)?)
 }
 
 /// A device must be known and compiled into this binary before any role starts.
@@ -253,6 +272,35 @@ mod tests {
         };
         let e = format!("{:#}", bad.resolve(None).unwrap_err());
         assert!(e.contains("release, paper-table"), "{e}");
+    }
+
+    #[test]
+    fn a_run_from_before_presets_keeps_its_ppo_maths() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut old = toml::Value::try_from(RunConfig::default()).unwrap();
+        let t = old.as_table_mut().unwrap();
+        t["run"].as_table_mut().unwrap().remove("preset");
+        let ppo = t["ppo"].as_table_mut().unwrap();
+        ppo.remove("gae");
+        ppo.remove("value_target");
+        std::fs::write(
+            dir.path().join("config.toml"),
+            toml::to_string(&old).unwrap(),
+        )
+        .unwrap();
+        let config = read_run_config(dir.path()).unwrap();
+        assert_eq!(config.ppo.gae, aup_proto::config::GaeKind::Standard);
+        assert_eq!(
+            config.ppo.value_target,
+            aup_proto::config::ValueTarget::LambdaReturn
+        );
+        // A run with a preset reads as written.
+        std::fs::write(
+            dir.path().join("config.toml"),
+            RunConfig::default().to_toml(),
+        )
+        .unwrap();
+        assert_eq!(read_run_config(dir.path()).unwrap(), RunConfig::default());
     }
 
     #[test]
