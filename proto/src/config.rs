@@ -69,7 +69,7 @@ pub struct RunConfig {
 pub struct RunSection {
     /// Whose values the preset's fields take: `release` (the default: the release's code,
     /// which drew the paper's figures) or `paper-table` (the paper's appendix table); see
-    /// [`Preset::table`]. Fields set in the file or by `--set` win over the preset.
+    /// [`Preset::apply`] for its fields. Fields set in the file or by `--set` win over the preset.
     pub preset: Preset,
     /// SafeLife task (procedurally generated levels), e.g. `append-still-easy`.
     pub task: String,

@@ -66,56 +66,6 @@ impl Preset {
             SpawnProtocol::Paper
         };
     }
-
-    /// The fields a preset owns, with each preset's value and where it comes from (for
-    /// `aup train --help` and the README).
-    pub fn table() -> &'static [(&'static str, &'static str, &'static str, &'static str)] {
-        &[
-            (
-                "ppo.entropy_coef",
-                "0.01",
-                "0.1",
-                "release training/ppo.py, aup_training_ppo.py; the table's PPO row",
-            ),
-            (
-                "aux.entropy_coef",
-                "0.1",
-                "0.01",
-                "release aux_training_ppo.py; the table's aux row",
-            ),
-            (
-                "ppo.gae",
-                "no_gamma",
-                "standard",
-                "release: A_t = delta_t + lambda A_{t+1}",
-            ),
-            (
-                "ppo.value_target",
-                "discounted_return",
-                "lambda_return",
-                "release: discounted 20-step returns, bootstrapped",
-            ),
-            ("ppo.minibatches", "4", "4", "release: 4 of 80"),
-            (
-                "ppo.max_grad_norm",
-                "none",
-                "5.0",
-                "defined but never applied in the release",
-            ),
-            (
-                "dqn.replay_capacity / warmup_steps / target_update_steps",
-                "1e5 / 4e4 / 1e4",
-                "1e4 / 4e3 / 1e3",
-                "release dqn.py; the table",
-            ),
-            (
-                "curriculum.spawn_protocol",
-                "release",
-                "paper",
-                "release train: AUP-only pretraining on append-still-easy",
-            ),
-        ]
-    }
 }
 
 impl fmt::Display for Preset {
