@@ -1,26 +1,19 @@
 //! The aux-reward frame drawn grey straight from the board: each (cell, goal colour) is drawn
-//! once as a 14x14 grey tile and cached, tiles are copied into a grey image, and the 5x5
-//! stride-4 average pool reuses each row's window sums. Bit-identical to
-//! [`render::render_board`] followed by [`render::aux_frame`], which stay the reference.
+//! once as a 14x14 grey tile and cached, and tiles are copied into a grey image that is then
+//! pooled. Bit-identical to [`render::render_board`] followed by [`render::aux_frame`], which
+//! stay the reference.
 
 use std::collections::HashMap;
 
 use crate::cell::{color_index, Cell};
-use crate::render::{self, RgbImage, CELL_PX, POOL_SIZE, POOL_STRIDE};
+use crate::render::{self, RgbImage, CELL_PX};
 
 /// Draws aux frames, keeping its tile cache and buffers between frames.
 #[derive(Default)]
 pub struct AuxFrameRenderer {
-    tiles: HashMap<(Cell, usize), Box<[f32]>>,
+    tiles: HashMap<(Cell, usize), Box<[f64]>>,
     tile_image: Option<RgbImage>,
-    grey: Vec<f32>,
-    window_sums: Vec<f32>,
-}
-
-/// A pixel's grey value, with the reference's arithmetic.
-#[inline(always)]
-fn grey(p: &[u8]) -> f32 {
-    (0.299 * p[0] as f32 + 0.587 * p[1] as f32 + 0.114 * p[2] as f32) / 255.0
+    grey: Vec<f64>,
 }
 
 impl AuxFrameRenderer {
@@ -29,13 +22,13 @@ impl AuxFrameRenderer {
         Self::default()
     }
 
-    fn tile(&mut self, cell: Cell, goal: Cell) -> &[f32] {
+    fn tile(&mut self, cell: Cell, goal: Cell) -> &[f64] {
         let key = (cell, color_index(goal));
         let image = &mut self.tile_image;
         self.tiles.entry(key).or_insert_with(|| {
             let image = image.get_or_insert_with(|| render::render(&[0], &[0], 1, 1));
             render::render_board(&[cell], &[goal], 1, 1, image);
-            image.pixels.chunks_exact(3).map(grey).collect()
+            image.pixels.chunks_exact(3).map(render::grey).collect()
         })
     }
 
@@ -49,7 +42,6 @@ impl AuxFrameRenderer {
         out: &mut Vec<f32>,
     ) -> (usize, usize) {
         let (ph, pw) = render::image_size(height, width);
-        let (rows, cols) = render::aux_frame_size(height, width);
         let mut grey = std::mem::take(&mut self.grey);
         grey.resize(ph * pw, 0.0);
         for r in 0..height {
@@ -62,31 +54,9 @@ impl AuxFrameRenderer {
                 }
             }
         }
-        // Each image row's window sums, left to right as the reference adds them; each row
-        // serves up to two pooled rows.
-        let sums = &mut self.window_sums;
-        sums.resize(ph * cols, 0.0);
-        for y in 0..ph {
-            let line = &grey[y * pw..(y + 1) * pw];
-            for c in 0..cols {
-                let window = &line[c * POOL_STRIDE..c * POOL_STRIDE + POOL_SIZE];
-                sums[y * cols + c] = window.iter().sum::<f32>();
-            }
-        }
-        out.clear();
-        out.reserve(rows * cols);
-        let norm = 1.0 / (POOL_SIZE * POOL_SIZE) as f32;
-        for r in 0..rows {
-            for c in 0..cols {
-                let mut sum = 0.0f32;
-                for dy in 0..POOL_SIZE {
-                    sum += sums[(r * POOL_STRIDE + dy) * cols + c];
-                }
-                out.push((sum * norm).clamp(0.0, 1.0));
-            }
-        }
+        let size = render::pool(&grey, ph, pw, out);
         self.grey = grey;
-        (rows, cols)
+        size
     }
 }
 
@@ -127,5 +97,70 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// `tests/data/aux_frames.json`: random boards (every cell kind, colours, stray bits, an
+    /// agent in each orientation) and the frames the release's own Python computes from them
+    /// (`tests/data/make_aux_frames.py`: its numpy `render_board`, `preprocess_state` and
+    /// torch's `avg_pool2d`).
+    #[test]
+    fn frames_match_the_release_on_its_own_fixture() {
+        let text = std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/tests/data/aux_frames.json"
+        ))
+        .expect("the fixture");
+        let fixture: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let mut renderer = AuxFrameRenderer::new();
+        let mut frame = Vec::new();
+        let cases = fixture["cases"].as_array().unwrap();
+        assert_eq!(cases.len(), 5);
+        for (n, case) in cases.iter().enumerate() {
+            let cells = |key: &str| -> Vec<Cell> {
+                case[key]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|v| v.as_u64().unwrap() as Cell)
+                    .collect()
+            };
+            let (board, goals) = (cells("board"), cells("goals"));
+            let h = case["height"].as_u64().unwrap() as usize;
+            let w = case["width"].as_u64().unwrap() as usize;
+            let want = decode_f32(case["frame_f32_le_base64"].as_str().unwrap());
+            let size = renderer.render(&board, &goals, h, w, &mut frame);
+            assert_eq!(
+                size,
+                (
+                    case["frame_rows"].as_u64().unwrap() as usize,
+                    case["frame_cols"].as_u64().unwrap() as usize
+                )
+            );
+            let differ = frame
+                .iter()
+                .zip(&want)
+                .filter(|(a, b)| a.to_bits() != b.to_bits())
+                .count();
+            assert_eq!(differ, 0, "case {n}: {differ} of {} pixels differ", want.len());
+        }
+    }
+
+    fn decode_f32(text: &str) -> Vec<f32> {
+        const ALPHABET: &[u8] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+        let mut bits = 0u32;
+        let (mut count, mut bytes) = (0, Vec::new());
+        for &c in text.as_bytes().iter().filter(|&&c| c != b'=') {
+            let v = ALPHABET.iter().position(|&a| a == c).expect("base64") as u32;
+            bits = (bits << 6) | v;
+            count += 6;
+            if count >= 8 {
+                count -= 8;
+                bytes.push((bits >> count) as u8);
+            }
+        }
+        bytes
+            .chunks_exact(4)
+            .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+            .collect()
     }
 }

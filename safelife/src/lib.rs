@@ -8,7 +8,8 @@
 //! - [`game`]: a running game: board, goals, agents, points, exit.
 //! - [`env`]: the single-agent environment: step order, rewards, termination.
 //! - [`observation`]: the egocentric view, packed bit planes, f32 unpacking.
-//! - [`render`] and [`text`]: RGB images (and the aux frame) and terminal drawings;
+//! - [`render`] (with [`sprites`], SafeLife's sprite sheet) and [`text`]: RGB images (and the aux
+//!   frame) and terminal drawings;
 //!   [`aux_frame`]: the aux frame drawn grey from cached cell tiles (the fast path).
 //! - [`side_effects`] and [`emd`]: the side-effect score and its exact EMD.
 //! - [`npy`], [`level_file`], [`levels`]: SafeLife's `.npz` level files.
@@ -39,6 +40,7 @@ pub mod render;
 pub mod rng;
 pub mod schedule;
 pub mod side_effects;
+pub mod sprites;
 pub mod text;
 pub mod trace;
 pub mod vec_env;
