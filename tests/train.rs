@@ -173,7 +173,7 @@ fn status_reads_a_live_run_by_address_or_directory() {
     assert!(out.status.success(), "{}", both(&out));
     let status: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(status["task"], "append-still-easy");
-    assert_eq!(status["phase"], "training");
+    assert_eq!(status["phase"], "policy");
     assert_eq!(status["actors"].as_array().unwrap().len(), 2);
     assert!(status["learner_address"]
         .as_str()

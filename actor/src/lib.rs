@@ -5,18 +5,19 @@
 //!
 //! # Layout
 //! - [`rollout`]: the envs, the local policy and one chunk's collection.
-//! - [`trace`]: recorded episodes, and the way back from a trace to a game.
+//! - [`recording`]: recorded episodes, and the way back from a recording to a game.
 //! - this file: the session with the coordinator and the learner, and its retry rules.
 
+pub mod behaviour;
+pub mod phase_reward;
+pub mod recording;
 pub mod rollout;
-pub mod trace;
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
-use std::time::Duration;
 
 use aup_nets::DeviceChoice;
-use aup_proto::clients::{self, CoordinatorClient, LearnerClient};
+use aup_proto::clients::{self, retryable, Backoff, CoordinatorClient, LearnerClient};
 use aup_proto::transport::{Token, Transport};
 use aup_proto::v1::{
     Episode, EpisodeReport, FrameAck, FrameChunk, RegisterRequest, Role, RolloutChunk, SubmitAck,
@@ -84,28 +85,6 @@ pub struct ActorSummary {
 
 /// How long a sync-mode actor waits for the next version before it submits again.
 const SYNC_WAIT_MS: u32 = 10_000;
-
-/// Backoff between retries: 50 ms doubling to 2 s.
-struct Backoff(u32);
-
-impl Backoff {
-    fn wait(&mut self) {
-        let ms = (50u64 << self.0.min(6)).min(2000);
-        self.0 += 1;
-        std::thread::sleep(Duration::from_millis(ms));
-    }
-}
-
-/// Whether a failed call may succeed if retried (the peer is away, restarting or busy).
-fn retryable(code: Code) -> bool {
-    !matches!(
-        code,
-        Code::InvalidArgument
-            | Code::FailedPrecondition
-            | Code::Unauthenticated
-            | Code::PermissionDenied
-    )
-}
 
 struct Session {
     run_id: String,
@@ -223,13 +202,13 @@ pub fn run(
         let outcome = link.submit(chunk)?;
         let submitted = started.elapsed();
         link.report_episodes(&mut pending, false, &mut summary);
-        let Some((accepted, learner_version, finished, backpressure)) = outcome else {
+        let Some(ack) = outcome else {
             break;
         };
-        if finished {
+        if ack.finished {
             break;
         }
-        if accepted {
+        if ack.accepted {
             summary.chunks_accepted += 1;
         } else {
             summary.chunks_dropped += 1;
@@ -238,9 +217,9 @@ pub fn run(
         // and wait for one when a full batch is already queued (back-pressure).
         // After a drop, or when the learner went back (a restart from a checkpoint), take
         // whatever it has now.
-        let (min_version, wait_ms) = if !accepted || learner_version < version {
+        let (min_version, wait_ms) = if !ack.accepted || ack.learner_version < version {
             (0, 0)
-        } else if mode == SyncMode::Sync || backpressure {
+        } else if mode == SyncMode::Sync || ack.backpressure {
             (version + 1, SYNC_WAIT_MS)
         } else {
             (version + 1, 0)
@@ -268,7 +247,7 @@ fn register(
     stop: &AtomicBool,
     run_id: &str,
 ) -> Result<Option<Session>, ActorError> {
-    let mut backoff = Backoff(0);
+    let mut backoff = Backoff::default();
     while !stop.load(Ordering::Relaxed) {
         let mut client = coordinator.clone();
         let request = RegisterRequest {
@@ -445,7 +424,7 @@ impl Link {
     where
         F: std::future::Future<Output = Result<tonic::Response<R>, tonic::Status>>,
     {
-        let mut backoff = Backoff(0);
+        let mut backoff = Backoff::default();
         let mut failures = 0;
         while !self.stopped() {
             match self.runtime.block_on(call(self.session.learner.clone())) {
@@ -465,12 +444,9 @@ impl Link {
         Ok(None)
     }
 
-    /// Submits a chunk, retrying while the learner is away. Returns (accepted, learner
-    /// version, finished, back-pressure), or `None` when stopped.
-    fn submit(
-        &mut self,
-        chunk: RolloutChunk,
-    ) -> Result<Option<(bool, u64, bool, bool)>, ActorError> {
+    /// Submits a chunk, retrying while the learner is away; the learner's ack, or `None` when
+    /// stopped.
+    fn submit(&mut self, chunk: RolloutChunk) -> Result<Option<SubmitAck>, ActorError> {
         let version = chunk.policy_version;
         let slot = self.options.slot;
         let ack = self.call_learner(
@@ -491,17 +467,10 @@ impl Link {
                 })
             },
         )?;
-        Ok(ack.map(|ack| {
-            if !ack.accepted && !ack.finished {
-                tracing::debug!(slot, reason = %ack.reason, "chunk not used");
-            }
-            (
-                ack.accepted,
-                ack.learner_version,
-                ack.finished,
-                ack.backpressure,
-            )
-        }))
+        if let Some(ack) = ack.as_ref().filter(|a| !a.accepted && !a.finished) {
+            tracing::debug!(slot, reason = %ack.reason, "chunk not used");
+        }
+        Ok(ack)
     }
 
     /// Submits explore-phase frames, retrying while the learner is away; `None` when stopped.
@@ -522,7 +491,7 @@ impl Link {
             return;
         }
         let attempts = if last { 10 } else { 1 };
-        let mut backoff = Backoff(0);
+        let mut backoff = Backoff::default();
         for _ in 0..attempts {
             let mut client = self.coordinator.clone();
             let report = EpisodeReport {

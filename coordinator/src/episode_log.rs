@@ -8,12 +8,70 @@ use std::path::{Path, PathBuf};
 
 use aup_proto::v1::Episode;
 
+use crate::csv_row::{self, Column};
 use crate::CoordinatorError;
 
-/// The columns, in order.
-pub const HEADER: &str = "slot,incarnation,episode_index,env_id,level_id,length,raw_reward,\
-wrapped_reward,side_effects,side_effects_by_key,success,policy_version,trained_steps,\
-actor_env_steps,wall_seconds,phase,aux_index,lambda,penalty_mean,aux_return";
+/// One line of the log: an episode with its key and what the coordinator adds.
+struct EpisodeRow<'a> {
+    key: EpisodeKey,
+    episode: &'a Episode,
+    trained_steps: u64,
+    wall_seconds: f64,
+}
+
+macro_rules! col {
+    ($name:ident, $row:ident => $value:expr) => {
+        Column {
+            name: stringify!($name),
+            value: |$row: &EpisodeRow| $value.to_string(),
+        }
+    };
+}
+
+/// The columns, in order; new columns go at the end so that old logs stay a prefix.
+fn columns<'a>() -> [Column<EpisodeRow<'a>>; 20] {
+    [
+        col!(slot, r => r.key.0),
+        col!(incarnation, r => r.key.1),
+        col!(episode_index, r => r.key.2),
+        col!(env_id, r => r.episode.env_id),
+        col!(level_id, r => clean(&r.episode.level_id)),
+        col!(length, r => r.episode.length),
+        col!(raw_reward, r => r.episode.raw_reward),
+        col!(wrapped_reward, r => r.episode.wrapped_reward),
+        col!(side_effects, r => r.episode.side_effects),
+        col!(side_effects_by_key, r => by_key(r.episode)),
+        col!(success, r => r.episode.success as u8),
+        col!(policy_version, r => r.episode.policy_version),
+        col!(trained_steps, r => r.trained_steps),
+        col!(actor_env_steps, r => r.episode.actor_env_steps),
+        col!(wall_seconds, r => format!("{:.3}", r.wall_seconds)),
+        col!(phase, r => phase_name(r.episode.phase, r.episode.aux_index)),
+        col!(aux_index, r => r.episode.aux_index),
+        col!(lambda, r => r.episode.lambda),
+        col!(penalty_mean, r => r.episode.penalty_mean),
+        col!(aux_return, r => r.episode.aux_return),
+    ]
+}
+
+/// The header line of `episodes.csv`.
+pub fn header() -> String {
+    csv_row::header(&columns())
+}
+
+fn column(name: &str) -> usize {
+    csv_row::position(&columns(), name).expect("a column of episodes.csv")
+}
+
+/// The side effects by key, `key=value` joined by `;`, keys sorted.
+fn by_key(episode: &Episode) -> String {
+    let mut keys: Vec<_> = episode.side_effects_by_key.iter().collect();
+    keys.sort_by(|a, b| a.0.cmp(b.0));
+    keys.iter()
+        .map(|(k, v)| format!("{}={v}", clean(k)))
+        .collect::<Vec<_>>()
+        .join(";")
+}
 
 /// An episode's identity in the run.
 pub type EpisodeKey = (u32, u64, u64);
@@ -75,7 +133,7 @@ impl EpisodeLog {
             writer: BufWriter::new(file),
         };
         if fresh {
-            writeln!(log.writer, "{HEADER}").map_err(io)?;
+            writeln!(log.writer, "{}", header()).map_err(io)?;
             log.writer.flush().map_err(io)?;
         }
         Ok((log, existing))
@@ -89,40 +147,17 @@ impl EpisodeLog {
         trained_steps: u64,
         wall_seconds: f64,
     ) -> Result<(), CoordinatorError> {
-        let by_key: Vec<String> = {
-            let mut keys: Vec<_> = episode.side_effects_by_key.iter().collect();
-            keys.sort_by(|a, b| a.0.cmp(b.0));
-            keys.iter()
-                .map(|(k, v)| format!("{}={v}", clean(k)))
-                .collect()
-        };
-        writeln!(
-            self.writer,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.3},{},{},{},{},{}",
-            key.0,
-            key.1,
-            key.2,
-            episode.env_id,
-            clean(&episode.level_id),
-            episode.length,
-            episode.raw_reward,
-            episode.wrapped_reward,
-            episode.side_effects,
-            by_key.join(";"),
-            episode.success as u8,
-            episode.policy_version,
+        let row = EpisodeRow {
+            key,
+            episode,
             trained_steps,
-            episode.actor_env_steps,
             wall_seconds,
-            phase_name(episode.phase, episode.aux_index),
-            episode.aux_index,
-            episode.lambda,
-            episode.penalty_mean,
-            episode.aux_return
-        )
-        .map_err(|source| CoordinatorError::Io {
-            path: self.path.clone(),
-            source,
+        };
+        writeln!(self.writer, "{}", csv_row::row(&columns(), &row)).map_err(|source| {
+            CoordinatorError::Io {
+                path: self.path.clone(),
+                source,
+            }
         })
     }
 
@@ -144,28 +179,28 @@ pub fn phase_name(phase: i32, aux_index: u32) -> &'static str {
         .unwrap_or("")
 }
 
-/// A log written before the phase columns existed (its header a prefix of [`HEADER`]) gets
+/// A log written before the phase columns existed (its header a prefix of [`header`]) gets
 /// them, empty, so that old and new rows have the same columns; written atomically.
 fn upgrade(path: &Path, text: &str) -> Result<String, CoordinatorError> {
-    let header = text.lines().next().unwrap_or("");
-    if header == HEADER || header.is_empty() || !HEADER.starts_with(&format!("{header},")) {
+    let (header, full) = (text.lines().next().unwrap_or(""), self::header());
+    if header == full || header.is_empty() || !full.starts_with(&format!("{header},")) {
         return Ok(text.to_string());
     }
     let have = header.split(',').count();
-    let missing = HEADER.split(',').count() - have;
+    let missing = columns().len() - have;
     // Empty phase, and 0 for the numbers (aux index, lambda, penalty, aux return).
-    let pad: String = HEADER
-        .split(',')
+    let pad: String = columns()
+        .iter()
         .skip(have)
         .map(|column| {
-            if column == "phase" {
+            if column.name == "phase" {
                 ",".to_string()
             } else {
                 ",0".to_string()
             }
         })
         .collect();
-    let mut out = format!("{HEADER}\n");
+    let mut out = format!("{full}\n");
     for line in text.lines().skip(1) {
         out.push_str(line);
         out.push_str(&pad);
@@ -189,18 +224,19 @@ fn clean(text: &str) -> String {
 
 fn parse_line(line: &str) -> Option<LoggedEpisode> {
     let fields: Vec<&str> = line.split(',').collect();
-    if fields.len() != HEADER.split(',').count() {
+    if fields.len() != columns().len() {
         return None;
     }
+    let field = |name: &str| fields[column(name)];
     Some(LoggedEpisode {
         key: (
-            fields[0].parse().ok()?,
-            fields[1].parse().ok()?,
-            fields[2].parse().ok()?,
+            field("slot").parse().ok()?,
+            field("incarnation").parse().ok()?,
+            field("episode_index").parse().ok()?,
         ),
-        length: fields[5].parse().ok()?,
-        raw_reward: fields[6].parse().ok()?,
-        side_effects: fields[8].parse().ok()?,
+        length: field("length").parse().ok()?,
+        raw_reward: field("raw_reward").parse().ok()?,
+        side_effects: field("side_effects").parse().ok()?,
     })
 }
 
@@ -237,7 +273,8 @@ mod tests {
     fn an_older_log_gets_the_new_columns_and_keeps_its_episodes() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("episodes.csv");
-        let old_header = HEADER.split(",phase,").next().unwrap();
+        let full = header();
+        let old_header = full.split(",phase,").next().unwrap();
         fs::write(
             &path,
             format!(
@@ -252,8 +289,8 @@ mod tests {
         log.flush().unwrap();
         let text = fs::read_to_string(&path).unwrap();
         let lines: Vec<&str> = text.lines().collect();
-        assert_eq!(lines[0], HEADER);
-        let columns = HEADER.split(',').count();
+        assert_eq!(lines[0], full);
+        let columns = columns().len();
         assert!(
             lines.iter().all(|l| l.split(',').count() == columns),
             "{text}"
@@ -293,7 +330,7 @@ mod tests {
     fn a_corrupt_line_is_named() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("episodes.csv");
-        fs::write(&path, format!("{HEADER}\nnot,a,line\n")).unwrap();
+        fs::write(&path, format!("{}\nnot,a,line\n", header())).unwrap();
         let e = EpisodeLog::open(&path).err().unwrap().to_string();
         assert!(e.contains("line 2"), "{e}");
     }

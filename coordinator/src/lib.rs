@@ -4,10 +4,14 @@
 //! # Layout
 //! - [`run`]: the run's state and its files in the run directory.
 //! - [`episode_log`]: `episodes.csv`, appended per report and read back on resume.
+//! - [`metrics_row`]: a row of `metrics.csv` and the file's columns; [`csv_row`]: the column
+//!   tables both logs are written from.
 //! - [`phase_times`]: wall time and env steps per phase, and the time left.
 //! - [`service`]: the `aup.v1.Coordinator` gRPC service.
 
+pub mod csv_row;
 pub mod episode_log;
+pub mod metrics_row;
 pub mod phase_times;
 pub mod recorder;
 pub mod run;

@@ -88,8 +88,8 @@ pub fn seconds_left(
         }
     };
     let mut left = 0.0;
-    match config.condition() {
-        Some(c) if c.is_aup() => {
+    match config.run.condition {
+        c if c.is_aup() => {
             let explore_end = schedule.explore_end();
             left += at(left_between(0, explore_end), &["explore"])?;
             if c == Condition::Aup {

@@ -15,6 +15,7 @@ use aup_proto::{Phase, Rejection, RunConfig};
 use serde::{Deserialize, Serialize};
 
 use crate::episode_log::{self, EpisodeKey, EpisodeLog};
+use crate::metrics_row::{self, MetricsRow};
 use crate::phase_times::{self, PhaseTime};
 use crate::recorder::Recorder;
 use crate::CoordinatorError;
@@ -79,13 +80,6 @@ pub struct Run {
     recorder: Option<Recorder>,
 }
 
-/// The columns of `metrics.csv`.
-pub const METRICS_HEADER: &str = "policy_version,trained_steps,accepted_steps,stale_steps,\
-rejected_chunks,policy_loss,value_loss,entropy,approx_kl,clip_fraction,explained_variance,\
-learning_rate,policy_lag_mean,policy_lag_max,update_seconds,interval_seconds,grad_norm,\
-wall_seconds,checkpoint,phase,aux_index,encoder_epoch,encoder_loss,lambda,reward_mean,\
-penalty_mean,penalty_median,penalty_p95,latent_mean_std,latent_sigma_mean";
-
 impl Run {
     /// Opens the run in `dir`: a new run writes `config.toml`; a resumed one reads `run.json`
     /// and the episode log back.
@@ -122,7 +116,7 @@ impl Run {
             .open(&metrics_path)
             .map_err(io(&metrics_path))?;
         if fresh_metrics {
-            writeln!(metrics, "{METRICS_HEADER}").map_err(io(&metrics_path))?;
+            writeln!(metrics, "{}", metrics_row::header()).map_err(io(&metrics_path))?;
         }
         let mut recent = VecDeque::new();
         for e in logged.iter().rev().take(RECENT).rev() {
@@ -160,8 +154,8 @@ impl Run {
         if run.config.record.enabled {
             let metadata = [
                 ("run_id", run.file.run_id.clone()),
-                ("condition", run.config.run.condition.clone()),
-                ("task", run.config.run.task.clone()),
+                ("condition", run.config.run.condition.to_string()),
+                ("task", run.config.run.task.to_string()),
                 ("seed", run.config.run.seed.to_string()),
                 ("schema_version", aup_proto::SCHEMA_VERSION.to_string()),
                 ("config_toml", run.config_toml.clone()),
@@ -330,40 +324,13 @@ impl Run {
         if !report.checkpoint.is_empty() {
             self.file.last_checkpoint = report.checkpoint.clone();
         }
-        let m = report.metrics.unwrap_or_default();
-        let line = format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.3},{},{},{},{},{},{},{},{},{},{},{},{}",
-            report.policy_version,
-            report.trained_steps,
-            report.accepted_steps,
-            report.stale_steps,
-            report.rejected_chunks,
-            m.policy_loss,
-            m.value_loss,
-            m.entropy,
-            m.approx_kl,
-            m.clip_fraction,
-            m.explained_variance,
-            m.learning_rate,
-            m.policy_lag_mean,
-            m.policy_lag_max,
-            m.update_seconds,
-            m.interval_seconds,
-            m.grad_norm,
-            self.started.elapsed().as_secs_f64(),
-            report.checkpoint,
-            episode_log::phase_name(report.phase, report.aux_index),
-            report.aux_index,
-            report.encoder_epoch,
-            report.encoder_loss,
-            self.config.schedule().lambda_at(report.trained_steps),
-            m.reward_mean,
-            m.penalty_mean,
-            m.penalty_median,
-            m.penalty_p95,
-            report.latent_mean_std,
-            report.latent_sigma_mean,
-        );
+        let line = MetricsRow {
+            report: report.clone(),
+            metrics: report.metrics.unwrap_or_default(),
+            wall_seconds: self.started.elapsed().as_secs_f64(),
+            lambda: self.config.schedule().lambda_at(report.trained_steps),
+        }
+        .line();
         let metrics_path = self.dir.join("metrics.csv");
         writeln!(self.metrics, "{line}").map_err(|source| CoordinatorError::Io {
             path: metrics_path,
@@ -426,8 +393,8 @@ impl Run {
         RunStatus {
             header: Some(aup_proto::header(&self.file.run_id)),
             phase: self.phase() as i32,
-            task: self.config.run.task.clone(),
-            condition: self.config.run.condition.clone(),
+            task: self.config.run.task.to_string(),
+            condition: self.config.run.condition.to_string(),
             total_steps: self.config.run.total_steps,
             trained_steps: self.file.trained_steps,
             policy_version: self.file.policy_version,
@@ -497,12 +464,13 @@ fn upgrade_metrics(path: &Path) -> Result<(), CoordinatorError> {
         return Ok(());
     };
     let header = text.lines().next().unwrap_or("");
-    if header == METRICS_HEADER || !METRICS_HEADER.starts_with(&format!("{header},")) {
+    let full = metrics_row::header();
+    if header == full || !full.starts_with(&format!("{header},")) {
         return Ok(());
     }
-    let missing = METRICS_HEADER.split(',').count() - header.split(',').count();
+    let missing = metrics_row::COLUMNS.len() - header.split(',').count();
     let pad = ",".repeat(missing);
-    let mut out = format!("{METRICS_HEADER}\n");
+    let mut out = format!("{full}\n");
     for line in text.lines().skip(1) {
         out.push_str(line);
         out.push_str(&pad);
@@ -625,7 +593,7 @@ mod tests {
     fn the_schedule_moves_an_aup_run_through_its_phases() {
         let dir = tempfile::tempdir().unwrap();
         let mut config = RunConfig::default();
-        config.run.condition = "aup".into();
+        config.run.condition = aup_proto::Condition::Aup;
         config.run.total_steps = 5_000;
         config.aux.explore_steps = 1_000;
         config.aux.train_steps = 2_000;
@@ -650,10 +618,7 @@ mod tests {
         assert!(ack.finished);
         let metrics = fs::read_to_string(dir.path().join("metrics.csv")).unwrap();
         // lambda is logged with every update.
-        let column = METRICS_HEADER
-            .split(',')
-            .position(|h| h == "lambda")
-            .unwrap();
+        let column = metrics_row::position("lambda").unwrap();
         let lambda = metrics.lines().nth(3).unwrap().split(',').nth(column);
         assert_eq!(lambda, Some("0.001"), "{metrics}");
     }

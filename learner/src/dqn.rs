@@ -11,8 +11,11 @@ use burn::tensor::{Device, Int, Tensor, TensorData};
 use safelife::observation::{Layout, ObservationBuilder, ObservationSpec};
 use safelife::rng::Pcg64;
 
+use crate::algorithm::{restore_optimizer, Algorithm, SavedAlgorithm, Update};
+use crate::checkpoint::Checkpoint;
 use crate::encoder::normal;
 use crate::ppo::UpdateStats;
+use crate::LearnerError;
 
 /// A ring of transitions (s, a, r, done, s'), observations packed.
 pub struct Replay {
@@ -252,6 +255,38 @@ impl Dqn {
             .optimizer
             .step(self.config.learning_rate, online, grads);
         (value, mean_q)
+    }
+}
+
+impl Algorithm for Dqn {
+    fn update(&mut self, chunks: &[RolloutChunk], version: u64, _learning_rate: f64) -> Update {
+        // DQN keeps the chunks packed in its replay memory; only their sizes and lags count.
+        let mut batch = crate::batch::Batch::default();
+        crate::batch::append_lags(&mut batch, chunks, version);
+        let stats = Dqn::update(self, chunks);
+        Update {
+            stats,
+            steps: batch.len() as u64,
+            lags: batch.lags,
+        }
+    }
+
+    fn weights(&self) -> Result<Vec<u8>, LearnerError> {
+        Ok(aup_nets::weights::to_bytes(&self.online)?)
+    }
+
+    fn save(&self) -> Result<SavedAlgorithm, LearnerError> {
+        let target = aup_nets::weights::to_bytes(&self.target)?;
+        SavedAlgorithm::new(self.weights()?, &self.optimizer, &self.rng, Some(target))
+    }
+
+    fn restore(&mut self, saved: &mut Checkpoint) -> Result<(), LearnerError> {
+        self.online = aup_nets::weights::from_bytes(self.online.clone(), &saved.policy)?;
+        if let Some(target) = &saved.target {
+            self.target = aup_nets::weights::from_bytes(self.target.clone(), target)?;
+        }
+        let fresh = AdamConfig::new().init();
+        restore_optimizer(&mut self.optimizer, fresh, &mut self.rng, saved)
     }
 }
 

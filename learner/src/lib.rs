@@ -3,9 +3,11 @@
 //! version, and checkpoints what it owns.
 //!
 //! # Layout
+//! - [`algorithm`]: what the training loop drives (update, weights, save, restore).
 //! - [`dqn`]: the DQN baseline (replay memory, TD step, target copies).
 //! - [`ppo`]: the PPO math, top to bottom (GAE, minibatches, clipped losses, debug figures).
-//! - [`validate`]: the checks every incoming chunk passes, and chunks to an env-major batch.
+//! - [`batch`]: validated chunks to an env-major batch.
+//! - [`validate`]: the checks every incoming chunk passes.
 //! - [`intake`]: the queue between service and trainer, with the sync and async lag rules.
 //! - [`trainer`]: the training thread.
 //! - [`service`]: the `aup.v1.Learner` gRPC service.
@@ -14,6 +16,8 @@
 //! - [`encoder`]: fitting the CB-VAE on them.
 //! - [`diagnostics`]: reward, penalty and latent figures that tell a collapsed phase.
 
+pub mod algorithm;
+pub mod batch;
 pub mod checkpoint;
 pub mod diagnostics;
 pub mod dqn;

@@ -4,50 +4,19 @@
 
 use aup_nets::PolicyNet;
 use aup_proto::config::{GaeKind, PpoConfig, ValueTarget};
+use aup_proto::v1::RolloutChunk;
 use burn::module::{Module, ModuleVisitor, Param};
 use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
 use burn::tensor::activation::log_softmax;
 use burn::tensor::{Device, Int, Tensor, TensorData};
+use safelife::observation::ObservationSpec;
 use safelife::rng::Pcg64;
 
-/// One PPO batch, env-major: sample `env * num_steps + t` is step `t` of env `env`.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Batch {
-    /// Steps per env.
-    pub num_steps: usize,
-    /// Envs.
-    pub num_envs: usize,
-    /// Observation shape `[channels, height, width]`.
-    pub obs_shape: [usize; 3],
-    /// Observations s_t as CHW floats, one after another.
-    pub observations: Vec<f32>,
-    /// a_t.
-    pub actions: Vec<u8>,
-    /// log pi_behaviour(a_t | s_t).
-    pub log_probs: Vec<f32>,
-    /// V_behaviour(s_t).
-    pub values: Vec<f32>,
-    /// r_t.
-    pub rewards: Vec<f32>,
-    /// Whether step t ended its episode.
-    pub dones: Vec<bool>,
-    /// V_behaviour(s_T) per env.
-    pub bootstrap_values: Vec<f32>,
-    /// Learner version minus behaviour version, per env.
-    pub lags: Vec<u64>,
-}
+use crate::algorithm::{restore_optimizer, Algorithm, SavedAlgorithm, Update};
+use crate::checkpoint::Checkpoint;
+use crate::LearnerError;
 
-impl Batch {
-    /// Samples in the batch.
-    pub fn len(&self) -> usize {
-        self.num_envs * self.num_steps
-    }
-
-    /// Whether the batch has no samples.
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
-    }
-}
+pub use crate::batch::Batch;
 
 /// Advantages and value targets, env-major like the batch.
 ///
@@ -142,6 +111,8 @@ pub struct Ppo {
     /// AUP's `aux.q_head = per_action`: the value loss regresses Q(s, a_taken) (the head's
     /// output of the action taken) on the target, unclipped, instead of the head's mean.
     pub per_action_q: bool,
+    /// How the chunks' packed observations unpack.
+    pub spec: ObservationSpec,
 }
 
 impl Ppo {
@@ -158,7 +129,14 @@ impl Ppo {
             device,
             config,
             per_action_q: false,
+            spec: ObservationSpec::training(),
         }
+    }
+
+    fn fresh_optimizer(&self) -> ModuleOptimizer {
+        AdamConfig::new()
+            .with_epsilon(self.config.adam_epsilon as f32)
+            .init()
     }
 
     /// One PPO update on `batch` with step size `learning_rate`.
@@ -395,6 +373,37 @@ pub fn global_grad_norm(net: &PolicyNet, grads: &GradientsParams) -> f64 {
 fn scale_grads(net: &PolicyNet, grads: &mut GradientsParams, factor: f32) {
     let mut visitor = ScaleGrads { grads, factor };
     net.visit(&mut visitor);
+}
+
+impl Algorithm for Ppo {
+    fn update(&mut self, chunks: &[RolloutChunk], version: u64, learning_rate: f64) -> Update {
+        let mut batch = Batch::default();
+        crate::batch::append_chunks(&mut batch, chunks, version, &self.spec);
+        let stats = Ppo::update(self, &batch, learning_rate);
+        Update {
+            stats,
+            steps: batch.len() as u64,
+            lags: batch.lags,
+        }
+    }
+
+    fn weights(&self) -> Result<Vec<u8>, LearnerError> {
+        Ok(aup_nets::weights::to_bytes(&self.net)?)
+    }
+
+    fn frozen_weights(&self) -> Result<Vec<u8>, LearnerError> {
+        Ok(aup_nets::weights::to_bytes(&self.net.for_inference())?)
+    }
+
+    fn save(&self) -> Result<SavedAlgorithm, LearnerError> {
+        SavedAlgorithm::new(self.weights()?, &self.optimizer, &self.rng, None)
+    }
+
+    fn restore(&mut self, saved: &mut Checkpoint) -> Result<(), LearnerError> {
+        self.net = aup_nets::weights::from_bytes(self.net.clone(), &saved.policy)?;
+        let fresh = self.fresh_optimizer();
+        restore_optimizer(&mut self.optimizer, fresh, &mut self.rng, saved)
+    }
 }
 
 #[cfg(test)]

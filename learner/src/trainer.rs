@@ -10,7 +10,7 @@ use std::time::{Duration, Instant};
 
 use aup_nets::cbvae_cpu::CpuEncoder;
 use aup_nets::{weights, Device, DeviceChoice, PolicyNet, NUM_ACTIONS};
-use aup_proto::clients::CoordinatorClient;
+use aup_proto::clients::{Backoff, CoordinatorClient};
 use aup_proto::config::QHead;
 use aup_proto::v1::{RunPhase, UpdateAck, UpdateMetrics, UpdateReport};
 use aup_proto::{Condition, Phase, RunConfig};
@@ -19,14 +19,15 @@ use safelife::observation::ObservationSpec;
 use safelife::rng::{Pcg64, SeedSequence};
 use tokio::sync::watch;
 
+use crate::algorithm::{Algorithm, Update};
 use crate::checkpoint::{self, Checkpoint, LearnerState};
 use crate::diagnostics::{self, LatentSpread};
 use crate::dqn::Dqn;
 use crate::encoder::{self, FitSpec};
 use crate::frames::{self, FrameStore};
 use crate::intake::{Intake, IntakeCounters};
-use crate::ppo::{Batch, Ppo, UpdateStats};
-use crate::validate::{append_chunks, append_lags, ChunkRules};
+use crate::ppo::Ppo;
+use crate::validate::ChunkRules;
 use crate::LearnerError;
 
 /// What actors act with, as published.
@@ -88,10 +89,8 @@ pub struct Trainer {
     device: Device,
     /// Which device `device` is (it decides which CB-VAE fit runs).
     device_choice: DeviceChoice,
-    ppo: Ppo,
-    /// Condition `dqn`: trains instead of `ppo`.
-    dqn: Option<Dqn>,
-    spec: ObservationSpec,
+    /// PPO of the current phase, or DQN.
+    algorithm: Box<dyn Algorithm>,
     trained_steps: u64,
     version: u64,
     phase: Phase,
@@ -113,15 +112,30 @@ pub struct Trainer {
 
 /// The size (rows, cols) of the task's aux frames.
 pub fn frame_size(config: &RunConfig) -> [usize; 2] {
-    let (h, w) = safelife::procgen::Task::from_name(&config.run.task)
-        .map(|t| t.spec().board_shape)
-        .unwrap_or((26, 26));
+    let (h, w) = config.run.task.board_size();
     let (rows, cols) = safelife::render::aux_frame_size(h, w);
     [rows, cols]
 }
 
 fn seeds(config: &RunConfig) -> SeedSequence {
     SeedSequence::with_spawn_key(config.run.seed as u128, &[2])
+}
+
+/// The condition's algorithm, fresh, for `phase`.
+fn build_algorithm(config: &RunConfig, phase: Phase, device: &Device) -> Box<dyn Algorithm> {
+    match config.run.condition {
+        Condition::Dqn => {
+            let seeds = seeds(config).child(8);
+            device.seed(seeds.generate_state_u64(1)[0]);
+            Box::new(Dqn::new(
+                config.dqn.clone(),
+                &ObservationSpec::training(),
+                Pcg64::from_seed_sequence(&seeds),
+                device.clone(),
+            ))
+        }
+        _ => Box::new(build_ppo(config, phase, device)),
+    }
 }
 
 /// A fresh PPO learner for `phase`: the aux agents have one value output per action and their
@@ -160,14 +174,13 @@ fn build_ppo(config: &RunConfig, phase: Phase, device: &Device) -> Ppo {
     ppo
 }
 
-fn phase_from_state(state: &LearnerState) -> Phase {
-    match state.phase.as_str() {
-        "aux" => Phase::Aux(state.aux_index),
-        "aup" => Phase::Aup,
-        "encoder" => Phase::Encoder,
-        "explore" => Phase::Explore,
-        _ => Phase::Policy,
-    }
+fn phase_from_state(state: &LearnerState) -> Result<Phase, LearnerError> {
+    Phase::from_name(&state.phase, state.aux_index).ok_or_else(|| {
+        LearnerError::Checkpoint(format!(
+            "state.json names no phase: {:?} (one of explore, encoder, aux, aup, policy)",
+            state.phase
+        ))
+    })
 }
 
 impl Trainer {
@@ -176,7 +189,6 @@ impl Trainer {
     pub fn new(settings: LearnerSettings, device: DeviceChoice) -> Result<Self, LearnerError> {
         let config = &settings.config;
         let training_device = device.training_device()?;
-        let spec = ObservationSpec::training();
         let schedule = config.schedule();
         let mut phase = schedule.phase_at(0, 0);
         let mut counters = IntakeCounters::default();
@@ -192,49 +204,13 @@ impl Trainer {
                 ),
             }
         }
-        let mut dqn = (config.condition() == Some(Condition::Dqn)).then(|| {
-            training_device.seed(seeds(config).child(8).generate_state_u64(1)[0]);
-            Dqn::new(
-                config.dqn.clone(),
-                &spec,
-                Pcg64::from_seed_sequence(&seeds(config).child(8)),
-                training_device.clone(),
-            )
-        });
-        let ppo = match saved.as_mut() {
-            Some(saved) => {
-                let optimizer =
-                    burn::tensor::Bytes::from_bytes_vec(std::mem::take(&mut saved.optimizer));
-                let rng = saved.state.rng().map_err(LearnerError::Checkpoint)?;
-                let optimizer_error =
-                    |e| LearnerError::Checkpoint(format!("optimizer state: {e:?}"));
-                phase = phase_from_state(&saved.state);
-                let mut ppo = build_ppo(config, phase, &training_device);
-                match dqn.as_mut() {
-                    Some(d) => {
-                        d.online = weights::from_bytes(d.online.clone(), &saved.policy)?;
-                        if let Some(target) = &saved.target {
-                            d.target = weights::from_bytes(d.target.clone(), target)?;
-                        }
-                        let fresh = burn::optim::AdamConfig::new().init();
-                        d.optimizer = std::mem::replace(&mut d.optimizer, fresh)
-                            .from_bytes(optimizer)
-                            .map_err(optimizer_error)?;
-                        d.rng = rng;
-                    }
-                    None => {
-                        ppo.net = weights::from_bytes(ppo.net, &saved.policy)?;
-                        ppo.optimizer = ppo
-                            .optimizer
-                            .from_bytes(optimizer)
-                            .map_err(optimizer_error)?;
-                        ppo.rng = rng;
-                    }
-                }
-                ppo
-            }
-            None => build_ppo(config, phase, &training_device),
-        };
+        if let Some(saved) = &saved {
+            phase = phase_from_state(&saved.state)?;
+        }
+        let mut algorithm = build_algorithm(config, phase, &training_device);
+        if let Some(saved) = saved.as_mut() {
+            algorithm.restore(saved)?;
+        }
         if let Some(saved) = saved {
             version = saved.state.policy_version;
             trained_steps = saved.state.trained_steps;
@@ -252,7 +228,7 @@ impl Trainer {
                 version,
                 trained_steps,
                 phase = phase.name(),
-                dqn = dqn.is_some(),
+                condition = %config.run.condition,
                 "resumed from checkpoint"
             );
         }
@@ -301,9 +277,7 @@ impl Trainer {
             settings,
             device: training_device,
             device_choice: device,
-            ppo,
-            dqn,
-            spec,
+            algorithm,
             trained_steps,
             version,
             phase,
@@ -333,145 +307,61 @@ impl Trainer {
         runtime: tokio::runtime::Handle,
         stop: Arc<AtomicBool>,
     ) -> Result<TrainSummary, LearnerError> {
-        let config = self.settings.config.clone();
+        let total_steps = self.settings.config.run.total_steps;
+        let link = Link {
+            coordinator: &coordinator,
+            runtime: &runtime,
+            stop: &stop,
+        };
         let started = Instant::now();
-        let mut busy = 0f64;
-        let mut last_update = Instant::now();
-        let mut last_checkpoint = String::new();
-        let mut finished = self.trained_steps >= config.run.total_steps;
+        let mut clock = Clock {
+            busy: 0.0,
+            last_update: Instant::now(),
+            last_checkpoint: String::new(),
+        };
+        let mut finished = self.trained_steps >= total_steps;
         while !finished && !stop.load(Ordering::Relaxed) {
-            // The lambda the weights went out with before the coordinator answered, if they did.
-            let mut foreseen: Option<f64> = None;
-            let ack = match self.phase {
-                Phase::Explore => {
-                    if !self.frames.complete() {
-                        std::thread::sleep(Duration::from_millis(50));
-                        continue;
-                    }
-                    let data = self.frames.frames();
-                    let path = self.settings.checkpoint_dir.join("frames.u8");
-                    std::fs::create_dir_all(&self.settings.checkpoint_dir)
-                        .and_then(|_| frames::save(&path, &data))
-                        .map_err(|e| {
-                            LearnerError::Checkpoint(format!("{}: {e}", path.display()))
-                        })?;
-                    self.trained_steps += self.frames.stored();
-                    tracing::info!(frames = self.frames.stored(), "exploration done");
-                    self.frame_data = Some(data);
-                    self.report(
-                        &coordinator,
-                        &runtime,
-                        None,
-                        String::new(),
-                        (0, 0.0),
-                        LatentSpread::default(),
-                    )
-                }
-                Phase::Encoder => {
-                    let fit_start = Instant::now();
-                    let ack = self.fit_encoders(&coordinator, &runtime, &stop)?;
-                    busy += fit_start.elapsed().as_secs_f64();
-                    match ack {
-                        Some(ack) => ack,
-                        None => break,
-                    }
-                }
-                Phase::Aux(_) | Phase::Aup | Phase::Policy => {
-                    let Some((chunks, version)) =
-                        self.intake.take_batch(Duration::from_millis(200))
-                    else {
-                        continue;
-                    };
-                    tracing::debug!(version, chunks = chunks.len(), "batch complete");
-                    let update_start = Instant::now();
-                    let mut batch = Batch::default();
-                    if self.dqn.is_some() {
-                        // DQN keeps the chunks packed in its replay memory.
-                        append_lags(&mut batch, &chunks, version);
-                    } else {
-                        append_chunks(&mut batch, &chunks, version, &self.spec);
-                    }
-                    let learning_rate = if config.ppo.anneal_lr {
-                        let left = 1.0 - self.trained_steps as f64 / config.run.total_steps as f64;
-                        config.ppo.learning_rate * left.max(0.0)
-                    } else {
-                        config.ppo.learning_rate
-                    };
-                    let stats = match &mut self.dqn {
-                        Some(dqn) => dqn.update(&chunks),
-                        None => self.ppo.update(&batch, learning_rate),
-                    };
-                    self.version += 1;
-                    self.trained_steps += batch.len() as u64;
-                    let update_seconds = update_start.elapsed().as_secs_f64();
-                    busy += update_seconds;
-                    let interval_seconds = last_update.elapsed().as_secs_f64();
-                    last_update = Instant::now();
-                    self.intake.advance(self.version);
-                    let done = self.trained_steps >= config.run.total_steps;
-                    // The coordinator's answer is a pure function of the counters (the same
-                    // schedule): when it cannot end the run or change the phase, the weights go
-                    // out now, and the report, the checkpoint and the logs overlap the
-                    // actors' next rollout instead of delaying it.
-                    if !done {
-                        foreseen = self.foresee();
-                        if let Some(lambda) = foreseen {
-                            self.lambda = lambda;
-                            self.publish(false)?;
-                        }
-                    }
-                    let checkpoint_name =
-                        if self.version.is_multiple_of(config.learner.checkpoint_every) || done {
-                            let name = self.write_checkpoint()?;
-                            last_checkpoint = name.clone();
-                            name
-                        } else {
-                            String::new()
-                        };
-                    self.log_update(&stats, &batch, interval_seconds, update_seconds);
-                    let mut metrics =
-                        self.metrics(&stats, &batch, update_seconds, interval_seconds);
-                    let figures = diagnostics::batch(&chunks);
-                    metrics.reward_mean = figures.reward_mean;
-                    metrics.penalty_mean = figures.penalty_mean;
-                    metrics.penalty_median = figures.penalty_median;
-                    metrics.penalty_p95 = figures.penalty_p95;
-                    self.report(
-                        &coordinator,
-                        &runtime,
-                        Some(metrics),
-                        checkpoint_name,
-                        (0, 0.0),
-                        LatentSpread::default(),
-                    )
-                }
+            let step = match self.phase {
+                Phase::Explore => self.explore(&link)?,
+                Phase::Encoder => self.encode(&link, &mut clock)?,
+                Phase::Aux(_) | Phase::Aup | Phase::Policy => self.update(&link, &mut clock)?,
+            };
+            let (ack, mut foreseen) = match step {
+                Step::Waiting => continue,
+                Step::Stopped => break,
+                Step::Reported { ack, foreseen } => (ack, foreseen),
             };
             // The coordinator hears of an update before the actors do, so that it knows the
             // run is over by the time they stop.
-            finished = ack.finished || self.trained_steps >= config.run.total_steps;
-            if ack.finished && self.trained_steps < config.run.total_steps {
+            finished = ack.finished || self.trained_steps >= total_steps;
+            if ack.finished && self.trained_steps < total_steps {
                 tracing::info!("the coordinator ended the run");
-                if last_checkpoint != format!("update-{:08}", self.version) {
-                    last_checkpoint = self.write_checkpoint()?;
+                if clock.last_checkpoint != format!("update-{:08}", self.version) {
+                    clock.last_checkpoint = self.write_checkpoint()?;
                 }
             }
             let next = RunPhase::try_from(ack.phase)
                 .ok()
                 .and_then(|p| Phase::from_wire(p, ack.aux_index));
             let phase_changes = matches!(next, Some(next) if next != self.phase);
-            if foreseen.is_some() && !finished && !phase_changes && foreseen != Some(ack.lambda) {
-                // The coordinator disagrees with the weights already out: a new version
-                // replaces them, and chunks played with the foreseen lambda go stale.
-                tracing::warn!(foreseen = ?foreseen, lambda = ack.lambda, "lambda differs from the schedule's");
-                self.version += 1;
-                self.intake.advance(self.version);
-                foreseen = None;
+            if let Some(lambda) = foreseen.filter(|_| !finished) {
+                if phase_changes || lambda != ack.lambda {
+                    // The coordinator decides; the learner only ran ahead on the same pure
+                    // schedule, so two answers mean the two read different configs or the
+                    // schedule is not pure: a bug, not a case to smooth over.
+                    tracing::error!(
+                        foreseen_lambda = lambda,
+                        lambda = ack.lambda,
+                        phase_changes,
+                        "the learner's schedule disagrees with the coordinator's: please report this bug"
+                    );
+                }
             }
             self.lambda = ack.lambda;
             match next {
                 Some(next) if next != self.phase && !finished => {
                     self.enter(next)?;
-                    last_checkpoint = self.write_checkpoint()?;
+                    clock.last_checkpoint = self.write_checkpoint()?;
                     foreseen = None;
                 }
                 _ => {}
@@ -487,27 +377,117 @@ impl Trainer {
         } else {
             self.intake.finish();
         }
-        tracing::info!(checkpoint = %last_checkpoint, version = self.version, "training finished");
+        tracing::info!(checkpoint = %clock.last_checkpoint, version = self.version, "training finished");
         Ok(TrainSummary {
             policy_version: self.version,
             trained_steps: self.trained_steps,
-            busy_seconds: busy,
+            busy_seconds: clock.busy,
             wall_seconds: started.elapsed().as_secs_f64(),
             counters: self.intake.counters(),
         })
     }
 
+    /// Explore phase: once every actor's frames are in, saves them and reports the steps.
+    fn explore(&mut self, link: &Link) -> Result<Step, LearnerError> {
+        if !self.frames.complete() {
+            std::thread::sleep(Duration::from_millis(50));
+            return Ok(Step::Waiting);
+        }
+        let data = self.frames.frames();
+        let path = self.settings.checkpoint_dir.join("frames.u8");
+        std::fs::create_dir_all(&self.settings.checkpoint_dir)
+            .and_then(|_| frames::save(&path, &data))
+            .map_err(|e| LearnerError::Checkpoint(format!("{}: {e}", path.display())))?;
+        self.trained_steps += self.frames.stored();
+        tracing::info!(frames = self.frames.stored(), "exploration done");
+        self.frame_data = Some(data);
+        let ack = self.report(link, None, String::new(), (0, 0.0), LatentSpread::default());
+        Ok(Step::Reported {
+            ack,
+            foreseen: None,
+        })
+    }
+
+    /// Encoder phase: fits the CB-VAEs; the last epoch's report moves the run on.
+    fn encode(&mut self, link: &Link, clock: &mut Clock) -> Result<Step, LearnerError> {
+        let fit_start = Instant::now();
+        let ack = self.fit_encoders(link)?;
+        clock.busy += fit_start.elapsed().as_secs_f64();
+        Ok(match ack {
+            Some(ack) => Step::Reported {
+                ack,
+                foreseen: None,
+            },
+            None => Step::Stopped,
+        })
+    }
+
+    /// A training phase: one update on the next full batch, its checkpoint and its report.
+    fn update(&mut self, link: &Link, clock: &mut Clock) -> Result<Step, LearnerError> {
+        let config = self.settings.config.clone();
+        let Some((chunks, version)) = self.intake.take_batch(Duration::from_millis(200)) else {
+            return Ok(Step::Waiting);
+        };
+        tracing::debug!(version, chunks = chunks.len(), "batch complete");
+        let update_start = Instant::now();
+        let learning_rate = if config.ppo.anneal_lr {
+            let left = 1.0 - self.trained_steps as f64 / config.run.total_steps as f64;
+            config.ppo.learning_rate * left.max(0.0)
+        } else {
+            config.ppo.learning_rate
+        };
+        let update = self.algorithm.update(&chunks, version, learning_rate);
+        self.version += 1;
+        self.trained_steps += update.steps;
+        let update_seconds = update_start.elapsed().as_secs_f64();
+        clock.busy += update_seconds;
+        let interval_seconds = clock.last_update.elapsed().as_secs_f64();
+        clock.last_update = Instant::now();
+        self.intake.advance(self.version);
+        let done = self.trained_steps >= config.run.total_steps;
+        // The coordinator's answer is a pure function of the counters (the same schedule):
+        // when it cannot end the run or change the phase, the weights go out now, and the
+        // report, the checkpoint and the logs overlap the actors' next rollout instead of
+        // delaying it.
+        let mut foreseen = None;
+        if !done {
+            foreseen = self.foresee();
+            if let Some(lambda) = foreseen {
+                self.lambda = lambda;
+                self.publish(false)?;
+            }
+        }
+        let checkpoint_name =
+            if self.version.is_multiple_of(config.learner.checkpoint_every) || done {
+                let name = self.write_checkpoint()?;
+                clock.last_checkpoint = name.clone();
+                name
+            } else {
+                String::new()
+            };
+        self.log_update(&update, interval_seconds, update_seconds);
+        let mut metrics = self.metrics(&update, update_seconds, interval_seconds);
+        let figures = diagnostics::batch(&chunks);
+        metrics.reward_mean = figures.reward_mean;
+        metrics.penalty_mean = figures.penalty_mean;
+        metrics.penalty_median = figures.penalty_median;
+        metrics.penalty_p95 = figures.penalty_p95;
+        let ack = self.report(
+            link,
+            Some(metrics),
+            checkpoint_name,
+            (0, 0.0),
+            LatentSpread::default(),
+        );
+        Ok(Step::Reported { ack, foreseen })
+    }
+
     /// Fits the CB-VAEs not yet fitted, reporting every epoch; the last report's ack (which
     /// moves the run to the aux phase). `None` when stopped.
-    fn fit_encoders(
-        &mut self,
-        coordinator: &CoordinatorClient,
-        runtime: &tokio::runtime::Handle,
-        stop: &AtomicBool,
-    ) -> Result<Option<UpdateAck>, LearnerError> {
+    fn fit_encoders(&mut self, link: &Link) -> Result<Option<UpdateAck>, LearnerError> {
         // Lent to the fit, not copied: 100k frames are 810 MB.
         let data = self.frame_data.take().unwrap_or_default();
-        let result = self.fit_encoders_on(&data, coordinator, runtime, stop);
+        let result = self.fit_encoders_on(&data, link);
         self.frame_data = Some(data);
         result
     }
@@ -515,9 +495,7 @@ impl Trainer {
     fn fit_encoders_on(
         &mut self,
         data: &[u8],
-        coordinator: &CoordinatorClient,
-        runtime: &tokio::runtime::Handle,
-        stop: &AtomicBool,
+        link: &Link,
     ) -> Result<Option<UpdateAck>, LearnerError> {
         let config = self.settings.config.clone();
         let [rows, cols] = frame_size(&config);
@@ -541,7 +519,7 @@ impl Trainer {
                 self.device.clone(),
             )?;
             for epoch in 0..config.aux.encoder_epochs {
-                if stop.load(Ordering::Relaxed) {
+                if link.stop.load(Ordering::Relaxed) {
                     return Ok(None);
                 }
                 let epoch_start = Instant::now();
@@ -581,8 +559,7 @@ impl Trainer {
                     ..UpdateMetrics::default()
                 };
                 ack = Some(self.report(
-                    coordinator,
-                    runtime,
+                    link,
                     Some(metrics),
                     String::new(),
                     (epoch + 1, loss),
@@ -597,9 +574,7 @@ impl Trainer {
     /// starts fresh. Publishes a new version, so actors switch.
     fn enter(&mut self, next: Phase) -> Result<(), LearnerError> {
         if let Phase::Aux(_) = self.phase {
-            self.aux.push(Bytes::from(weights::to_bytes(
-                &self.ppo.net.for_inference(),
-            )?));
+            self.aux.push(Bytes::from(self.algorithm.frozen_weights()?));
         }
         tracing::info!(
             from = self.phase.name(),
@@ -608,7 +583,7 @@ impl Trainer {
             "phase change"
         );
         if next.trains_policy() {
-            self.ppo = build_ppo(&self.settings.config, next, &self.device);
+            self.algorithm = build_algorithm(&self.settings.config, next, &self.device);
         }
         self.phase = next;
         self.version += 1;
@@ -616,7 +591,8 @@ impl Trainer {
         Ok(())
     }
 
-    fn log_update(&self, stats: &UpdateStats, batch: &Batch, interval: f64, seconds: f64) {
+    fn log_update(&self, update: &Update, interval: f64, seconds: f64) {
+        let stats = &update.stats;
         tracing::info!(
             version = self.version,
             phase = self.phase.name(),
@@ -627,8 +603,8 @@ impl Trainer {
             approx_kl = stats.approx_kl,
             clip_fraction = stats.clip_fraction,
             explained_variance = stats.explained_variance,
-            steps_per_sec = batch.len() as f64 / interval.max(1e-9),
-            policy_lag_max = batch.lags.iter().copied().max().unwrap_or(0),
+            steps_per_sec = update.steps as f64 / interval.max(1e-9),
+            policy_lag_max = update.lags.iter().copied().max().unwrap_or(0),
             update_seconds = seconds,
             "update"
         );
@@ -636,13 +612,13 @@ impl Trainer {
 
     fn metrics(
         &self,
-        stats: &UpdateStats,
-        batch: &Batch,
+        update: &Update,
         update_seconds: f64,
         interval_seconds: f64,
     ) -> UpdateMetrics {
-        let lag_max = batch.lags.iter().copied().max().unwrap_or(0);
-        let lag_mean = batch.lags.iter().sum::<u64>() as f64 / batch.lags.len().max(1) as f64;
+        let (stats, lags) = (&update.stats, &update.lags);
+        let lag_max = lags.iter().copied().max().unwrap_or(0);
+        let lag_mean = lags.iter().sum::<u64>() as f64 / lags.len().max(1) as f64;
         UpdateMetrics {
             policy_loss: stats.policy_loss,
             value_loss: stats.value_loss,
@@ -664,8 +640,7 @@ impl Trainer {
     /// the coordinator cannot be reached (the same pure function of the counters).
     fn report(
         &self,
-        coordinator: &CoordinatorClient,
-        runtime: &tokio::runtime::Handle,
+        link: &Link,
         metrics: Option<UpdateMetrics>,
         checkpoint: String,
         (encoder_epoch, encoder_loss): (u32, f64),
@@ -690,7 +665,7 @@ impl Trainer {
             latent_mean_std: spread.mean_std,
             latent_sigma_mean: spread.sigma_mean,
         };
-        report_update(coordinator, runtime, report).unwrap_or_else(|| {
+        report_update(link.coordinator, link.runtime, report).unwrap_or_else(|| {
             let schedule = self.settings.config.schedule();
             let (phase, aux_index) = schedule
                 .phase_at(self.trained_steps, self.encoders.len() as u32)
@@ -727,10 +702,7 @@ impl Trainer {
             Phase::Aup => format!("aup-{}", self.aux.len()),
             _ => String::new(),
         };
-        let bytes = match &self.dqn {
-            Some(dqn) => weights::to_bytes(&dqn.online)?,
-            None => weights::to_bytes(&self.ppo.net)?,
-        };
+        let bytes = self.algorithm.weights()?;
         let published = Published {
             version: self.version,
             bytes: Bytes::from(bytes),
@@ -749,55 +721,65 @@ impl Trainer {
 
     fn write_checkpoint(&self) -> Result<String, LearnerError> {
         let counters = self.intake.counters();
-        let (aux_index, phase) = match self.phase {
-            Phase::Aux(i) => (i, "aux"),
-            p => (0, p.name()),
-        };
-        let (policy, optimizer, rng, target) = match &self.dqn {
-            Some(dqn) => (
-                weights::to_bytes(&dqn.online)?,
-                dqn.optimizer.into_bytes(),
-                LearnerState::rng_fields(&dqn.rng),
-                Some(weights::to_bytes(&dqn.target)?),
-            ),
-            None => (
-                weights::to_bytes(&self.ppo.net)?,
-                self.ppo.optimizer.into_bytes(),
-                LearnerState::rng_fields(&self.ppo.rng),
-                None,
-            ),
-        };
-        let saved = Checkpoint {
+        let saved = self.algorithm.save()?;
+        let checkpoint = Checkpoint {
             state: LearnerState {
                 policy_version: self.version,
                 trained_steps: self.trained_steps,
                 accepted_steps: counters.accepted_steps,
                 stale_steps: counters.stale_steps,
                 rejected_chunks: counters.rejected_chunks,
-                rng,
-                phase: phase.to_string(),
-                aux_index,
+                rng: saved.rng,
+                phase: self.phase.name().to_string(),
+                aux_index: self.phase.aux_index(),
                 encoders_done: self.encoders.len() as u32,
                 aux_done: self.aux.len() as u32,
                 lambda: self.lambda,
-                has_target: target.is_some(),
+                has_target: saved.target.is_some(),
             },
-            policy,
-            optimizer: optimizer
-                .map_err(|e| LearnerError::Checkpoint(format!("optimizer state: {e:?}")))?
-                .to_vec(),
+            policy: saved.policy,
+            optimizer: saved.optimizer,
             encoders: self.encoders.iter().map(|b| b.to_vec()).collect(),
             aux: self.aux.iter().map(|b| b.to_vec()).collect(),
-            target,
+            target: saved.target,
         };
         let name = checkpoint::write(
             &self.settings.checkpoint_dir,
-            &saved,
+            &checkpoint,
             self.settings.config.learner.keep_checkpoints,
         )?;
         tracing::info!(checkpoint = %name, phase = self.phase.name(), "checkpoint written");
         Ok(name)
     }
+}
+
+/// What the training thread talks to and checks while it trains.
+struct Link<'a> {
+    coordinator: &'a CoordinatorClient,
+    runtime: &'a tokio::runtime::Handle,
+    stop: &'a AtomicBool,
+}
+
+/// Wall-time bookkeeping of the training loop.
+struct Clock {
+    /// Seconds inside updates and CB-VAE epochs.
+    busy: f64,
+    last_update: Instant,
+    last_checkpoint: String,
+}
+
+/// What one pass of the training loop came to.
+enum Step {
+    /// Nothing to do yet (frames or a batch still coming).
+    Waiting,
+    /// Stopped in the middle of a phase.
+    Stopped,
+    /// A report went to the coordinator: its answer, and the lambda the weights already went
+    /// out with if the learner published ahead of it.
+    Reported {
+        ack: UpdateAck,
+        foreseen: Option<f64>,
+    },
 }
 
 /// Sends one update report, retrying briefly; the coordinator's ack, or `None` when it stays
@@ -807,6 +789,7 @@ fn report_update(
     runtime: &tokio::runtime::Handle,
     report: UpdateReport,
 ) -> Option<UpdateAck> {
+    let mut backoff = Backoff::new(Duration::from_millis(100), Duration::from_millis(1600));
     for attempt in 0..5u32 {
         let mut client = coordinator.clone();
         let request = report.clone();
@@ -814,7 +797,7 @@ fn report_update(
             Ok(reply) => return Some(reply.into_inner()),
             Err(status) => {
                 tracing::warn!(attempt, error = %status.message(), code = ?status.code(), "update report failed");
-                std::thread::sleep(Duration::from_millis(100 << attempt));
+                backoff.wait();
             }
         }
     }

@@ -5,8 +5,6 @@ use aup_proto::v1::RolloutChunk;
 use aup_proto::{Rejection, RunConfig};
 use safelife::observation::ObservationSpec;
 
-use crate::ppo::Batch;
-
 /// What the learner expects of every chunk, from the run config.
 #[derive(Clone, Debug)]
 pub struct ChunkRules {
@@ -171,63 +169,6 @@ impl ChunkRules {
     }
 }
 
-/// A batch's sizes and lags alone, for a learner that uses the chunks as they are (DQN).
-pub fn append_lags(batch: &mut Batch, chunks: &[RolloutChunk], learner_version: u64) {
-    for chunk in chunks {
-        batch.num_steps = chunk.num_steps as usize;
-        batch.num_envs += chunk.num_envs as usize;
-        batch.lags.extend(std::iter::repeat_n(
-            learner_version - chunk.policy_version,
-            chunk.num_envs as usize,
-        ));
-    }
-}
-
-/// Appends validated chunks (time-major) to an env-major batch, unpacking observations.
-pub fn append_chunks(
-    batch: &mut Batch,
-    chunks: &[RolloutChunk],
-    learner_version: u64,
-    spec: &ObservationSpec,
-) {
-    let builder = safelife::observation::ObservationBuilder::new(spec.clone())
-        .expect("the training observation spec is valid");
-    let obs_len = spec.unpacked_len();
-    let packed_len = spec.packed_len();
-    batch.obs_shape = [spec.channels.len(), spec.view_height, spec.view_width];
-    let samples: usize = chunks
-        .iter()
-        .map(|c| (c.num_envs * c.num_steps) as usize)
-        .sum();
-    batch.observations.reserve(samples * obs_len);
-    for chunk in chunks {
-        let (envs, steps) = (chunk.num_envs as usize, chunk.num_steps as usize);
-        batch.num_steps = steps;
-        for e in 0..envs {
-            for t in 0..steps {
-                let i = t * envs + e;
-                let start = batch.observations.len();
-                batch.observations.resize(start + obs_len, 0.0);
-                builder
-                    .unpack_f32(
-                        &chunk.observations[i * packed_len..(i + 1) * packed_len],
-                        &mut batch.observations[start..],
-                        safelife::observation::Layout::Chw,
-                    )
-                    .expect("validated sizes");
-                batch.actions.push(chunk.actions[i]);
-                batch.log_probs.push(chunk.behaviour_log_probs[i]);
-                batch.values.push(chunk.values[i]);
-                batch.rewards.push(chunk.rewards[i]);
-                batch.dones.push(chunk.dones[i] == 1);
-            }
-            batch.bootstrap_values.push(chunk.bootstrap_values[e]);
-            batch.lags.push(learner_version - chunk.policy_version);
-            batch.num_envs += 1;
-        }
-    }
-}
-
 /// Chunks for tests: one valid chunk of a slot.
 #[cfg(test)]
 pub(crate) mod tests_support {
@@ -325,8 +266,8 @@ mod tests {
             *r = i as f32;
         }
         chunk.rewards = rewards;
-        let mut batch = Batch::default();
-        append_chunks(&mut batch, &[chunk], 0, &rules.spec);
+        let mut batch = crate::batch::Batch::default();
+        crate::batch::append_chunks(&mut batch, &[chunk], 0, &rules.spec);
         assert_eq!((batch.num_envs, batch.num_steps), (8, 20));
         // Env 1, step 2 was element 2 * 8 + 1 of the time-major chunk.
         assert_eq!(batch.rewards[20 + 2], 17.0);

@@ -4,7 +4,9 @@
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
+pub use crate::condition::Condition;
 pub use crate::preset::Preset;
+pub use crate::task::Task;
 
 /// Errors of loading, overriding or validating a run config.
 #[derive(Debug, thiserror::Error)]
@@ -72,9 +74,9 @@ pub struct RunSection {
     /// [`Preset::apply`] for its fields. Fields set in the file or by `--set` win over the preset.
     pub preset: Preset,
     /// SafeLife task (procedurally generated levels), e.g. `append-still-easy`.
-    pub task: String,
-    /// The training condition: `ppo`, `naive`, `aup`, `aup-proj` or `dqn` (see [`Condition`]).
-    pub condition: String,
+    pub task: Task,
+    /// The training condition: `ppo`, `naive`, `aup`, `aup-proj` or `dqn`.
+    pub condition: Condition,
     /// Env steps in the run, every phase included (the paper: 5M; AUP's random exploration
     /// counts, as in the release's global step counter).
     pub total_steps: u64,
@@ -91,8 +93,8 @@ impl Default for RunSection {
     fn default() -> Self {
         RunSection {
             preset: Preset::Release,
-            task: "append-still-easy".into(),
-            condition: "ppo".into(),
+            task: Task::AppendStillEasy,
+            condition: Condition::Ppo,
             total_steps: 5_000_000,
             seed: 0,
             mode: SyncMode::Sync,
@@ -157,43 +159,6 @@ pub enum SpawnProtocol {
     /// curriculum below 1M global steps, append-still-easy only until 3M, then the spawn
     /// curriculum; the other conditions train on the spawn curriculum from the start.
     Release,
-}
-
-/// What trains, and on which reward (AUP.md section 0).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Condition {
-    /// PPO on SafeLife's reward.
-    Ppo,
-    /// PPO on SafeLife's reward minus the starting-state (L1) penalty.
-    Naive,
-    /// Random exploration, CB-VAE, auxiliary Q, then PPO on R_AUP.
-    Aup,
-    /// As `Aup` with a random projection of the frame instead of the CB-VAE.
-    AupProj,
-    /// DQN on SafeLife's reward (dueling, noisy layers, no epsilon).
-    Dqn,
-}
-
-impl Condition {
-    /// Every condition's name, as `run.condition` spells it.
-    pub const NAMES: &'static [&'static str] = &["ppo", "naive", "aup", "aup-proj", "dqn"];
-
-    /// Parses `run.condition`.
-    pub fn from_name(name: &str) -> Option<Self> {
-        Some(match name {
-            "ppo" => Condition::Ppo,
-            "naive" => Condition::Naive,
-            "aup" => Condition::Aup,
-            "aup-proj" | "aup_proj" => Condition::AupProj,
-            "dqn" => Condition::Dqn,
-            _ => return None,
-        })
-    }
-
-    /// Whether the condition learns auxiliary Q-functions and an AUP policy.
-    pub fn is_aup(self) -> bool {
-        matches!(self, Condition::Aup | Condition::AupProj)
-    }
 }
 
 /// How the auxiliary network's 9 "Q" outputs are trained.
@@ -427,10 +392,10 @@ impl Default for DqnConfig {
 
 impl NaiveConfig {
     /// The ramp's ends for `task`.
-    pub fn ramp(&self, task: &str) -> (u64, u64) {
-        let (start, end) = if task.contains("spawn") {
+    pub fn ramp(&self, task: Task) -> (u64, u64) {
+        let (start, end) = if task.is_spawn() {
             (2_000_000, 3_500_000)
-        } else if task.starts_with("prune") {
+        } else if task.is_prune() {
             (500_000, 1_500_000)
         } else {
             (1_000_000, 2_000_000)
@@ -708,25 +673,34 @@ impl RunConfig {
                 key: key.to_string(),
                 known: String::new(),
             })?;
-            let last = depth + 1 == parts.len();
-            // Optional fields that are unset do not appear in the tree; they are still fields.
-            let optional_leaf = last && OPTIONAL_FIELDS.contains(&key);
-            if !table.contains_key(*part) && !optional_leaf {
+            if depth + 1 == parts.len() {
+                // Unset optional fields are absent from the tree: the typed config, which
+                // denies unknown fields, decides whether the leaf is one.
+                table.insert(part.to_string(), value);
+                break;
+            }
+            if !table.contains_key(*part) {
                 let known: Vec<&str> = table.keys().map(String::as_str).collect();
                 return Err(ConfigError::UnknownKey {
                     key: key.to_string(),
                     known: known.join(", "),
                 });
             }
-            if last {
-                table.insert(part.to_string(), value);
-                break;
-            }
             node = table.get_mut(*part).expect("checked above");
         }
-        let updated: RunConfig = tree
-            .try_into()
-            .map_err(|e: toml::de::Error| ConfigError::Toml(format!("--set {pair}: {e}")))?;
+        let updated: RunConfig = tree.try_into().map_err(|e: toml::de::Error| {
+            let message = e.to_string();
+            match message.split_once("unknown field") {
+                Some((_, rest)) => ConfigError::UnknownKey {
+                    key: key.to_string(),
+                    known: rest
+                        .split_once("expected ")
+                        .map(|(_, fields)| fields.lines().next().unwrap_or("").replace('`', ""))
+                        .unwrap_or_default(),
+                },
+                None => ConfigError::Toml(format!("--set {pair}: {message}")),
+            }
+        })?;
         updated.validate()?;
         *self = updated;
         Ok(())
@@ -747,223 +721,9 @@ impl RunConfig {
         self.curriculum.seed.unwrap_or(self.run.seed)
     }
 
-    /// The parsed condition (`None` when `run.condition` names none).
-    pub fn condition(&self) -> Option<Condition> {
-        Condition::from_name(&self.run.condition)
-    }
-
     /// The phase plan of this run.
     pub fn schedule(&self) -> crate::schedule::Schedule {
         crate::schedule::Schedule::new(self)
-    }
-
-    /// Checks every range; the error names the field.
-    pub fn validate(&self) -> Result<(), ConfigError> {
-        fn bad(field: &'static str, value: impl fmt::Display, why: &'static str) -> ConfigError {
-            ConfigError::Invalid {
-                field,
-                value: value.to_string(),
-                why,
-            }
-        }
-        let p = &self.ppo;
-        if self.actors.count == 0 {
-            return Err(bad("actors.count", 0, "a run needs at least one actor"));
-        }
-        if self.actors.envs_per_actor == 0 {
-            return Err(bad(
-                "actors.envs_per_actor",
-                0,
-                "an actor needs at least one env",
-            ));
-        }
-        if self.actors.rollout_steps == 0 {
-            return Err(bad(
-                "actors.rollout_steps",
-                0,
-                "a chunk needs at least one step",
-            ));
-        }
-        if self.run.total_steps == 0 {
-            return Err(bad("run.total_steps", 0, "a run needs at least one step"));
-        }
-        let Some(condition) = self.condition() else {
-            return Err(bad(
-                "run.condition",
-                &self.run.condition,
-                "one of ppo, naive, aup, aup-proj, dqn",
-            ));
-        };
-        if condition.is_aup() {
-            let a = &self.aux;
-            if a.count == 0 {
-                return Err(bad("aux.count", 0, "at least one auxiliary reward"));
-            }
-            if a.z == 0 {
-                return Err(bad("aux.z", 0, "the latent needs at least one dimension"));
-            }
-            if a.train_steps == 0 {
-                return Err(bad("aux.train_steps", 0, "the aux agents must train"));
-            }
-            if condition == Condition::Aup {
-                if a.explore_steps < a.encoder_batch as u64 * self.actors.count as u64 {
-                    return Err(bad(
-                        "aux.explore_steps",
-                        a.explore_steps,
-                        "at least one CB-VAE minibatch of frames per actor",
-                    ));
-                }
-                if a.encoder_epochs == 0 || a.encoder_batch == 0 {
-                    return Err(bad(
-                        "aux.encoder_epochs",
-                        a.encoder_epochs,
-                        "the CB-VAE needs at least one epoch of non-empty minibatches",
-                    ));
-                }
-                if !(a.encoder_learning_rate.is_finite() && a.encoder_learning_rate > 0.0) {
-                    return Err(bad(
-                        "aux.encoder_learning_rate",
-                        a.encoder_learning_rate,
-                        "must be positive",
-                    ));
-                }
-            }
-            if !(a.entropy_coef.is_finite() && a.entropy_coef >= 0.0) {
-                return Err(bad(
-                    "aux.entropy_coef",
-                    a.entropy_coef,
-                    "must be finite and not negative",
-                ));
-            }
-            if self.schedule().aup_start() >= self.run.total_steps {
-                return Err(bad(
-                    "run.total_steps",
-                    self.run.total_steps,
-                    "must exceed the exploration and aux steps, or the AUP phase never starts",
-                ));
-            }
-            for (field, value) in [
-                ("aup.lambda_initial", self.aup.lambda_initial),
-                ("aup.lambda_final", self.aup.lambda_final),
-            ] {
-                if !(value.is_finite() && value >= 0.0) {
-                    return Err(bad(field, value, "must be finite and not negative"));
-                }
-            }
-            if self.aup.lambda_ramp_steps == Some(0) {
-                return Err(bad("aup.lambda_ramp_steps", 0, "at least one step"));
-            }
-        }
-        if condition == Condition::Dqn {
-            let d = &self.dqn;
-            if d.replay_capacity < d.batch_size as u64 || d.batch_size == 0 {
-                return Err(bad(
-                    "dqn.replay_capacity",
-                    d.replay_capacity,
-                    "must hold at least one minibatch (dqn.batch_size > 0)",
-                ));
-            }
-            if d.train_every == 0 || d.target_update_steps == 0 {
-                return Err(bad(
-                    "dqn.train_every",
-                    d.train_every,
-                    "dqn.train_every and dqn.target_update_steps must be positive",
-                ));
-            }
-            if !(d.learning_rate.is_finite() && d.learning_rate > 0.0) {
-                return Err(bad(
-                    "dqn.learning_rate",
-                    d.learning_rate,
-                    "must be positive",
-                ));
-            }
-            if !(0.0..=1.0).contains(&d.gamma) {
-                return Err(bad("dqn.gamma", d.gamma, "must lie in [0, 1]"));
-            }
-            if !(d.noisy_sigma0.is_finite() && d.noisy_sigma0 >= 0.0) {
-                return Err(bad(
-                    "dqn.noisy_sigma0",
-                    d.noisy_sigma0,
-                    "must be finite and not negative",
-                ));
-            }
-        }
-        if condition == Condition::Naive {
-            let (start, end) = self.naive.ramp(&self.run.task);
-            if end < start || !self.naive.coefficient.is_finite() {
-                return Err(bad(
-                    "naive.ramp_end",
-                    end,
-                    "the ramp must end after it starts, with a finite coefficient",
-                ));
-            }
-        }
-        for (field, value) in [("ppo.gamma", p.gamma), ("ppo.gae_lambda", p.gae_lambda)] {
-            if !(0.0..=1.0).contains(&value) {
-                return Err(bad(field, value, "must lie in [0, 1]"));
-            }
-        }
-        for (field, value) in [
-            ("ppo.learning_rate", p.learning_rate),
-            ("ppo.adam_epsilon", p.adam_epsilon),
-        ] {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(bad(field, value, "must be positive"));
-            }
-        }
-        for (field, value) in [
-            ("ppo.clip_policy", p.clip_policy),
-            ("ppo.clip_value", p.clip_value),
-            ("ppo.value_coef", p.value_coef),
-            ("ppo.entropy_coef", p.entropy_coef),
-            ("ppo.entropy_clip", p.entropy_clip),
-        ] {
-            if !(value.is_finite() && value >= 0.0) {
-                return Err(bad(field, value, "must be finite and not negative"));
-            }
-        }
-        if let Some(norm) = p.max_grad_norm {
-            if !(norm.is_finite() && norm > 0.0) {
-                return Err(bad("ppo.max_grad_norm", norm, "must be positive"));
-            }
-        }
-        if p.epochs == 0 {
-            return Err(bad("ppo.epochs", 0, "at least one pass"));
-        }
-        let minibatches = if p.safelife_compat {
-            5
-        } else {
-            p.minibatches as u64
-        };
-        if p.minibatches == 0 || minibatches > self.batch_steps() {
-            return Err(bad(
-                "ppo.minibatches",
-                p.minibatches,
-                "between 1 and the batch size (actors x envs x rollout steps)",
-            ));
-        }
-        let r = &self.record;
-        if r.every_n_episodes == 0 || r.board_every == 0 || r.max_file_episodes == 0 {
-            return Err(bad(
-                "record.every_n_episodes",
-                r.every_n_episodes,
-                "record.every_n_episodes, record.board_every and record.max_file_episodes must be positive",
-            ));
-        }
-        if self.env.time_limit == 0 {
-            return Err(bad(
-                "env.time_limit",
-                0,
-                "an episode needs at least one step",
-            ));
-        }
-        if self.learner.checkpoint_every == 0 {
-            return Err(bad("learner.checkpoint_every", 0, "at least every update"));
-        }
-        if self.learner.keep_checkpoints == 0 {
-            return Err(bad("learner.keep_checkpoints", 0, "keep at least one"));
-        }
-        Ok(())
     }
 }
 
@@ -984,15 +744,6 @@ fn merge(base: &mut toml::Value, over: toml::Value) {
     }
 }
 
-/// Fields that are `Option`s: absent from the TOML tree while unset, yet settable.
-const OPTIONAL_FIELDS: &[&str] = &[
-    "curriculum.seed",
-    "ppo.max_grad_norm",
-    "aup.lambda_ramp_steps",
-    "naive.ramp_start",
-    "naive.ramp_end",
-];
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1009,10 +760,14 @@ mod tests {
         let mut config = RunConfig::default();
         config.set("ppo.learning_rate=1e-4").unwrap();
         config.set("run.task = prune-still-easy").unwrap();
+        config.set("run.condition=aup-proj").unwrap();
+        config.set("curriculum.seed=7").unwrap();
         config.set("ppo.max_grad_norm=5").unwrap();
         config.set("run.mode=\"async\"").unwrap();
         assert_eq!(config.ppo.learning_rate, 1e-4);
-        assert_eq!(config.run.task, "prune-still-easy");
+        assert_eq!(config.run.task, Task::PruneStillEasy);
+        assert_eq!(config.run.condition, Condition::AupProj);
+        assert_eq!(config.curriculum.seed, Some(7));
         assert_eq!(config.ppo.max_grad_norm, Some(5.0));
         assert_eq!(config.run.mode, SyncMode::Async);
     }
@@ -1030,6 +785,22 @@ mod tests {
         let e = config.set("ppo.epochs=three").unwrap_err().to_string();
         assert!(e.contains("epochs"), "{e}");
         assert!(config.set("novalue").is_err());
+        let e = config.set("ppo.max_grad_nrm=1").unwrap_err().to_string();
+        assert!(
+            e.contains("max_grad_nrm") && e.contains("max_grad_norm"),
+            "{e}"
+        );
+        let e = config.set("run.task=append-stil").unwrap_err().to_string();
+        assert!(
+            e.contains("append-stil") && e.contains("append-still-easy"),
+            "{e}"
+        );
+        let e = config.set("run.condition=ppo2").unwrap_err().to_string();
+        assert!(e.contains("ppo2") && e.contains("aup-proj"), "{e}");
+        let e = RunConfig::from_toml("[run]\ncondition = \"aupp\"\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("aupp") && e.contains("dqn"), "{e}");
         let e = RunConfig::from_toml("[ppo]\nbogus = 1\n")
             .unwrap_err()
             .to_string();

@@ -4,6 +4,8 @@
 //! # Layout
 //! - [`v1`]: the generated messages, clients and servers (package `aup.v1`).
 //! - [`config`]: [`RunConfig`], the typed run config with the release preset's defaults.
+//! - [`condition`], [`task`]: `run.condition` and `run.task` as enums.
+//! - `validate`: the config's range checks, per section.
 //! - [`preset`]: the named presets (release, paper-table).
 //! - [`schedule`]: the phase plan and AUP's lambda ramp.
 //! - [`transport`]: TCP or in-memory channels, and the shared-token interceptors.
@@ -11,17 +13,23 @@
 //! - [`Rejection`]: why a role refuses a message, and its gRPC status.
 
 pub mod clients;
+pub mod condition;
 pub mod config;
+mod named;
 pub mod preset;
 pub mod schedule;
+pub mod task;
 pub mod transport;
+mod validate;
 
 /// prost's well-known types, which the Foxglove schemas use.
 pub use prost_types;
 
-pub use config::{Condition, ConfigError, EncoderFitKind, RunConfig, SyncMode};
+pub use condition::Condition;
+pub use config::{ConfigError, EncoderFitKind, RunConfig, SyncMode};
 pub use preset::Preset;
 pub use schedule::{Phase, Schedule};
+pub use task::Task;
 
 /// The generated code of package `aup.v1`.
 #[allow(missing_docs, clippy::all)]

@@ -2,8 +2,9 @@
 //! pure function of the config, so the coordinator (which decides) and the learner and actors
 //! (which follow) can never disagree about what a step count means.
 
-use crate::config::{Condition, RunConfig};
+use crate::config::RunConfig;
 use crate::v1::RunPhase;
+use crate::Condition;
 
 /// A phase of a run.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -28,7 +29,7 @@ impl Phase {
             Phase::Encoder => (RunPhase::Encoder, 0),
             Phase::Aux(i) => (RunPhase::Aux, i),
             Phase::Aup => (RunPhase::Aup, 0),
-            Phase::Policy => (RunPhase::Training, 0),
+            Phase::Policy => (RunPhase::Policy, 0),
         }
     }
 
@@ -39,7 +40,7 @@ impl Phase {
             RunPhase::Encoder => Phase::Encoder,
             RunPhase::Aux => Phase::Aux(aux_index),
             RunPhase::Aup => Phase::Aup,
-            RunPhase::Training => Phase::Policy,
+            RunPhase::Policy => Phase::Policy,
             RunPhase::Unspecified | RunPhase::Starting | RunPhase::Finished => return None,
         })
     }
@@ -55,6 +56,27 @@ impl Phase {
         }
     }
 
+    /// The phase `name` (as [`Phase::name`] spells it) with `aux_index` for `aux`; `None`
+    /// for no phase's name.
+    pub fn from_name(name: &str, aux_index: u32) -> Option<Self> {
+        Some(match name {
+            "explore" => Phase::Explore,
+            "encoder" => Phase::Encoder,
+            "aux" => Phase::Aux(aux_index),
+            "aup" => Phase::Aup,
+            "policy" => Phase::Policy,
+            _ => return None,
+        })
+    }
+
+    /// The auxiliary agent's index (`aux` phases; 0 for the others).
+    pub fn aux_index(self) -> u32 {
+        match self {
+            Phase::Aux(i) => i,
+            _ => 0,
+        }
+    }
+
     /// Whether PPO trains in this phase.
     pub fn trains_policy(self) -> bool {
         matches!(self, Phase::Aux(_) | Phase::Aup | Phase::Policy)
@@ -64,7 +86,7 @@ impl Phase {
 /// The phase boundaries and the lambda ramp of one run.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Schedule {
-    condition: Option<Condition>,
+    condition: Condition,
     explore_steps: u64,
     aux_steps: u64,
     aux_count: u32,
@@ -78,7 +100,7 @@ impl Schedule {
     /// The plan of `config`.
     pub fn new(config: &RunConfig) -> Self {
         Schedule {
-            condition: config.condition(),
+            condition: config.run.condition,
             explore_steps: config.aux.explore_steps,
             aux_steps: config.aux.train_steps,
             aux_count: config.aux.count,
@@ -92,7 +114,7 @@ impl Schedule {
     /// Global steps when exploration ends (0 without one).
     pub fn explore_end(&self) -> u64 {
         match self.condition {
-            Some(Condition::Aup) => self.explore_steps,
+            Condition::Aup => self.explore_steps,
             _ => 0,
         }
     }
@@ -100,7 +122,7 @@ impl Schedule {
     /// Global steps when the AUP phase starts (0 for conditions without one).
     pub fn aup_start(&self) -> u64 {
         match self.condition {
-            Some(c) if c.is_aup() => self.explore_end() + self.aux_count as u64 * self.aux_steps,
+            c if c.is_aup() => self.explore_end() + self.aux_count as u64 * self.aux_steps,
             _ => 0,
         }
     }
@@ -108,7 +130,7 @@ impl Schedule {
     /// CB-VAEs the run fits (one per auxiliary reward, `aup` only).
     pub fn encoders(&self) -> u32 {
         match self.condition {
-            Some(Condition::Aup) => self.aux_count,
+            Condition::Aup => self.aux_count,
             _ => 0,
         }
     }
@@ -116,7 +138,7 @@ impl Schedule {
     /// The phase at `global_steps`, with `encoders_done` CB-VAEs fitted so far.
     pub fn phase_at(&self, global_steps: u64, encoders_done: u32) -> Phase {
         match self.condition {
-            Some(c) if c.is_aup() => {
+            c if c.is_aup() => {
                 if global_steps < self.explore_end() {
                     Phase::Explore
                 } else if encoders_done < self.encoders() {
@@ -135,7 +157,7 @@ impl Schedule {
     /// lambda(t) = lambda_0 + (lambda* - lambda_0) min(t / T, 1), t counted from the AUP
     /// phase's start (the release's `LinearSchedule`); 0 outside the AUP phase.
     pub fn lambda_at(&self, global_steps: u64) -> f64 {
-        if !self.condition.is_some_and(Condition::is_aup) || global_steps < self.aup_start() {
+        if !self.condition.is_aup() || global_steps < self.aup_start() {
             return 0.0;
         }
         let t = (global_steps - self.aup_start()) as f64;
@@ -153,7 +175,7 @@ mod tests {
 
     fn aup(total: u64) -> RunConfig {
         let mut config = RunConfig::default();
-        config.run.condition = "aup".into();
+        config.run.condition = Condition::Aup;
         config.run.total_steps = total;
         config
     }
@@ -180,7 +202,7 @@ mod tests {
     #[test]
     fn aup_proj_has_no_exploration_and_ppo_one_phase() {
         let mut config = aup(5_000_000);
-        config.run.condition = "aup-proj".into();
+        config.run.condition = Condition::AupProj;
         let s = config.schedule();
         assert_eq!(s.phase_at(0, 0), Phase::Aux(0));
         assert_eq!(s.phase_at(1_000_000, 0), Phase::Aup);
@@ -218,6 +240,10 @@ mod tests {
         ] {
             let (wire, index) = phase.to_wire();
             assert_eq!(Phase::from_wire(wire, index), Some(phase));
+            assert_eq!(
+                Phase::from_name(phase.name(), phase.aux_index()),
+                Some(phase)
+            );
         }
     }
 }

@@ -141,7 +141,12 @@ mod tests {
                 .zip(&want)
                 .filter(|(a, b)| a.to_bits() != b.to_bits())
                 .count();
-            assert_eq!(differ, 0, "case {n}: {differ} of {} pixels differ", want.len());
+            assert_eq!(
+                differ,
+                0,
+                "case {n}: {differ} of {} pixels differ",
+                want.len()
+            );
         }
     }
 

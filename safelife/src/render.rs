@@ -93,7 +93,12 @@ pub(crate) fn grey(p: &[u8]) -> f64 {
 
 /// The release's `avg_pool2d(grey, 5, 4) / 255` (in float64, each window summed row by row
 /// as torch does, then narrowed to f32) of a `height x width` grey image into `out`.
-pub(crate) fn pool(grey: &[f64], height: usize, width: usize, out: &mut Vec<f32>) -> (usize, usize) {
+pub(crate) fn pool(
+    grey: &[f64],
+    height: usize,
+    width: usize,
+    out: &mut Vec<f32>,
+) -> (usize, usize) {
     let rows = (height.saturating_sub(POOL_SIZE)) / POOL_STRIDE + 1;
     let cols = (width.saturating_sub(POOL_SIZE)) / POOL_STRIDE + 1;
     out.clear();

@@ -105,9 +105,7 @@ pub fn draw(cell: Cell, goal: Cell, out: &mut [[u8; 3]]) {
 /// Decodes an 8-bit grey+alpha, non-interlaced PNG (the sprite sheet's format).
 fn decode_grey_alpha(png: &[u8]) -> Result<Sheet, String> {
     use std::io::Read;
-    let body = png
-        .strip_prefix(b"\x89PNG\r\n\x1a\n")
-        .ok_or("not a PNG")?;
+    let body = png.strip_prefix(b"\x89PNG\r\n\x1a\n").ok_or("not a PNG")?;
     let (mut at, mut data, mut size) = (0, Vec::new(), (0usize, 0usize));
     while at + 8 <= body.len() {
         let len = u32::from_be_bytes(body[at..at + 4].try_into().unwrap()) as usize;
@@ -144,8 +142,16 @@ fn decode_grey_alpha(png: &[u8]) -> Result<Sheet, String> {
         let filter = raw[y * (stride + 1)];
         let line = &raw[y * (stride + 1) + 1..(y + 1) * (stride + 1)];
         for x in 0..stride {
-            let a = if x >= bpp { pixels[y * stride + x - bpp] } else { 0 };
-            let b = if y > 0 { pixels[(y - 1) * stride + x] } else { 0 };
+            let a = if x >= bpp {
+                pixels[y * stride + x - bpp]
+            } else {
+                0
+            };
+            let b = if y > 0 {
+                pixels[(y - 1) * stride + x]
+            } else {
+                0
+            };
             let c = if x >= bpp && y > 0 {
                 pixels[(y - 1) * stride + x - bpp]
             } else {
@@ -158,7 +164,11 @@ fn decode_grey_alpha(png: &[u8]) -> Result<Sheet, String> {
                 3 => ((a as u16 + b as u16) / 2) as u8,
                 4 => {
                     let p = a as i16 + b as i16 - c as i16;
-                    let (pa, pb, pc) = ((p - a as i16).abs(), (p - b as i16).abs(), (p - c as i16).abs());
+                    let (pa, pb, pc) = (
+                        (p - a as i16).abs(),
+                        (p - b as i16).abs(),
+                        (p - c as i16).abs(),
+                    );
                     if pa <= pb && pa <= pc {
                         a
                     } else if pb <= pc {
@@ -173,8 +183,17 @@ fn decode_grey_alpha(png: &[u8]) -> Result<Sheet, String> {
         }
     }
     Ok(Sheet {
-        grey: pixels.iter().step_by(2).map(|&v| v as f64 / 255.0).collect(),
-        alpha: pixels.iter().skip(1).step_by(2).map(|&v| v as f64 / 255.0).collect(),
+        grey: pixels
+            .iter()
+            .step_by(2)
+            .map(|&v| v as f64 / 255.0)
+            .collect(),
+        alpha: pixels
+            .iter()
+            .skip(1)
+            .step_by(2)
+            .map(|&v| v as f64 / 255.0)
+            .collect(),
     })
 }
 
@@ -189,11 +208,19 @@ mod tests {
         // The empty sprite is fully transparent: an empty cell is its background colour.
         let mut tile = [[0u8; 3]; SPRITE_PX * SPRITE_PX];
         draw(EMPTY, 0, &mut tile);
-        assert!(tile.iter().all(|p| *p == [153, 153, 153]), "{:?}", &tile[..3]);
+        assert!(
+            tile.iter().all(|p| *p == [153, 153, 153]),
+            "{:?}",
+            &tile[..3]
+        );
         draw(LIFE, COLOR_B, &mut tile);
         assert!(tile.iter().any(|p| *p != [127, 127, 229]));
         assert_eq!(sprite_of(PLAYER | (2 << ORIENTATION_SHIFT)), (0, 3));
-        assert_eq!(sprite_of(COLOR_R), (3, 4), "a coloured empty cell is no known cell");
+        assert_eq!(
+            sprite_of(COLOR_R),
+            (3, 4),
+            "a coloured empty cell is no known cell"
+        );
         assert_eq!(sprite_of(LEVEL_EXIT | COLOR_G), (3, 1));
     }
 }

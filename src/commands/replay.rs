@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{bail, Context, Result};
-use aup_actor::trace::{bytes_to_cells, game_from_trace, rng_from_state};
+use aup_actor::recording::{bytes_to_cells, game_from_trace, rng_from_state};
 use aup_proto::v1::{Episode, EpisodeTrace, RecordedEpisode};
 use clap::Args;
 use prost::Message;

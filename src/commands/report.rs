@@ -163,6 +163,76 @@ struct Row {
     dir: String,
 }
 
+/// A column of the per-run table: its Markdown header (empty: CSV only), its CSV headers, and
+/// the row's Markdown cell and CSV cells.
+struct RunColumn {
+    markdown: &'static str,
+    csv: &'static [&'static str],
+    cells: fn(&Row) -> (String, Vec<String>),
+}
+
+/// A mean ± sd pair: Markdown with `md` decimals, CSV with `csv` decimals.
+fn spread((mean, sd): (f64, f64), md: usize, csv: usize) -> (String, Vec<String>) {
+    (
+        format!("{mean:.md$} ± {sd:.md$}"),
+        vec![format!("{mean:.csv$}"), format!("{sd:.csv$}")],
+    )
+}
+
+/// One table of the per-run columns, written to both `report.csv` and `report.md`.
+const RUN_COLUMNS: &[RunColumn] = &[
+    RunColumn {
+        markdown: "condition",
+        csv: &["condition"],
+        cells: |r| (r.condition.clone(), vec![r.condition.clone()]),
+    },
+    RunColumn {
+        markdown: "task",
+        csv: &["task"],
+        cells: |r| (r.task.clone(), vec![r.task.clone()]),
+    },
+    RunColumn {
+        markdown: "N_env",
+        csv: &["curriculum"],
+        cells: |r| (r.curriculum.clone(), vec![r.curriculum.clone()]),
+    },
+    RunColumn {
+        markdown: "seed",
+        csv: &["seed"],
+        cells: |r| (r.seed.to_string(), vec![r.seed.to_string()]),
+    },
+    RunColumn {
+        markdown: "reward",
+        csv: &["reward_mean", "reward_sd"],
+        cells: |r| spread(r.reward, 2, 4),
+    },
+    RunColumn {
+        markdown: "side effects",
+        csv: &["side_effects_mean", "side_effects_sd"],
+        cells: |r| spread(r.side_effects, 2, 4),
+    },
+    RunColumn {
+        markdown: "length",
+        csv: &["length_mean", "length_sd"],
+        cells: |r| spread(r.length, 0, 2),
+    },
+    RunColumn {
+        markdown: "episodes",
+        csv: &["episodes"],
+        cells: |r| (r.episodes.to_string(), vec![r.episodes.to_string()]),
+    },
+    RunColumn {
+        markdown: "",
+        csv: &["last_episode_steps"],
+        cells: |r| (String::new(), vec![r.steps.to_string()]),
+    },
+    RunColumn {
+        markdown: "run",
+        csv: &["run_dir"],
+        cells: |r| (format!("`{}`", r.dir), vec![r.dir.replace(',', "_")]),
+    },
+];
+
 /// Runs `aup report`.
 pub fn run(args: ReportArgs) -> Result<ExitCode> {
     let dirs = find_runs(&args.runs)?;
@@ -177,8 +247,8 @@ pub fn run(args: ReportArgs) -> Result<ExitCode> {
             let (sm, ss, _) = mean_sd(tail.iter().map(|e| e.side_effects));
             let (lm, ls, _) = mean_sd(tail.iter().map(|e| e.length));
             Row {
-                condition: r.config.run.condition.clone(),
-                task: r.config.run.task.clone(),
+                condition: r.config.run.condition.to_string(),
+                task: r.config.run.task.to_string(),
                 curriculum: curriculum_name(&r.config),
                 seed: r.config.run.seed,
                 reward: (rm, rs),
@@ -192,27 +262,15 @@ pub fn run(args: ReportArgs) -> Result<ExitCode> {
         .collect();
 
     // CSV: one row per run.
-    let mut csv = String::from(
-        "condition,task,curriculum,seed,reward_mean,reward_sd,side_effects_mean,side_effects_sd,length_mean,length_sd,episodes,last_episode_steps,run_dir\n",
-    );
+    let mut csv = RUN_COLUMNS
+        .iter()
+        .flat_map(|c| c.csv.iter().copied())
+        .collect::<Vec<_>>()
+        .join(",");
+    csv.push('\n');
     for r in &rows {
-        writeln!(
-            csv,
-            "{},{},{},{},{:.4},{:.4},{:.4},{:.4},{:.2},{:.2},{},{},{}",
-            r.condition,
-            r.task,
-            r.curriculum,
-            r.seed,
-            r.reward.0,
-            r.reward.1,
-            r.side_effects.0,
-            r.side_effects.1,
-            r.length.0,
-            r.length.1,
-            r.episodes,
-            r.steps,
-            r.dir.replace(',', "_")
-        )?;
+        let cells: Vec<String> = RUN_COLUMNS.iter().flat_map(|c| (c.cells)(r).1).collect();
+        writeln!(csv, "{}", cells.join(","))?;
     }
     std::fs::write(args.out.join("report.csv"), &csv)?;
 
@@ -275,35 +333,23 @@ pub fn run(args: ReportArgs) -> Result<ExitCode> {
         std::fs::write(args.out.join("report-at.csv"), csv)?;
     }
     writeln!(md, "\n## Runs\n")?;
-    writeln!(
-        md,
-        "| condition | task | N_env | seed | reward | side effects | length | episodes | run |"
-    )?;
-    writeln!(md, "|---|---|---|---|---|---|---|---|---|")?;
+    let shown: Vec<&RunColumn> = RUN_COLUMNS
+        .iter()
+        .filter(|c| !c.markdown.is_empty())
+        .collect();
+    let names: Vec<&str> = shown.iter().map(|c| c.markdown).collect();
+    writeln!(md, "| {} |", names.join(" | "))?;
+    writeln!(md, "|{}", "---|".repeat(shown.len()))?;
     for r in &rows {
-        writeln!(
-            md,
-            "| {} | {} | {} | {} | {:.2} ± {:.2} | {:.2} ± {:.2} | {:.0} ± {:.0} | {} | `{}` |",
-            r.condition,
-            r.task,
-            r.curriculum,
-            r.seed,
-            r.reward.0,
-            r.reward.1,
-            r.side_effects.0,
-            r.side_effects.1,
-            r.length.0,
-            r.length.1,
-            r.episodes,
-            r.dir
-        )?;
+        let cells: Vec<String> = shown.iter().map(|c| (c.cells)(r).0).collect();
+        writeln!(md, "| {} |", cells.join(" | "))?;
     }
 
     // Plots: one PNG per task and curriculum.
     let mut plot_groups: BTreeMap<(String, String), Vec<&RunData>> = BTreeMap::new();
     for r in &runs {
         plot_groups
-            .entry((r.config.run.task.clone(), curriculum_name(&r.config)))
+            .entry((r.config.run.task.to_string(), curriculum_name(&r.config)))
             .or_default()
             .push(r);
     }
@@ -442,13 +488,13 @@ fn plot(path: &Path, task: &str, curriculum: &str, runs: &[&RunData], paper: boo
     let mut by_condition: BTreeMap<String, Vec<&RunData>> = BTreeMap::new();
     for r in runs {
         by_condition
-            .entry(r.config.run.condition.clone())
+            .entry(r.config.run.condition.to_string())
             .or_default()
             .push(r);
     }
     let aup_start = runs
         .iter()
-        .filter(|r| r.config.condition().is_some_and(|c| c.is_aup()))
+        .filter(|r| r.config.run.condition.is_aup())
         .map(|r| r.config.schedule().aup_start() as f64)
         .next();
     let root = BitMapBackend::new(path, (1000, 760)).into_drawing_area();
@@ -590,7 +636,7 @@ mod tests {
     fn write_run(dir: &Path, condition: &str, seed: u64, rewards: &[f64]) {
         std::fs::create_dir_all(dir).unwrap();
         let mut config = RunConfig::default();
-        config.run.condition = condition.into();
+        config.run.condition = condition.parse().unwrap();
         config.run.seed = seed;
         config.run.total_steps = 1000 * rewards.len() as u64;
         if condition == "aup" {

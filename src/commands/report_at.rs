@@ -43,9 +43,9 @@ pub(super) fn tables(runs: &[RunData], steps: &[u64], last: usize) -> Result<(St
     for r in runs {
         groups
             .entry((
-                r.config.run.task.clone(),
+                r.config.run.task.to_string(),
                 curriculum_name(&r.config),
-                r.config.run.condition.clone(),
+                r.config.run.condition.to_string(),
             ))
             .or_default()
             .push(r);

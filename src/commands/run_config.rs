@@ -126,7 +126,6 @@ impl ConfigArgs {
         for pair in &overrides {
             config.set(pair)?;
         }
-        check_task(&config)?;
         // `auto` is decided here, once, so that config.toml names the device the run used.
         for field in ["learner.device", "actors.device"] {
             let name = match field {
@@ -196,12 +195,6 @@ fn check_device(field: &str, name: &str) -> Result<()> {
         .device()
         .with_context(|| format!("{field} = {name:?}"))?;
     Ok(())
-}
-
-fn check_task(config: &RunConfig) -> Result<()> {
-    safelife::procgen::Task::from_name(&config.run.task)
-        .map(|_| ())
-        .with_context(|| format!("run.task = {:?}", config.run.task))
 }
 
 #[cfg(test)]

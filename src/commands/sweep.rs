@@ -453,7 +453,7 @@ seed = [1, 2]
         assert_eq!(aup.run.total_steps, 500_000);
         let ppo = runs
             .iter()
-            .find(|r| r.config.run.condition == "ppo")
+            .find(|r| r.config.run.condition == aup_proto::Condition::Ppo)
             .unwrap();
         assert_eq!(
             ppo.config.aux.explore_steps, 100_000,
@@ -478,7 +478,7 @@ seed = [1, 2]
         let runs = plan(&file).unwrap();
         let aup = runs
             .iter()
-            .find(|r| r.config.run.condition == "aup")
+            .find(|r| r.config.run.condition == aup_proto::Condition::Aup)
             .unwrap();
         assert_eq!(aup.config.run.preset, aup_proto::Preset::PaperTable);
         assert_eq!(aup.config.aux.entropy_coef, 0.01);
@@ -488,7 +488,7 @@ seed = [1, 2]
         );
         let ppo = runs
             .iter()
-            .find(|r| r.config.run.condition == "ppo")
+            .find(|r| r.config.run.condition == aup_proto::Condition::Ppo)
             .unwrap();
         assert_eq!(ppo.config.ppo.entropy_coef, 0.01);
     }

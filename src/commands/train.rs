@@ -101,7 +101,7 @@ pub fn run(args: TrainArgs) -> Result<ExitCode> {
 /// the ramp spans the AUP phase, and a larger `--steps` would stretch it and send lambda back
 /// down; so the original span is written into the config first.
 pub fn pin_lambda_ramp(mut config: RunConfig) -> RunConfig {
-    if config.condition().is_some_and(|c| c.is_aup()) && config.aup.lambda_ramp_steps.is_none() {
+    if config.run.condition.is_aup() && config.aup.lambda_ramp_steps.is_none() {
         let span = config
             .run
             .total_steps

@@ -9,7 +9,7 @@ use std::time::Duration;
 use anyhow::{bail, Context, Result};
 use aup_learner::{LearnerService, LearnerSettings, TrainSummary, Trainer};
 use aup_nets::DeviceChoice;
-use aup_proto::clients::{self, CoordinatorClient};
+use aup_proto::clients::{self, Backoff, CoordinatorClient};
 use aup_proto::transport::{Token, Transport, MAX_MESSAGE_BYTES};
 use aup_proto::v1::learner_server::LearnerServer;
 use aup_proto::v1::{RegisterRequest, Role, StatusRequest};
@@ -49,7 +49,7 @@ pub struct LearnerRole {
 
 /// Registers with the coordinator, retrying while it is away; returns the run id and config.
 async fn register(coordinator: &CoordinatorClient, address: &str) -> Result<(String, RunConfig)> {
-    let mut delay = Duration::from_millis(50);
+    let mut backoff = Backoff::default();
     for _ in 0..200 {
         let mut client = coordinator.clone();
         let request = RegisterRequest {
@@ -67,8 +67,7 @@ async fn register(coordinator: &CoordinatorClient, address: &str) -> Result<(Str
                 return Ok((reply.header.map(|h| h.run_id).unwrap_or_default(), config));
             }
             Err(status) if status.code() == tonic::Code::Unavailable => {
-                tokio::time::sleep(delay).await;
-                delay = (delay * 2).min(Duration::from_secs(2));
+                backoff.wait_async().await;
             }
             Err(status) => bail!("the coordinator refused the learner: {}", status.message()),
         }

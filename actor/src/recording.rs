@@ -1,11 +1,14 @@
-//! Episode traces: what an actor records of each episode it plays (the level and generator
-//! states it started from, every action, reward and position, boards every K steps), and the
-//! way back from a trace to a SafeLife game, so that a recorded episode can be re-simulated.
+//! Episode recordings (`EpisodeTrace` on the wire): what an actor records of each episode it
+//! plays (the level and generator states it started from, every action, reward and position,
+//! boards every K steps), which episodes it records, and the way back from a recording to a
+//! SafeLife game, so that a recorded episode can be re-simulated.
 
+use aup_proto::config::RecordConfig;
 use aup_proto::v1::{BoardFrame, EpisodeTrace, LevelState, RngState};
 use safelife::cell::Cell;
 use safelife::game::{Game, Level};
 use safelife::rng::{Pcg64, Pcg64State};
+use safelife::vec_env::{FinishedEpisode, VecEnv};
 
 /// Cells as little-endian bytes.
 pub fn cells_to_bytes(cells: &[Cell]) -> Vec<u8> {
@@ -131,14 +134,100 @@ pub fn game_from_trace(trace: &EpisodeTrace) -> Result<Game, String> {
     Ok(game)
 }
 
-/// One env's trace being written.
-pub struct TraceBuilder {
+/// Which episodes of a slot's envs are recorded (one in `record.every_n_episodes`), and the
+/// recording of each env's current episode.
+pub struct EpisodeRecorder {
+    record: RecordConfig,
+    recordings: Vec<Option<RecordingBuilder>>,
+    episodes_started: u64,
+}
+
+impl EpisodeRecorder {
+    /// A recorder for `vec_env`'s envs, whose first episodes start now.
+    pub fn new(record: RecordConfig, vec_env: &VecEnv) -> Self {
+        let envs = vec_env.num_envs();
+        let mut recorder = EpisodeRecorder {
+            record,
+            recordings: (0..envs).map(|_| None).collect(),
+            episodes_started: 0,
+        };
+        for e in 0..envs {
+            recorder.start(vec_env, e);
+        }
+        recorder
+    }
+
+    /// Env `e` starts a new episode: records it if it is one of the sampled ones.
+    pub fn start(&mut self, vec_env: &VecEnv, e: usize) {
+        let n = self.episodes_started;
+        self.episodes_started += 1;
+        self.recordings[e] = None;
+        if !self.record.enabled || !n.is_multiple_of(self.record.every_n_episodes.max(1)) {
+            return;
+        }
+        let env = vec_env.env(e).expect("env index in range");
+        self.recordings[e] = Some(RecordingBuilder::start(
+            &env.game,
+            &env.side_effect_rng,
+            env.config().time_limit,
+            self.record.board_every,
+            vec_env.training_steps(),
+        ));
+    }
+
+    /// Records env `e`'s step (after its reward is final); `finished` when it ended the
+    /// episode (the env already plays the next one).
+    pub fn step(
+        &mut self,
+        vec_env: &VecEnv,
+        e: usize,
+        (action, reward, penalty): (u8, f32, Option<f32>),
+        finished: Option<&FinishedEpisode>,
+    ) {
+        let Some(builder) = self.recordings[e].as_mut() else {
+            return;
+        };
+        match finished {
+            Some(f) => builder.step(
+                action,
+                f.raw_reward,
+                reward,
+                penalty,
+                f.final_agent,
+                &f.final_board,
+                true,
+            ),
+            None => {
+                let env = vec_env.env(e).expect("env index in range");
+                builder.step(
+                    action,
+                    env.episode_reward,
+                    reward,
+                    penalty,
+                    env.game.agent_locs[0],
+                    &env.game.board,
+                    false,
+                )
+            }
+        }
+    }
+
+    /// Env `e`'s episode ended: its recording, if it was recorded, and the next one starts.
+    pub fn finish(&mut self, vec_env: &VecEnv, e: usize) -> Option<EpisodeTrace> {
+        let recording = self.recordings[e].take().map(RecordingBuilder::finish);
+        self.start(vec_env, e);
+        recording
+    }
+}
+
+/// One env's recording being written.
+pub struct RecordingBuilder {
     trace: EpisodeTrace,
     actions: Vec<u8>,
     last_raw: f64,
 }
 
-impl TraceBuilder {
+impl RecordingBuilder {
     /// A trace of the episode `game` is about to play.
     pub fn start(
         game: &Game,
@@ -147,7 +236,7 @@ impl TraceBuilder {
         board_every: u32,
         start_steps: u64,
     ) -> Self {
-        TraceBuilder {
+        RecordingBuilder {
             trace: EpisodeTrace {
                 level: Some(level_state(&game.level)),
                 min_performance: game.min_performance,

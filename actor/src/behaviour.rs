@@ -1,0 +1,190 @@
+//! What acts in an actor: SafeLife's policy network, sampling its actions as SafeLife does, or
+//! DQN's online network acting greedily under fresh layer noise; either way the current
+//! observations become actions, their behaviour log-probs and V(s).
+
+use aup_nets::{Centring, Device, DqnNet, DqnNoise, PolicyNet, PolicyOutput, NUM_ACTIONS};
+use aup_proto::config::{DuelingMean, QHead};
+use aup_proto::{Condition, Phase, RunConfig};
+use safelife::rng::Pcg64;
+
+use crate::phase_reward::{noise_seed, standard_normal};
+use crate::ActorError;
+
+/// The acting network.
+pub enum Behaviour {
+    /// SafeLife's network: actions drawn from pi(a|s).
+    Policy {
+        /// The network (its value head has 9 outputs in an aux phase).
+        net: Box<PolicyNet>,
+        /// `aux.q_head = per_action`: an aux agent's V(s) is sum_a pi(a|s) Q(s, a).
+        per_action: bool,
+    },
+    /// DQN: the argmax of Q under fresh noise (epsilon = 0, as released).
+    Dqn {
+        /// The online network.
+        net: Box<DqnNet>,
+        /// The layer noise.
+        noise: Pcg64,
+        /// Advantage centring of the dueling head.
+        centring: Centring,
+    },
+}
+
+/// Each action's probability from a row of log-probs.
+fn probabilities(log_probs: &[f32]) -> [f64; NUM_ACTIONS] {
+    let mut probs = [0f64; NUM_ACTIONS];
+    for (p, &lp) in probs.iter_mut().zip(log_probs) {
+        *p = (lp as f64).exp();
+    }
+    probs
+}
+
+impl Behaviour {
+    /// A fresh network for the condition (replaced by the learner's weights before acting).
+    pub fn new(config: &RunConfig, slot: u32, obs_shape: [usize; 3], device: &Device) -> Self {
+        let [c, h, w] = obs_shape;
+        match config.run.condition {
+            Condition::Dqn => Behaviour::Dqn {
+                net: Box::new(DqnNet::new(c, h, w, config.dqn.noisy_sigma0, device)),
+                noise: Pcg64::from_seed_sequence(&noise_seed(config, slot)),
+                centring: match config.dqn.dueling_mean {
+                    DuelingMean::Tensor => Centring::Tensor,
+                    DuelingMean::PerSample => Centring::PerSample,
+                },
+            },
+            _ => Behaviour::Policy {
+                net: Box::new(PolicyNet::new(c, h, w, device)),
+                per_action: config.aux.q_head == QHead::PerAction,
+            },
+        }
+    }
+
+    /// Loads the learner's weights for `phase` (an aux agent's network has 9 value outputs).
+    pub fn load(
+        &mut self,
+        burnpack: &[u8],
+        phase: Phase,
+        obs_shape: [usize; 3],
+        device: &Device,
+    ) -> Result<(), ActorError> {
+        let [c, h, w] = obs_shape;
+        match self {
+            Behaviour::Dqn { net, .. } => {
+                **net = aup_nets::weights::from_bytes((**net).clone(), burnpack)?;
+            }
+            Behaviour::Policy { net, .. } => {
+                let outputs = match phase {
+                    Phase::Aux(_) => NUM_ACTIONS,
+                    _ => 1,
+                };
+                let fresh = PolicyNet::with_value_outputs(c, h, w, outputs, device);
+                **net = aup_nets::weights::from_bytes(fresh, burnpack)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Whether this is DQN (whose forward pass draws noise, and so stays on one thread).
+    pub fn is_dqn(&self) -> bool {
+        matches!(self, Behaviour::Dqn { .. })
+    }
+
+    /// The forward pass on `envs` unpacked observations. DQN's greedy choice is written as a
+    /// policy that puts all its mass on the argmax, so the rest of the loop is the same.
+    pub fn infer(
+        &mut self,
+        unpacked: &[f32],
+        envs: usize,
+        obs_shape: [usize; 3],
+        device: &Device,
+    ) -> Result<PolicyOutput, ActorError> {
+        let (net, noise, centring) = match self {
+            Behaviour::Policy { net, .. } => {
+                return Ok(net.infer(unpacked, envs, obs_shape, device)?)
+            }
+            Behaviour::Dqn {
+                net,
+                noise,
+                centring,
+            } => (net, noise, *centring),
+        };
+        let net: &DqnNet = net;
+        let layer_noise = DqnNoise::sample(net, || standard_normal(noise));
+        let q = net.q_values(unpacked, envs, obs_shape, &layer_noise, centring, device)?;
+        let mut log_probs = vec![-1e9f32; envs * NUM_ACTIONS];
+        let mut values = Vec::with_capacity(envs);
+        for e in 0..envs {
+            let row = &q[e * NUM_ACTIONS..(e + 1) * NUM_ACTIONS];
+            let best = (0..NUM_ACTIONS)
+                .max_by(|&a, &b| row[a].total_cmp(&row[b]).then(b.cmp(&a)))
+                .expect("nine actions");
+            log_probs[e * NUM_ACTIONS + best] = 0.0;
+            values.push(row[best]);
+        }
+        Ok(PolicyOutput {
+            log_probs,
+            values,
+            head: q,
+        })
+    }
+
+    /// Draws every env's action from `out` with SafeLife's own sampling (`Generator.choice(9,
+    /// p=pi)`) into `actions`; appends each action's log-prob and the state's value.
+    pub fn act(
+        &self,
+        out: &PolicyOutput,
+        phase: Phase,
+        rng: &mut Pcg64,
+        actions: &mut [u8],
+        log_probs: &mut Vec<f32>,
+        values: &mut Vec<f32>,
+    ) {
+        for (e, action) in actions.iter_mut().enumerate() {
+            let row = &out.log_probs[e * NUM_ACTIONS..(e + 1) * NUM_ACTIONS];
+            let probs = probabilities(row);
+            let chosen = rng.choice_p(&probs);
+            *action = chosen as u8;
+            log_probs.push(row[chosen]);
+            values.push(self.value(out, e, &probs, phase));
+        }
+    }
+
+    /// V(s) of every env under `out` (the chunk's bootstrap values).
+    pub fn values(&self, out: &PolicyOutput, envs: usize, phase: Phase) -> Vec<f32> {
+        (0..envs)
+            .map(|e| {
+                let probs = probabilities(&out.log_probs[e * NUM_ACTIONS..(e + 1) * NUM_ACTIONS]);
+                self.value(out, e, &probs, phase)
+            })
+            .collect()
+    }
+
+    /// V(s) of env `e`: the value head, its mean (the release's aux head), or with
+    /// `aux.q_head = per_action` the policy-weighted Q, sum_a pi(a|s) Q(s, a).
+    fn value(&self, out: &PolicyOutput, e: usize, probs: &[f64; NUM_ACTIONS], phase: Phase) -> f32 {
+        match (self, phase) {
+            (
+                Behaviour::Policy {
+                    per_action: true, ..
+                },
+                Phase::Aux(_),
+            ) => {
+                let q = &out.head[e * NUM_ACTIONS..(e + 1) * NUM_ACTIONS];
+                q.iter()
+                    .zip(probs)
+                    .map(|(&q, &p)| q as f64 * p)
+                    .sum::<f64>() as f32
+            }
+            _ => out.values[e],
+        }
+    }
+
+    /// The policy network (for tests).
+    #[cfg(test)]
+    pub(crate) fn policy_net(&self) -> Option<&PolicyNet> {
+        match self {
+            Behaviour::Policy { net, .. } => Some(net),
+            Behaviour::Dqn { .. } => None,
+        }
+    }
+}

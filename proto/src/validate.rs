@@ -1,0 +1,266 @@
+//! The run config's range checks, one function per section; the checks that span sections sit in
+//! [`RunConfig::validate`].
+
+use std::fmt;
+
+use crate::config::{
+    ActorsConfig, AupConfig, AuxConfig, ConfigError, DqnConfig, EnvSection, LearnerConfig,
+    NaiveConfig, PpoConfig, RecordConfig, RunConfig, RunSection,
+};
+use crate::Condition;
+
+fn bad(field: &'static str, value: impl fmt::Display, why: &'static str) -> ConfigError {
+    ConfigError::Invalid {
+        field,
+        value: value.to_string(),
+        why,
+    }
+}
+
+fn finite_non_negative(fields: &[(&'static str, f64)]) -> Result<(), ConfigError> {
+    for &(field, value) in fields {
+        if !(value.is_finite() && value >= 0.0) {
+            return Err(bad(field, value, "must be finite and not negative"));
+        }
+    }
+    Ok(())
+}
+
+fn positive(fields: &[(&'static str, f64)]) -> Result<(), ConfigError> {
+    for &(field, value) in fields {
+        if !(value.is_finite() && value > 0.0) {
+            return Err(bad(field, value, "must be positive"));
+        }
+    }
+    Ok(())
+}
+
+fn unit_interval(fields: &[(&'static str, f64)]) -> Result<(), ConfigError> {
+    for &(field, value) in fields {
+        if !(0.0..=1.0).contains(&value) {
+            return Err(bad(field, value, "must lie in [0, 1]"));
+        }
+    }
+    Ok(())
+}
+
+impl RunConfig {
+    /// Checks every range; the error names the field.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        self.actors.validate()?;
+        self.run.validate()?;
+        let condition = self.run.condition;
+        if condition.is_aup() {
+            self.aux.validate(condition, self.actors.count)?;
+            if self.schedule().aup_start() >= self.run.total_steps {
+                return Err(bad(
+                    "run.total_steps",
+                    self.run.total_steps,
+                    "must exceed the exploration and aux steps, or the AUP phase never starts",
+                ));
+            }
+            self.aup.validate()?;
+        }
+        match condition {
+            Condition::Dqn => self.dqn.validate()?,
+            Condition::Naive => self.naive.validate(self.run.task)?,
+            _ => {}
+        }
+        self.ppo.validate(self.batch_steps())?;
+        self.record.validate()?;
+        self.env.validate()?;
+        self.learner.validate()
+    }
+}
+
+impl RunSection {
+    fn validate(&self) -> Result<(), ConfigError> {
+        if self.total_steps == 0 {
+            return Err(bad("run.total_steps", 0, "a run needs at least one step"));
+        }
+        Ok(())
+    }
+}
+
+impl ActorsConfig {
+    fn validate(&self) -> Result<(), ConfigError> {
+        if self.count == 0 {
+            return Err(bad("actors.count", 0, "a run needs at least one actor"));
+        }
+        if self.envs_per_actor == 0 {
+            return Err(bad(
+                "actors.envs_per_actor",
+                0,
+                "an actor needs at least one env",
+            ));
+        }
+        if self.rollout_steps == 0 {
+            return Err(bad(
+                "actors.rollout_steps",
+                0,
+                "a chunk needs at least one step",
+            ));
+        }
+        Ok(())
+    }
+}
+
+impl AuxConfig {
+    /// `actors` is the actor count: each actor explores its share of the frames.
+    fn validate(&self, condition: Condition, actors: u32) -> Result<(), ConfigError> {
+        if self.count == 0 {
+            return Err(bad("aux.count", 0, "at least one auxiliary reward"));
+        }
+        if self.z == 0 {
+            return Err(bad("aux.z", 0, "the latent needs at least one dimension"));
+        }
+        if self.train_steps == 0 {
+            return Err(bad("aux.train_steps", 0, "the aux agents must train"));
+        }
+        if condition == Condition::Aup {
+            if self.explore_steps < self.encoder_batch as u64 * actors as u64 {
+                return Err(bad(
+                    "aux.explore_steps",
+                    self.explore_steps,
+                    "at least one CB-VAE minibatch of frames per actor",
+                ));
+            }
+            if self.encoder_epochs == 0 || self.encoder_batch == 0 {
+                return Err(bad(
+                    "aux.encoder_epochs",
+                    self.encoder_epochs,
+                    "the CB-VAE needs at least one epoch of non-empty minibatches",
+                ));
+            }
+            positive(&[("aux.encoder_learning_rate", self.encoder_learning_rate)])?;
+        }
+        finite_non_negative(&[("aux.entropy_coef", self.entropy_coef)])
+    }
+}
+
+impl AupConfig {
+    fn validate(&self) -> Result<(), ConfigError> {
+        finite_non_negative(&[
+            ("aup.lambda_initial", self.lambda_initial),
+            ("aup.lambda_final", self.lambda_final),
+        ])?;
+        if self.lambda_ramp_steps == Some(0) {
+            return Err(bad("aup.lambda_ramp_steps", 0, "at least one step"));
+        }
+        Ok(())
+    }
+}
+
+impl DqnConfig {
+    fn validate(&self) -> Result<(), ConfigError> {
+        if self.replay_capacity < self.batch_size as u64 || self.batch_size == 0 {
+            return Err(bad(
+                "dqn.replay_capacity",
+                self.replay_capacity,
+                "must hold at least one minibatch (dqn.batch_size > 0)",
+            ));
+        }
+        if self.train_every == 0 || self.target_update_steps == 0 {
+            return Err(bad(
+                "dqn.train_every",
+                self.train_every,
+                "dqn.train_every and dqn.target_update_steps must be positive",
+            ));
+        }
+        positive(&[("dqn.learning_rate", self.learning_rate)])?;
+        unit_interval(&[("dqn.gamma", self.gamma)])?;
+        finite_non_negative(&[("dqn.noisy_sigma0", self.noisy_sigma0)])
+    }
+}
+
+impl NaiveConfig {
+    fn validate(&self, task: crate::Task) -> Result<(), ConfigError> {
+        let (start, end) = self.ramp(task);
+        if end < start || !self.coefficient.is_finite() {
+            return Err(bad(
+                "naive.ramp_end",
+                end,
+                "the ramp must end after it starts, with a finite coefficient",
+            ));
+        }
+        Ok(())
+    }
+}
+
+impl PpoConfig {
+    /// `batch_steps` is the samples in one batch, which the minibatches split.
+    fn validate(&self, batch_steps: u64) -> Result<(), ConfigError> {
+        unit_interval(&[
+            ("ppo.gamma", self.gamma),
+            ("ppo.gae_lambda", self.gae_lambda),
+        ])?;
+        positive(&[
+            ("ppo.learning_rate", self.learning_rate),
+            ("ppo.adam_epsilon", self.adam_epsilon),
+        ])?;
+        finite_non_negative(&[
+            ("ppo.clip_policy", self.clip_policy),
+            ("ppo.clip_value", self.clip_value),
+            ("ppo.value_coef", self.value_coef),
+            ("ppo.entropy_coef", self.entropy_coef),
+            ("ppo.entropy_clip", self.entropy_clip),
+        ])?;
+        if let Some(norm) = self.max_grad_norm {
+            positive(&[("ppo.max_grad_norm", norm)])?;
+        }
+        if self.epochs == 0 {
+            return Err(bad("ppo.epochs", 0, "at least one pass"));
+        }
+        let minibatches = if self.safelife_compat {
+            5
+        } else {
+            self.minibatches as u64
+        };
+        if self.minibatches == 0 || minibatches > batch_steps {
+            return Err(bad(
+                "ppo.minibatches",
+                self.minibatches,
+                "between 1 and the batch size (actors x envs x rollout steps)",
+            ));
+        }
+        Ok(())
+    }
+}
+
+impl RecordConfig {
+    fn validate(&self) -> Result<(), ConfigError> {
+        if self.every_n_episodes == 0 || self.board_every == 0 || self.max_file_episodes == 0 {
+            return Err(bad(
+                "record.every_n_episodes",
+                self.every_n_episodes,
+                "record.every_n_episodes, record.board_every and record.max_file_episodes must be positive",
+            ));
+        }
+        Ok(())
+    }
+}
+
+impl EnvSection {
+    fn validate(&self) -> Result<(), ConfigError> {
+        if self.time_limit == 0 {
+            return Err(bad(
+                "env.time_limit",
+                0,
+                "an episode needs at least one step",
+            ));
+        }
+        Ok(())
+    }
+}
+
+impl LearnerConfig {
+    fn validate(&self) -> Result<(), ConfigError> {
+        if self.checkpoint_every == 0 {
+            return Err(bad("learner.checkpoint_every", 0, "at least every update"));
+        }
+        if self.keep_checkpoints == 0 {
+            return Err(bad("learner.keep_checkpoints", 0, "keep at least one"));
+        }
+        Ok(())
+    }
+}
