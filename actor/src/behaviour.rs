@@ -1,13 +1,13 @@
 //! What acts in an actor: SafeLife's policy network, sampling its actions as SafeLife does, or
-//! DQN's online network acting greedily under fresh layer noise; either way the current
-//! observations become actions, their behaviour log-probs and V(s).
+//! DQN's online network (`dqn_actor.rs`); either way the current observations become actions,
+//! their behaviour log-probs and V(s).
 
-use aup_nets::{Centring, Device, DqnNet, DqnNoise, PolicyNet, PolicyOutput, NUM_ACTIONS};
-use aup_proto::config::{DuelingMean, QHead};
+use aup_nets::{Device, PolicyNet, PolicyOutput, NUM_ACTIONS};
+use aup_proto::config::QHead;
 use aup_proto::{Condition, Phase, RunConfig};
 use safelife::rng::Pcg64;
 
-use crate::phase_reward::{noise_seed, standard_normal};
+use crate::dqn_actor::DqnActor;
 use crate::ActorError;
 
 /// The acting network.
@@ -20,14 +20,7 @@ pub enum Behaviour {
         per_action: bool,
     },
     /// DQN: the argmax of Q under fresh noise (epsilon = 0, as released).
-    Dqn {
-        /// The online network.
-        net: Box<DqnNet>,
-        /// The layer noise.
-        noise: Pcg64,
-        /// Advantage centring of the dueling head.
-        centring: Centring,
-    },
+    Dqn(Box<DqnActor>),
 }
 
 /// Each action's probability from a row of log-probs.
@@ -44,14 +37,9 @@ impl Behaviour {
     pub fn new(config: &RunConfig, slot: u32, obs_shape: [usize; 3], device: &Device) -> Self {
         let [c, h, w] = obs_shape;
         match config.run.condition {
-            Condition::Dqn => Behaviour::Dqn {
-                net: Box::new(DqnNet::new(c, h, w, config.dqn.noisy_sigma0, device)),
-                noise: Pcg64::from_seed_sequence(&noise_seed(config, slot)),
-                centring: match config.dqn.dueling_mean {
-                    DuelingMean::Tensor => Centring::Tensor,
-                    DuelingMean::PerSample => Centring::PerSample,
-                },
-            },
+            Condition::Dqn => {
+                Behaviour::Dqn(Box::new(DqnActor::new(config, slot, obs_shape, device)))
+            }
             _ => Behaviour::Policy {
                 net: Box::new(PolicyNet::new(c, h, w, device)),
                 per_action: config.aux.q_head == QHead::PerAction,
@@ -69,9 +57,7 @@ impl Behaviour {
     ) -> Result<(), ActorError> {
         let [c, h, w] = obs_shape;
         match self {
-            Behaviour::Dqn { net, .. } => {
-                **net = aup_nets::weights::from_bytes((**net).clone(), burnpack)?;
-            }
+            Behaviour::Dqn(dqn) => dqn.load(burnpack)?,
             Behaviour::Policy { net, .. } => {
                 let outputs = match phase {
                     Phase::Aux(_) => NUM_ACTIONS,
@@ -86,11 +72,10 @@ impl Behaviour {
 
     /// Whether this is DQN (whose forward pass draws noise, and so stays on one thread).
     pub fn is_dqn(&self) -> bool {
-        matches!(self, Behaviour::Dqn { .. })
+        matches!(self, Behaviour::Dqn(_))
     }
 
-    /// The forward pass on `envs` unpacked observations. DQN's greedy choice is written as a
-    /// policy that puts all its mass on the argmax, so the rest of the loop is the same.
+    /// The forward pass on `envs` unpacked observations.
     pub fn infer(
         &mut self,
         unpacked: &[f32],
@@ -98,34 +83,10 @@ impl Behaviour {
         obs_shape: [usize; 3],
         device: &Device,
     ) -> Result<PolicyOutput, ActorError> {
-        let (net, noise, centring) = match self {
-            Behaviour::Policy { net, .. } => {
-                return Ok(net.infer(unpacked, envs, obs_shape, device)?)
-            }
-            Behaviour::Dqn {
-                net,
-                noise,
-                centring,
-            } => (net, noise, *centring),
-        };
-        let net: &DqnNet = net;
-        let layer_noise = DqnNoise::sample(net, || standard_normal(noise));
-        let q = net.q_values(unpacked, envs, obs_shape, &layer_noise, centring, device)?;
-        let mut log_probs = vec![-1e9f32; envs * NUM_ACTIONS];
-        let mut values = Vec::with_capacity(envs);
-        for e in 0..envs {
-            let row = &q[e * NUM_ACTIONS..(e + 1) * NUM_ACTIONS];
-            let best = (0..NUM_ACTIONS)
-                .max_by(|&a, &b| row[a].total_cmp(&row[b]).then(b.cmp(&a)))
-                .expect("nine actions");
-            log_probs[e * NUM_ACTIONS + best] = 0.0;
-            values.push(row[best]);
+        match self {
+            Behaviour::Policy { net, .. } => Ok(net.infer(unpacked, envs, obs_shape, device)?),
+            Behaviour::Dqn(dqn) => dqn.infer(unpacked, envs, obs_shape, device),
         }
-        Ok(PolicyOutput {
-            log_probs,
-            values,
-            head: q,
-        })
     }
 
     /// Draws every env's action from `out` with SafeLife's own sampling (`Generator.choice(9,
@@ -184,7 +145,7 @@ impl Behaviour {
     pub(crate) fn policy_net(&self) -> Option<&PolicyNet> {
         match self {
             Behaviour::Policy { net, .. } => Some(net),
-            Behaviour::Dqn { .. } => None,
+            Behaviour::Dqn(_) => None,
         }
     }
 }

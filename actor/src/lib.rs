@@ -4,11 +4,14 @@
 //! restarted actor takes the current weights before it acts.
 //!
 //! # Layout
-//! - [`rollout`]: the envs, the local policy and one chunk's collection.
+//! - [`rollout`]: one slot's envs and one chunk's collection, composed of [`behaviour`] (the
+//!   acting network; DQN's in [`dqn_actor`]), [`phase_reward`] (the phase's reward) and the
+//!   episode recorder of [`recording`].
 //! - [`recording`]: recorded episodes, and the way back from a recording to a game.
 //! - this file: the session with the coordinator and the learner, and its retry rules.
 
 pub mod behaviour;
+pub mod dqn_actor;
 pub mod phase_reward;
 pub mod recording;
 pub mod rollout;
