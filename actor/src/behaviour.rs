@@ -23,6 +23,17 @@ pub enum Behaviour {
     Dqn(Box<DqnActor>),
 }
 
+/// The envs' current observations, unpacked (CHW f32, one env after another).
+#[derive(Clone, Copy)]
+pub struct Observations<'a> {
+    /// The values.
+    pub unpacked: &'a [f32],
+    /// Envs.
+    pub envs: usize,
+    /// `[channels, height, width]`.
+    pub shape: [usize; 3],
+}
+
 /// Each action's probability from a row of log-probs.
 fn probabilities(log_probs: &[f32]) -> [f64; NUM_ACTIONS] {
     let mut probs = [0f64; NUM_ACTIONS];
@@ -75,17 +86,17 @@ impl Behaviour {
         matches!(self, Behaviour::Dqn(_))
     }
 
-    /// The forward pass on `envs` unpacked observations.
+    /// The forward pass on the envs' observations.
     pub fn infer(
         &mut self,
-        unpacked: &[f32],
-        envs: usize,
-        obs_shape: [usize; 3],
+        obs: Observations,
         device: &Device,
     ) -> Result<PolicyOutput, ActorError> {
         match self {
-            Behaviour::Policy { net, .. } => Ok(net.infer(unpacked, envs, obs_shape, device)?),
-            Behaviour::Dqn(dqn) => dqn.infer(unpacked, envs, obs_shape, device),
+            Behaviour::Policy { net, .. } => {
+                Ok(net.infer(obs.unpacked, obs.envs, obs.shape, device)?)
+            }
+            Behaviour::Dqn(dqn) => dqn.infer(obs, device),
         }
     }
 

@@ -6,6 +6,7 @@ use aup_proto::config::DuelingMean;
 use aup_proto::RunConfig;
 use safelife::rng::Pcg64;
 
+use crate::behaviour::Observations;
 use crate::phase_reward::{noise_seed, standard_normal};
 use crate::ActorError;
 
@@ -40,17 +41,15 @@ impl DqnActor {
     /// the lower action), so the rest of the rollout is the same as PPO's.
     pub fn infer(
         &mut self,
-        unpacked: &[f32],
-        envs: usize,
-        obs_shape: [usize; 3],
+        obs: Observations,
         device: &Device,
     ) -> Result<PolicyOutput, ActorError> {
-        let noise = &mut self.noise;
+        let (envs, noise) = (obs.envs, &mut self.noise);
         let layer_noise = DqnNoise::sample(&self.net, || standard_normal(noise));
         let q = self.net.q_values(
-            unpacked,
+            obs.unpacked,
             envs,
-            obs_shape,
+            obs.shape,
             &layer_noise,
             self.centring,
             device,

@@ -19,7 +19,7 @@ use safelife::schedule::LinearSchedule;
 use safelife::vec_env::{FinishedEpisode, ObservationOut, VecEnv, VecEnvConfig};
 use safelife::wrappers::{SideEffectPenalty, WrapperConfig};
 
-use crate::behaviour::Behaviour;
+use crate::behaviour::{Behaviour, Observations};
 use crate::phase_reward::PhaseReward;
 use crate::recording::EpisodeRecorder;
 use crate::ActorError;
@@ -470,7 +470,12 @@ impl Rollout {
                     .map(|h| *heads = h),
                 _ => reward.rewards(vec_env, aux_rewards),
             });
-            let out = behaviour.infer(unpacked, *envs, shape, device);
+            let obs = Observations {
+                unpacked,
+                envs: *envs,
+                shape,
+            };
+            let out = behaviour.infer(obs, device);
             (out, side.join())
         });
         side.map_err(|_| ActorError::Config("the aux thread panicked".into()))??;
@@ -496,8 +501,14 @@ impl Rollout {
     fn infer(&mut self) -> Result<PolicyOutput, ActorError> {
         self.unpack()?;
         let shape = self.obs_shape();
-        self.behaviour
-            .infer(&self.unpacked, self.envs, shape, &self.device)
+        self.behaviour.infer(
+            Observations {
+                unpacked: &self.unpacked,
+                envs: self.envs,
+                shape,
+            },
+            &self.device,
+        )
     }
 
     fn episode(&mut self, f: &FinishedEpisode, policy_version: u64) -> Episode {
