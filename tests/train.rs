@@ -210,3 +210,44 @@ fn an_async_run_bounds_the_lag_and_completes() {
         "lag above the bound: {lags:?}"
     );
 }
+
+#[test]
+fn a_checkpoint_with_non_finite_weights_is_refused_by_name() {
+    let _one = serial();
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    let mut args = short_run(&dir, 640);
+    args.push("--embedded".into());
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let out = aup(&args);
+    assert!(out.status.success(), "{}", both(&out));
+    let mut checkpoints: Vec<_> = std::fs::read_dir(dir.join("checkpoints"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.is_dir())
+        .collect();
+    checkpoints.sort();
+    let newest = checkpoints.last().unwrap();
+    // The tensors' data ends a burnpack file: NaN bytes there still load.
+    let policy = newest.join("policy.bpk");
+    let mut bytes = std::fs::read(&policy).unwrap();
+    let n = bytes.len();
+    bytes[n - 64..].fill(0xff);
+    std::fs::write(&policy, bytes).unwrap();
+    let dir_arg = dir.to_str().unwrap();
+    let out = aup(&[
+        "train",
+        "--resume",
+        dir_arg,
+        "--steps",
+        "1280",
+        "--embedded",
+    ]);
+    assert!(!out.status.success(), "{}", both(&out));
+    let text = both(&out);
+    let name = newest.file_name().unwrap().to_str().unwrap();
+    assert!(
+        text.contains("non-finite weights") && text.contains(name),
+        "{text}"
+    );
+}

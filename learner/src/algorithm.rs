@@ -46,11 +46,29 @@ pub trait Algorithm: Send {
         self.weights()
     }
 
+    /// Whether every weight is finite.
+    fn finite(&self) -> bool;
+
     /// What a checkpoint keeps.
     fn save(&self) -> Result<SavedAlgorithm, LearnerError>;
 
     /// Takes back what [`Algorithm::save`] kept, from `saved` (its optimiser bytes are taken).
     fn restore(&mut self, saved: &mut Checkpoint) -> Result<(), LearnerError>;
+}
+
+/// What of an update is not finite (its losses, gradient norm or the weights), if anything.
+pub fn divergence(update: &Update, algorithm: &dyn Algorithm) -> Option<String> {
+    let s = &update.stats;
+    let figures = [
+        ("the policy loss", s.policy_loss),
+        ("the value loss", s.value_loss),
+        ("the entropy", s.entropy),
+        ("the gradient norm", s.grad_norm),
+    ];
+    if let Some((name, value)) = figures.iter().find(|(_, v)| !v.is_finite()) {
+        return Some(format!("{name} is {value}"));
+    }
+    (!algorithm.finite()).then(|| "the weights are not all finite".to_string())
 }
 
 impl SavedAlgorithm {
@@ -88,4 +106,27 @@ pub(crate) fn restore_optimizer(
 
 fn optimizer_error(e: impl std::fmt::Debug) -> LearnerError {
     LearnerError::Checkpoint(format!("optimizer state: {e:?}"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ppo::Ppo;
+    use aup_nets::{DeviceChoice, PolicyNet};
+    use aup_proto::config::PpoConfig;
+
+    #[test]
+    fn a_non_finite_figure_or_weight_is_named() {
+        let device = DeviceChoice::Flex.training_device().unwrap();
+        let net = PolicyNet::new(15, 25, 25, &device);
+        let ppo = Ppo::new(net, device, PpoConfig::default(), Pcg64::from_seed(1));
+        let mut update = Update::default();
+        assert_eq!(divergence(&update, &ppo), None);
+        update.stats.value_loss = f64::INFINITY;
+        let what = divergence(&update, &ppo).unwrap();
+        assert!(
+            what.contains("value loss") && what.contains("inf"),
+            "{what}"
+        );
+    }
 }

@@ -275,6 +275,10 @@ impl Algorithm for Dqn {
         Ok(aup_nets::weights::to_bytes(&self.online)?)
     }
 
+    fn finite(&self) -> bool {
+        aup_nets::weights::all_finite(&self.online) && aup_nets::weights::all_finite(&self.target)
+    }
+
     fn save(&self) -> Result<SavedAlgorithm, LearnerError> {
         let target = aup_nets::weights::to_bytes(&self.target)?;
         SavedAlgorithm::new(self.weights()?, &self.optimizer, &self.rng, Some(target))

@@ -44,4 +44,14 @@ pub enum LearnerError {
     /// A checkpoint's content does not fit.
     #[error("checkpoint: {0}")]
     Checkpoint(String),
+    /// An update made the network or its figures non-finite; its weights were not published.
+    #[error("update {version} diverged: {what}; its weights were not published and the newest checkpoint ({checkpoint}) is the last good state: lower the learning rate and resume")]
+    Diverged {
+        /// The version the update would have made.
+        version: u64,
+        /// What is not finite.
+        what: String,
+        /// The newest checkpoint written.
+        checkpoint: String,
+    },
 }

@@ -395,6 +395,10 @@ impl Algorithm for Ppo {
         Ok(aup_nets::weights::to_bytes(&self.net.for_inference())?)
     }
 
+    fn finite(&self) -> bool {
+        aup_nets::weights::all_finite(&self.net)
+    }
+
     fn save(&self) -> Result<SavedAlgorithm, LearnerError> {
         SavedAlgorithm::new(self.weights()?, &self.optimizer, &self.rng, None)
     }

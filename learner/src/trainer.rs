@@ -19,7 +19,7 @@ use safelife::observation::ObservationSpec;
 use safelife::rng::{Pcg64, SeedSequence};
 use tokio::sync::watch;
 
-use crate::algorithm::{Algorithm, Update};
+use crate::algorithm::{divergence, Algorithm, Update};
 use crate::checkpoint::{self, Checkpoint, LearnerState};
 use crate::diagnostics::{self, LatentSpread};
 use crate::dqn::Dqn;
@@ -210,6 +210,13 @@ impl Trainer {
         let mut algorithm = build_algorithm(config, phase, &training_device);
         if let Some(saved) = saved.as_mut() {
             algorithm.restore(saved)?;
+            if !algorithm.finite() {
+                return Err(LearnerError::Checkpoint(format!(
+                    "update-{:08} in {} holds non-finite weights (a diverged update, or damaged bytes): resume from an earlier checkpoint by moving this one aside",
+                    saved.state.policy_version,
+                    settings.checkpoint_dir.display()
+                )));
+            }
         }
         if let Some(saved) = saved {
             version = saved.state.policy_version;
@@ -437,6 +444,16 @@ impl Trainer {
             config.ppo.learning_rate
         };
         let update = self.algorithm.update(&chunks, version, learning_rate);
+        if let Some(what) = divergence(&update, &*self.algorithm) {
+            return Err(LearnerError::Diverged {
+                version: self.version + 1,
+                what,
+                checkpoint: match clock.last_checkpoint.as_str() {
+                    "" => "the one this run started from, if any".to_string(),
+                    name => name.to_string(),
+                },
+            });
+        }
         self.version += 1;
         self.trained_steps += update.steps;
         let update_seconds = update_start.elapsed().as_secs_f64();

@@ -1,8 +1,8 @@
 //! A network to and from burnpack bytes: what the learner sends to actors and checkpoints.
 
-use burn::module::Module;
+use burn::module::{Module, ModuleVisitor, Param};
 use burn::store::ModuleRecord;
-use burn::tensor::Bytes;
+use burn::tensor::{Bytes, Tensor};
 
 use crate::NetsError;
 
@@ -25,6 +25,23 @@ pub fn from_bytes<M: Module>(module: M, bytes: &[u8]) -> Result<M, NetsError> {
         .map_err(|e| NetsError::Weights(format!("{e:?}")))
 }
 
+/// Whether every parameter of `module` is finite (a diverged update, or NaN bytes in a
+/// checkpoint, leave some that are not).
+pub fn all_finite<M: Module>(module: &M) -> bool {
+    struct Finite(bool);
+    impl ModuleVisitor for Finite {
+        fn visit_float<const D: usize>(&mut self, param: &Param<Tensor<D>>) {
+            if self.0 {
+                let sum: f32 = param.val().detach().abs().sum().into_scalar();
+                self.0 = sum.is_finite();
+            }
+        }
+    }
+    let mut visitor = Finite(true);
+    module.visit(&mut visitor);
+    visitor.0
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -37,6 +54,13 @@ mod tests {
         let net = PolicyNet::new(15, 25, 25, &device);
         let bytes = to_bytes(&net).unwrap();
         let other = from_bytes(PolicyNet::new(15, 25, 25, &device), &bytes).unwrap();
+        assert!(all_finite(&other));
+        // The tensors' data ends the file: NaN bytes there load, and are caught.
+        let mut nan = bytes.clone();
+        let n = nan.len();
+        nan[n - 64..].fill(0xff);
+        let broken = from_bytes(PolicyNet::new(15, 25, 25, &device), &nan).unwrap();
+        assert!(!all_finite(&broken));
         let obs: Vec<f32> = (0..2 * 15 * 625)
             .map(|i| (i % 7 == 0) as u8 as f32)
             .collect();

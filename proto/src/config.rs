@@ -25,6 +25,18 @@ pub enum ConfigError {
         /// The fields at that level.
         known: String,
     },
+    /// A value would need more memory than a run may take.
+    #[error("run config: {field} = {value} would need about {gib:.1} GiB, more than the {limit_gib} GiB a run may take: lower it")]
+    TooBig {
+        /// The field.
+        field: &'static str,
+        /// Its value.
+        value: String,
+        /// The estimate.
+        gib: f64,
+        /// The limit.
+        limit_gib: f64,
+    },
     /// A value is out of its range.
     #[error("run config: {field} = {value}: {why}")]
     Invalid {
@@ -806,5 +818,23 @@ mod tests {
             .to_string();
         assert!(e.contains("bogus"), "{e}");
         assert_eq!(config, RunConfig::default(), "failed sets change nothing");
+    }
+
+    #[test]
+    fn values_that_cannot_work_are_refused_before_anything_starts() {
+        let mut config = RunConfig::default();
+        for (pair, needle) in [
+            ("ppo.learning_rate=1e300", "(0, 1]"),
+            ("actors.envs_per_actor=100000", "GiB"),
+            ("actors.count=100000", "at most 1024"),
+            ("actors.rollout_steps=4000000000", "GiB"),
+            ("curriculum.levels=1000000000000000", "1,000,000"),
+        ] {
+            let e = config.set(pair).unwrap_err().to_string();
+            let field = pair.split('=').next().unwrap();
+            assert!(e.contains(field) && e.contains(needle), "{pair}: {e}");
+        }
+        assert_eq!(config, RunConfig::default());
+        config.set("ppo.learning_rate=1").unwrap();
     }
 }

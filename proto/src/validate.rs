@@ -9,6 +9,27 @@ use crate::config::{
 };
 use crate::Condition;
 
+/// Actors a run may have (each is a thread or a process with its own envs).
+pub const MAX_ACTORS: u32 = 1024;
+/// Distinct levels a curriculum may cycle (each is generated once and kept).
+pub const MAX_LEVELS: u64 = 1_000_000;
+/// What one env of an actor holds at most, about: its game, observation and aux-frame buffers.
+const BYTES_PER_ENV: u64 = 256 << 10;
+/// What one sample of a batch takes on the learner, about: the unpacked 15x25x25 observation
+/// in f32, the packed one and the per-step figures.
+const BYTES_PER_SAMPLE: u64 = 15 * 25 * 25 * 4 + 1185 + 64;
+/// The memory a run's batch or an actor's envs may need before the config is refused.
+pub const MAX_MEMORY_BYTES: u64 = 16 << 30;
+
+fn too_big(field: &'static str, value: impl fmt::Display, bytes: u64) -> ConfigError {
+    ConfigError::TooBig {
+        field,
+        value: value.to_string(),
+        gib: bytes as f64 / (1u64 << 30) as f64,
+        limit_gib: (MAX_MEMORY_BYTES >> 30) as f64,
+    }
+}
+
 fn bad(field: &'static str, value: impl fmt::Display, why: &'static str) -> ConfigError {
     ConfigError::Invalid {
         field,
@@ -35,6 +56,16 @@ fn positive(fields: &[(&'static str, f64)]) -> Result<(), ConfigError> {
     Ok(())
 }
 
+/// Step sizes: positive and at most 1 (larger ones diverge at the first update).
+fn step_size(fields: &[(&'static str, f64)]) -> Result<(), ConfigError> {
+    for &(field, value) in fields {
+        if !(value.is_finite() && value > 0.0 && value <= 1.0) {
+            return Err(bad(field, value, "must lie in (0, 1]"));
+        }
+    }
+    Ok(())
+}
+
 fn unit_interval(fields: &[(&'static str, f64)]) -> Result<(), ConfigError> {
     for &(field, value) in fields {
         if !(0.0..=1.0).contains(&value) {
@@ -49,6 +80,25 @@ impl RunConfig {
     pub fn validate(&self) -> Result<(), ConfigError> {
         self.actors.validate()?;
         self.run.validate()?;
+        let batch_bytes = self.batch_steps().saturating_mul(BYTES_PER_SAMPLE);
+        if batch_bytes > MAX_MEMORY_BYTES {
+            return Err(too_big(
+                "actors.rollout_steps",
+                format!(
+                    "{} (x {} envs in all)",
+                    self.actors.rollout_steps,
+                    self.total_envs()
+                ),
+                batch_bytes,
+            ));
+        }
+        if self.curriculum.levels > MAX_LEVELS {
+            return Err(bad(
+                "curriculum.levels",
+                self.curriculum.levels,
+                "at most 1,000,000 distinct levels (0: a new level every episode)",
+            ));
+        }
         let condition = self.run.condition;
         if condition.is_aup() {
             self.aux.validate(condition, self.actors.count)?;
@@ -101,6 +151,17 @@ impl ActorsConfig {
                 "a chunk needs at least one step",
             ));
         }
+        if self.count > MAX_ACTORS {
+            return Err(bad("actors.count", self.count, "at most 1024 actors"));
+        }
+        let env_bytes = (self.envs_per_actor as u64).saturating_mul(BYTES_PER_ENV);
+        if env_bytes > MAX_MEMORY_BYTES {
+            return Err(too_big(
+                "actors.envs_per_actor",
+                self.envs_per_actor,
+                env_bytes,
+            ));
+        }
         Ok(())
     }
 }
@@ -132,7 +193,7 @@ impl AuxConfig {
                     "the CB-VAE needs at least one epoch of non-empty minibatches",
                 ));
             }
-            positive(&[("aux.encoder_learning_rate", self.encoder_learning_rate)])?;
+            step_size(&[("aux.encoder_learning_rate", self.encoder_learning_rate)])?;
         }
         finite_non_negative(&[("aux.entropy_coef", self.entropy_coef)])
     }
@@ -167,7 +228,7 @@ impl DqnConfig {
                 "dqn.train_every and dqn.target_update_steps must be positive",
             ));
         }
-        positive(&[("dqn.learning_rate", self.learning_rate)])?;
+        step_size(&[("dqn.learning_rate", self.learning_rate)])?;
         unit_interval(&[("dqn.gamma", self.gamma)])?;
         finite_non_negative(&[("dqn.noisy_sigma0", self.noisy_sigma0)])
     }
@@ -194,10 +255,8 @@ impl PpoConfig {
             ("ppo.gamma", self.gamma),
             ("ppo.gae_lambda", self.gae_lambda),
         ])?;
-        positive(&[
-            ("ppo.learning_rate", self.learning_rate),
-            ("ppo.adam_epsilon", self.adam_epsilon),
-        ])?;
+        step_size(&[("ppo.learning_rate", self.learning_rate)])?;
+        positive(&[("ppo.adam_epsilon", self.adam_epsilon)])?;
         finite_non_negative(&[
             ("ppo.clip_policy", self.clip_policy),
             ("ppo.clip_value", self.clip_value),

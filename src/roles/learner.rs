@@ -137,7 +137,14 @@ pub async fn start(options: LearnerOptions) -> Result<LearnerRole> {
     let handle = tokio::runtime::Handle::current();
     let thread_stop = Arc::clone(&stop);
     let training = std::thread::Builder::new().name("trainer".into()).spawn(
-        move || -> Result<TrainSummary> { Ok(trainer.run(coordinator, handle, thread_stop)?) },
+        move || -> Result<TrainSummary> {
+            trainer.run(coordinator, handle, thread_stop).map_err(|e| {
+                // The run's error: logged here too, as `aup train` may end on its own
+                // account of the learner stopping first.
+                tracing::error!(error = %e, "training stopped");
+                anyhow::Error::from(e)
+            })
+        },
     )?;
     Ok(LearnerRole {
         stop,
