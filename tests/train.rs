@@ -2,7 +2,8 @@
 //! loopback; the same embedded; a seed's reproducibility; resume; config errors.
 
 use crate::util::{
-    aup, both, check_run, column, read_csv, run_json, serial, short_run, Background, Expect,
+    aup, both, check_run, column, newest_checkpoint, read_csv, resume_embedded, run_json, serial,
+    short_run, Background, Expect,
 };
 
 #[test]
@@ -218,31 +219,16 @@ fn a_checkpoint_with_non_finite_weights_is_refused_by_name() {
     let dir = tmp.path().join("run");
     let mut args = short_run(&dir, 640);
     args.push("--embedded".into());
-    let args: Vec<&str> = args.iter().map(String::as_str).collect();
-    let out = aup(&args);
+    let out = aup(&args.iter().map(String::as_str).collect::<Vec<_>>());
     assert!(out.status.success(), "{}", both(&out));
-    let mut checkpoints: Vec<_> = std::fs::read_dir(dir.join("checkpoints"))
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.is_dir())
-        .collect();
-    checkpoints.sort();
-    let newest = checkpoints.last().unwrap();
+    let newest = newest_checkpoint(&dir);
     // The tensors' data ends a burnpack file: NaN bytes there still load.
     let policy = newest.join("policy.bpk");
     let mut bytes = std::fs::read(&policy).unwrap();
     let n = bytes.len();
     bytes[n - 64..].fill(0xff);
     std::fs::write(&policy, bytes).unwrap();
-    let dir_arg = dir.to_str().unwrap();
-    let out = aup(&[
-        "train",
-        "--resume",
-        dir_arg,
-        "--steps",
-        "1280",
-        "--embedded",
-    ]);
+    let out = resume_embedded(&dir, 1280);
     assert!(!out.status.success(), "{}", both(&out));
     let text = both(&out);
     let name = newest.file_name().unwrap().to_str().unwrap();

@@ -70,6 +70,30 @@ pub fn short_run(out: &Path, steps: u64) -> Vec<String> {
     .collect()
 }
 
+/// `aup train --resume DIR --steps STEPS --embedded`.
+pub fn resume_embedded(dir: &Path, steps: u64) -> Output {
+    let steps = steps.to_string();
+    aup(&[
+        "train",
+        "--resume",
+        dir.to_str().unwrap(),
+        "--steps",
+        &steps,
+        "--embedded",
+    ])
+}
+
+/// The newest checkpoint directory of the run in `dir`.
+pub fn newest_checkpoint(dir: &Path) -> std::path::PathBuf {
+    let mut checkpoints: Vec<_> = std::fs::read_dir(dir.join("checkpoints"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.is_dir())
+        .collect();
+    checkpoints.sort();
+    checkpoints.pop().expect("a checkpoint")
+}
+
 /// A short run started in the background, with its directory and log.
 pub struct Background {
     /// Holds the run directory.
