@@ -431,18 +431,22 @@ impl Trainer {
 
     /// A training phase: one update on the next full batch, its checkpoint and its report.
     fn update(&mut self, link: &Link, clock: &mut Clock) -> Result<Step, LearnerError> {
-        let config = self.settings.config.clone();
+        let (ppo, total_steps) = (
+            &self.settings.config.ppo,
+            self.settings.config.run.total_steps,
+        );
+        let checkpoint_every = self.settings.config.learner.checkpoint_every;
+        let learning_rate = if ppo.anneal_lr {
+            let left = 1.0 - self.trained_steps as f64 / total_steps as f64;
+            ppo.learning_rate * left.max(0.0)
+        } else {
+            ppo.learning_rate
+        };
         let Some((chunks, version)) = self.intake.take_batch(Duration::from_millis(200)) else {
             return Ok(Step::Waiting);
         };
         tracing::debug!(version, chunks = chunks.len(), "batch complete");
         let update_start = Instant::now();
-        let learning_rate = if config.ppo.anneal_lr {
-            let left = 1.0 - self.trained_steps as f64 / config.run.total_steps as f64;
-            config.ppo.learning_rate * left.max(0.0)
-        } else {
-            config.ppo.learning_rate
-        };
         let update = self.algorithm.update(&chunks, version, learning_rate);
         if let Some(what) = divergence(&update, &*self.algorithm) {
             return Err(LearnerError::Diverged {
@@ -461,7 +465,7 @@ impl Trainer {
         let interval_seconds = clock.last_update.elapsed().as_secs_f64();
         clock.last_update = Instant::now();
         self.intake.advance(self.version);
-        let done = self.trained_steps >= config.run.total_steps;
+        let done = self.trained_steps >= total_steps;
         // The coordinator's answer is a pure function of the counters (the same schedule):
         // when it cannot end the run or change the phase, the weights go out now, and the
         // report, the checkpoint and the logs overlap the actors' next rollout instead of
@@ -474,14 +478,13 @@ impl Trainer {
                 self.publish(false)?;
             }
         }
-        let checkpoint_name =
-            if self.version.is_multiple_of(config.learner.checkpoint_every) || done {
-                let name = self.write_checkpoint()?;
-                clock.last_checkpoint = name.clone();
-                name
-            } else {
-                String::new()
-            };
+        let checkpoint_name = if self.version.is_multiple_of(checkpoint_every) || done {
+            let name = self.write_checkpoint()?;
+            clock.last_checkpoint = name.clone();
+            name
+        } else {
+            String::new()
+        };
         self.log_update(&update, interval_seconds, update_seconds);
         let mut metrics = self.metrics(&update, update_seconds, interval_seconds);
         let figures = diagnostics::batch(&chunks);
