@@ -210,6 +210,91 @@ fn altered_and_truncated_recordings_are_caught_and_read_up_to_the_damage() {
     assert!(!both(&out).contains("panicked"));
 }
 
+/// Offsets of the chunk records of an MCAP file (opcode 0x06), walking the record prefixes.
+fn chunk_offsets(bytes: &[u8]) -> Vec<usize> {
+    let mut pos = mcap::MAGIC.len();
+    let mut found = Vec::new();
+    while pos + 9 <= bytes.len() {
+        let len = u64::from_le_bytes(bytes[pos + 1..pos + 9].try_into().unwrap()) as usize;
+        if bytes[pos] == 0x06 {
+            found.push(pos);
+        }
+        pos += 9 + len;
+    }
+    found
+}
+
+#[test]
+fn a_damaged_chunk_costs_only_its_own_episodes_and_an_empty_file_is_empty() {
+    let _one = serial();
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    let files = recorded_run(&dir);
+    let run = dir.to_str().unwrap();
+    let (_, rows) = read_csv(&dir.join("episodes.csv"));
+    let empty = dir.join("recordings/episodes-0009.mcap");
+    std::fs::write(&empty, b"").unwrap();
+    let out = aup(&["replay", run, "--verify"]);
+    assert!(
+        out.status.success() && stdout(&out).contains(&format!("{} passed, 0 failed", rows.len())),
+        "an empty file beside good ones holds nothing: {}",
+        both(&out)
+    );
+    std::fs::remove_file(&empty).unwrap();
+
+    let bytes = std::fs::read(&files[0]).unwrap();
+    let chunks = chunk_offsets(&bytes);
+    assert!(chunks.len() >= 10, "{} chunks", chunks.len());
+    let listed = |file: &Path| {
+        let out = aup(&["replay", file.to_str().unwrap(), "--list"]);
+        let ids: Vec<String> = stdout(&out)
+            .lines()
+            .skip(2)
+            .filter(|l| l.contains('/'))
+            .map(|l| l.split_whitespace().next().unwrap().to_string())
+            .collect();
+        (out, ids)
+    };
+    let (_, all) = listed(&files[0]);
+    // One byte flipped inside the fifth chunk, and (in another copy) its opcode.
+    let mut flipped = bytes.clone();
+    flipped[chunks[4] + 200] ^= 0x10;
+    let mut opcode = bytes.clone();
+    opcode[chunks[4]] = 0x66;
+    for (name, damaged) in [("flipped.mcap", flipped), ("opcode.mcap", opcode)] {
+        let path = tmp.path().join(name);
+        std::fs::write(&path, damaged).unwrap();
+        let (out, ids) = listed(&path);
+        assert!(
+            !out.status.success(),
+            "{name}: damage is an error: {}",
+            both(&out)
+        );
+        assert!(
+            both(&out).contains("damaged after"),
+            "{name}: {}",
+            both(&out)
+        );
+        assert!(
+            ids.len() < all.len() && ids.len() + 2 >= all.len(),
+            "{name}: {} of {} episodes",
+            ids.len(),
+            all.len()
+        );
+        assert_eq!(
+            ids.last(),
+            all.last(),
+            "{name}: the episodes after the damage are read"
+        );
+        let verify = aup(&["replay", path.to_str().unwrap(), "--verify"]);
+        assert!(
+            stdout(&verify).contains(&format!("{} passed, 1 failed", ids.len())),
+            "{name}: {}",
+            both(&verify)
+        );
+    }
+}
+
 #[test]
 fn an_independent_reader_decodes_every_channel() {
     // `.ci/run` installs the PyPI `mcap` and `mcap-protobuf-support` packages in a virtualenv

@@ -64,7 +64,10 @@ fn malformed_oversized_nan_and_foreign_chunks_are_rejected_and_the_run_goes_on()
             .connect()
             .await
             .unwrap();
-        let mut client = LearnerClient::new(channel);
+        // The run's own random token (a loopback run without one draws it).
+        let token = std::fs::read_to_string(dir.join("token")).unwrap();
+        let auth = aup_proto::transport::AttachToken(aup_proto::transport::Token::new(&token));
+        let mut client = LearnerClient::with_interceptor(channel, auth);
         let mut cases: Vec<(&str, RolloutChunk)> = Vec::new();
         let mut c = valid_chunk(&run_id);
         c.actions = vec![0u8; 7].into();
@@ -113,7 +116,7 @@ fn malformed_oversized_nan_and_foreign_chunks_are_rejected_and_the_run_goes_on()
 }
 
 #[test]
-fn stock_health_and_reflection_clients_work_and_a_token_guards_every_rpc() {
+fn stock_health_probes_need_no_token_and_a_token_guards_every_other_rpc() {
     let tmp = tempfile::tempdir().unwrap();
     let dir = tmp.path().join("run");
     let dir_arg = dir.to_str().unwrap().to_string();
@@ -155,8 +158,9 @@ fn stock_health_and_reflection_clients_work_and_a_token_guards_every_rpc() {
     let out = aup(&["status", &addr]);
     assert!(!out.status.success());
     assert!(both(&out).contains("token"), "{}", both(&out));
-    let out = aup(&["healthcheck", &addr]);
-    assert!(!out.status.success(), "health needs the token too");
+    // Stock probes carry no token: health answers them, and reveals only SERVING.
+    let out = aup(&["healthcheck", &addr, "--service", "aup.v1.Coordinator"]);
+    assert!(out.status.success(), "{}", both(&out));
     let token = ["--token-file", token_file.to_str().unwrap()];
     let out = aup(&["status", &addr, token[0], token[1]]);
     assert!(out.status.success(), "{}", both(&out));
@@ -170,36 +174,41 @@ fn stock_health_and_reflection_clients_work_and_a_token_guards_every_rpc() {
     ]);
     assert!(out.status.success(), "{}", both(&out));
 
-    // Reflection lists the role's service, health and reflection itself.
-    let services = runtime().block_on(async {
-        use tonic_reflection::pb::v1::server_reflection_client::ServerReflectionClient;
-        use tonic_reflection::pb::v1::server_reflection_request::MessageRequest;
-        use tonic_reflection::pb::v1::server_reflection_response::MessageResponse;
-        use tonic_reflection::pb::v1::ServerReflectionRequest;
-        let channel = tonic::transport::Endpoint::from_shared(format!("http://{addr}"))
-            .unwrap()
-            .connect()
-            .await
-            .unwrap();
-        let auth = aup_proto::transport::AttachToken(aup_proto::transport::Token::new("s3cret"));
-        let mut client = ServerReflectionClient::with_interceptor(channel, auth);
-        let request = ServerReflectionRequest {
-            host: String::new(),
-            message_request: Some(MessageRequest::ListServices(String::new())),
-        };
-        let mut replies = client
-            .server_reflection_info(tokio_stream::once(request))
-            .await
-            .unwrap()
-            .into_inner();
-        let reply = replies.message().await.unwrap().unwrap();
-        match reply.message_response.unwrap() {
-            MessageResponse::ListServicesResponse(list) => {
-                list.service.into_iter().map(|s| s.name).collect::<Vec<_>>()
-            }
-            other => panic!("unexpected reflection reply {other:?}"),
-        }
-    });
+    // Reflection lists the role's service, health and reflection itself, to token holders.
+    let list = |token: Option<&str>| {
+        runtime().block_on(async {
+            use tonic_reflection::pb::v1::server_reflection_client::ServerReflectionClient;
+            use tonic_reflection::pb::v1::server_reflection_request::MessageRequest;
+            use tonic_reflection::pb::v1::server_reflection_response::MessageResponse;
+            use tonic_reflection::pb::v1::ServerReflectionRequest;
+            let channel = tonic::transport::Endpoint::from_shared(format!("http://{addr}"))
+                .unwrap()
+                .connect()
+                .await
+                .unwrap();
+            let auth =
+                aup_proto::transport::AttachToken(token.and_then(aup_proto::transport::Token::new));
+            let mut client = ServerReflectionClient::with_interceptor(channel, auth);
+            let request = ServerReflectionRequest {
+                host: String::new(),
+                message_request: Some(MessageRequest::ListServices(String::new())),
+            };
+            let mut replies = client
+                .server_reflection_info(tokio_stream::once(request))
+                .await?
+                .into_inner();
+            let reply = replies.message().await?.unwrap();
+            Ok::<_, tonic::Status>(match reply.message_response.unwrap() {
+                MessageResponse::ListServicesResponse(list) => {
+                    list.service.into_iter().map(|s| s.name).collect::<Vec<_>>()
+                }
+                other => panic!("unexpected reflection reply {other:?}"),
+            })
+        })
+    };
+    let refused = list(None).unwrap_err();
+    assert_eq!(refused.code(), Code::Unauthenticated, "{refused:?}");
+    let services = list(Some("s3cret")).unwrap();
     for name in ["aup.v1.Coordinator", "grpc.health.v1.Health"] {
         assert!(services.iter().any(|s| s == name), "{services:?}");
     }
@@ -210,4 +219,107 @@ fn stock_health_and_reflection_clients_work_and_a_token_guards_every_rpc() {
     crate::util::signal(coordinator.id() as i32, "TERM");
     let status = wait_child(&mut coordinator, Duration::from_secs(30));
     assert!(status.success());
+}
+
+#[test]
+fn forged_reports_from_a_local_process_are_refused_and_the_run_stays_whole() {
+    use aup_proto::v1::coordinator_client::CoordinatorClient;
+    use aup_proto::v1::{Episode, EpisodeReport, RegisterRequest, Role, UpdateReport};
+    let _one = serial();
+    let mut run = Background::start(3840, 2);
+    let dir = run.dir.clone();
+    let addr = std::fs::read_to_string(dir.join("coordinator.addr"))
+        .unwrap()
+        .trim()
+        .to_string();
+    let token = std::fs::read_to_string(dir.join("token")).unwrap();
+    let run_id = crate::util::run_json(&dir)["run_id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let out = aup(&["status", dir.to_str().unwrap(), "--json"]);
+    let status: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let incarnation = status["actors"][0]["incarnation"].as_u64().unwrap();
+    let codes = runtime().block_on(async {
+        let channel = tonic::transport::Endpoint::from_shared(format!("http://{addr}"))
+            .unwrap()
+            .connect()
+            .await
+            .unwrap();
+        let mut codes = Vec::new();
+        // Without the run's token nothing gets in: no learner address can be planted.
+        let mut stranger = CoordinatorClient::new(channel.clone());
+        let hijack = RegisterRequest {
+            header: Some(aup_proto::header("")),
+            role: Role::Learner as i32,
+            learner_address: "127.0.0.1:1".into(),
+            ..RegisterRequest::default()
+        };
+        codes.push((
+            "hijack",
+            stranger.register(hijack).await.unwrap_err().code(),
+        ));
+        // With it (a role's own bugs), forged reports are still refused by content.
+        let auth = aup_proto::transport::AttachToken(aup_proto::transport::Token::new(&token));
+        let mut client = CoordinatorClient::with_interceptor(channel, auth);
+        let update = |steps: u64, version: u64, checkpoint: &str| UpdateReport {
+            header: Some(aup_proto::header(&run_id)),
+            policy_version: version,
+            trained_steps: steps,
+            checkpoint: checkpoint.into(),
+            ..UpdateReport::default()
+        };
+        let back = update(0, 0, "");
+        codes.push((
+            "steps back",
+            client.report_update(back).await.unwrap_err().code(),
+        ));
+        let fake = update(3840, 12, "update-99999999");
+        codes.push((
+            "fake checkpoint",
+            client.report_update(fake).await.unwrap_err().code(),
+        ));
+        let episodes = |slot: u32, episodes: Vec<Episode>| EpisodeReport {
+            header: Some(aup_proto::header(&run_id)),
+            actor_slot: slot,
+            incarnation,
+            episodes,
+            last: false,
+        };
+        let junk = Episode {
+            length: 10,
+            side_effects: f64::INFINITY,
+            ..Episode::default()
+        };
+        let r = client
+            .report_episodes(episodes(4_000_000_000, vec![junk.clone()]))
+            .await;
+        codes.push(("slot 4e9", r.unwrap_err().code()));
+        // A bad episode is dropped alone, and logged nowhere.
+        let r = client
+            .report_episodes(episodes(0, vec![junk.clone()]))
+            .await;
+        assert_eq!(r.unwrap().into_inner().recorded, 0, "infinite side effects");
+        let flood = vec![
+            Episode {
+                side_effects: 0.0,
+                ..junk
+            };
+            200_000
+        ];
+        let r = client.report_episodes(episodes(0, flood)).await;
+        codes.push(("200,000 episodes", r.unwrap_err().code()));
+        codes
+    });
+    for (name, code) in &codes {
+        let expected = if *name == "hijack" {
+            Code::Unauthenticated
+        } else {
+            Code::InvalidArgument
+        };
+        assert_eq!((*name, *code), (*name, expected));
+    }
+    run.finish();
+    // check_run: counters, versions and episodes agree, nothing forged was logged.
+    check_run(&dir, &Expect::steps(3840));
 }

@@ -11,6 +11,8 @@ mod conditions;
 mod recording;
 // Faults: killed actors and learners, interrupted runs.
 mod faults;
+// Run directory ownership, refused directories, damaged checkpoints and recordings.
+mod ownership;
 // The gRPC surface: malformed and hostile clients, health, reflection, tokens.
 mod rpc;
 // Shared helpers.

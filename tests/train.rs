@@ -2,8 +2,7 @@
 //! loopback; the same embedded; a seed's reproducibility; resume; config errors.
 
 use crate::util::{
-    aup, both, check_run, column, newest_checkpoint, read_csv, resume_embedded, run_json, serial,
-    short_run, Background, Expect,
+    aup, both, check_run, column, read_csv, run_json, serial, short_run, Background, Expect,
 };
 
 #[test]
@@ -181,7 +180,24 @@ fn status_reads_a_live_run_by_address_or_directory() {
         .unwrap()
         .starts_with("127.0.0.1:"));
     let addr = std::fs::read_to_string(dir.join("coordinator.addr")).unwrap();
+    // A loopback run has a random token of its own, readable by its owner only; by address,
+    // status needs it; health answers stock probes without it.
+    let token = dir.join("token");
+    let mode =
+        std::os::unix::fs::PermissionsExt::mode(&std::fs::metadata(&token).unwrap().permissions());
+    assert_eq!(mode & 0o777, 0o600);
     let out = aup(&["status", addr.trim()]);
+    assert!(
+        !out.status.success() && both(&out).contains("token"),
+        "{}",
+        both(&out)
+    );
+    let out = aup(&[
+        "status",
+        addr.trim(),
+        "--token-file",
+        token.to_str().unwrap(),
+    ]);
     assert!(stdout_has(&out, "append-still-easy"), "{}", both(&out));
     let out = aup(&["healthcheck", addr.trim()]);
     assert!(out.status.success(), "{}", both(&out));
@@ -209,31 +225,5 @@ fn an_async_run_bounds_the_lag_and_completes() {
     assert!(
         lags.iter().all(|&l| l <= 1),
         "lag above the bound: {lags:?}"
-    );
-}
-
-#[test]
-fn a_checkpoint_with_non_finite_weights_is_refused_by_name() {
-    let _one = serial();
-    let tmp = tempfile::tempdir().unwrap();
-    let dir = tmp.path().join("run");
-    let mut args = short_run(&dir, 640);
-    args.push("--embedded".into());
-    let out = aup(&args.iter().map(String::as_str).collect::<Vec<_>>());
-    assert!(out.status.success(), "{}", both(&out));
-    let newest = newest_checkpoint(&dir);
-    // The tensors' data ends a burnpack file: NaN bytes there still load.
-    let policy = newest.join("policy.bpk");
-    let mut bytes = std::fs::read(&policy).unwrap();
-    let n = bytes.len();
-    bytes[n - 64..].fill(0xff);
-    std::fs::write(&policy, bytes).unwrap();
-    let out = resume_embedded(&dir, 1280);
-    assert!(!out.status.success(), "{}", both(&out));
-    let text = both(&out);
-    let name = newest.file_name().unwrap().to_str().unwrap();
-    assert!(
-        text.contains("non-finite weights") && text.contains(name),
-        "{text}"
     );
 }

@@ -211,6 +211,14 @@ pub fn check_run(dir: &Path, expect: &Expect) -> usize {
     for (v, t) in versions.iter().zip(&trained) {
         assert_eq!(v * 320, *t, "every update trains one 320-step batch");
     }
+    for pair in versions.windows(2) {
+        assert!(
+            pair[0] < pair[1],
+            "metrics.csv goes from version {} to {}: a version logged twice or out of order",
+            pair[0],
+            pair[1]
+        );
+    }
 
     let (header, rows) = read_csv(&dir.join("episodes.csv"));
     let slots: Vec<u32> = column(&header, &rows, "slot");

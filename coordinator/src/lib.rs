@@ -3,12 +3,14 @@
 //!
 //! # Layout
 //! - [`run`]: the run's state and its files in the run directory.
+//! - [`admission`]: which episode reports the run accepts.
 //! - [`episode_log`]: `episodes.csv`, appended per report and read back on resume.
 //! - [`metrics_row`]: a row of `metrics.csv` and the file's columns; [`csv_row`]: the column
 //!   tables both logs are written from.
 //! - [`phase_times`]: wall time and env steps per phase, and the time left.
 //! - [`service`]: the `aup.v1.Coordinator` gRPC service.
 
+pub mod admission;
 pub mod csv_row;
 pub mod episode_log;
 pub mod metrics_row;
@@ -17,7 +19,7 @@ pub mod recorder;
 pub mod run;
 pub mod service;
 
-pub use run::Run;
+pub use run::{OpenMode, Run};
 pub use service::CoordinatorService;
 
 use std::path::PathBuf;
@@ -44,4 +46,18 @@ pub enum CoordinatorError {
     /// A new run would overwrite an old one.
     #[error("{0} already holds a run: pass --resume to continue it, or choose another --out")]
     Exists(PathBuf),
+    /// The directory holds a run's outputs but no `run.json` to resume them from.
+    #[error("{dir} holds run outputs ({found}) but no run.json, so it cannot be resumed or reused safely: choose another --out, or pass --force to start a new run there (the old files are moved into {dir}/replaced-<time>/)")]
+    NoRunFile {
+        /// The run directory.
+        dir: PathBuf,
+        /// The outputs found.
+        found: String,
+    },
+    /// A role's message the run refuses.
+    #[error(transparent)]
+    Refused(aup_proto::Rejection),
+    /// Another process owns the run directory.
+    #[error(transparent)]
+    Locked(#[from] aup_proto::dir_lock::LockError),
 }

@@ -92,6 +92,67 @@ pub fn files(dir: &Path) -> Vec<PathBuf> {
     found
 }
 
+/// The largest board side a trace may have (SafeLife's largest level is 26x26).
+pub const MAX_TRACE_SIDE: u32 = 128;
+
+/// The most board frames one trace may hold (a 1000-step episode with a board every step
+/// holds 1001).
+pub const MAX_TRACE_FRAMES: usize = 20_000;
+
+/// The most steps one trace may hold.
+pub const MAX_TRACE_STEPS: usize = 100_000;
+
+/// Why a trace cannot be rendered, if it cannot: every frame and the goals must be a whole
+/// board of a bounded size, so rendering can neither fail nor balloon.
+fn check_trace(trace: &aup_proto::v1::EpisodeTrace) -> Result<(), String> {
+    let Some(level) = &trace.level else {
+        return Err("no level".into());
+    };
+    let (h, w) = (level.height, level.width);
+    if h == 0 || w == 0 || h > MAX_TRACE_SIDE || w > MAX_TRACE_SIDE {
+        return Err(format!(
+            "board {h}x{w} is outside 1..={MAX_TRACE_SIDE} per side"
+        ));
+    }
+    let bytes = 2 * (h as usize) * (w as usize);
+    if level.goals.len() != bytes {
+        return Err(format!(
+            "goals hold {} bytes where a {h}x{w} board needs {bytes}",
+            level.goals.len()
+        ));
+    }
+    if trace.actions.len() > MAX_TRACE_STEPS {
+        return Err(format!(
+            "{} steps, more than {MAX_TRACE_STEPS}",
+            trace.actions.len()
+        ));
+    }
+    if trace.boards.len() > MAX_TRACE_FRAMES {
+        return Err(format!(
+            "{} frames, more than {MAX_TRACE_FRAMES}",
+            trace.boards.len()
+        ));
+    }
+    if let Some(frame) = trace.boards.iter().find(|f| f.cells.len() != bytes) {
+        return Err(format!(
+            "frame at step {} holds {} bytes where a {h}x{w} board needs {bytes}",
+            frame.step,
+            frame.cells.len()
+        ));
+    }
+    Ok(())
+}
+
+/// The number `NNNN` of `episodes-NNNN.mcap`.
+fn file_index(path: &Path) -> Option<u32> {
+    path.file_name()?
+        .to_str()?
+        .strip_prefix("episodes-")?
+        .strip_suffix(".mcap")?
+        .parse()
+        .ok()
+}
+
 impl Recorder {
     /// A recorder writing `RUN_DIR/recordings/episodes-NNNN.mcap`; a resumed run starts a new
     /// file after the existing ones (they are never appended to).
@@ -164,7 +225,13 @@ impl Recorder {
 impl Writer {
     fn new(run_dir: &Path, config: RecordConfig, metadata: BTreeMap<String, String>) -> Self {
         let dir = run_dir.join("recordings");
-        let next_index = files(&dir).len() as u32;
+        // Past the highest number, not the count: with an earlier file removed, counting
+        // would name an existing one.
+        let next_index = files(&dir)
+            .iter()
+            .filter_map(|p| file_index(p))
+            .max()
+            .map_or(0, |i| i + 1);
         Writer {
             dir,
             config,
@@ -191,7 +258,8 @@ impl Writer {
                 .dir
                 .join(format!("episodes-{:04}.mcap", self.next_index));
             self.next_index += 1;
-            let file = File::create(&path).map_err(|source| CoordinatorError::Io {
+            // create_new: a recording is never overwritten, whatever else is in the folder.
+            let file = File::create_new(&path).map_err(|source| CoordinatorError::Io {
                 path: path.clone(),
                 source,
             })?;
@@ -253,30 +321,37 @@ impl Writer {
         let Some(trace) = &episode.trace else {
             return Ok(());
         };
+        if let Err(why) = check_trace(trace) {
+            // One bad trace costs its own recording only.
+            tracing::warn!(
+                slot = key.0,
+                incarnation = key.1,
+                episode = key.2,
+                why,
+                "episode trace not recorded"
+            );
+            return Ok(());
+        }
         let level = trace.level.clone().unwrap_or_default();
         let (h, w) = (level.height as usize, level.width as usize);
         let start = self.clock;
         self.clock += (trace.actions.len() as u64 + 1) * STEP_NANOS;
         let id = format!("{}/{}/{}", key.0, key.1, key.2);
-        let mut frames = Vec::with_capacity(trace.boards.len());
-        for frame in &trace.boards {
-            let cells: Vec<u16> = frame
-                .cells
-                .chunks_exact(2)
-                .map(|b| u16::from_le_bytes([b[0], b[1]]))
-                .collect();
-            if cells.len() != h * w {
-                continue;
-            }
-            let goals: Vec<u16> = level
-                .goals
-                .chunks_exact(2)
-                .map(|b| u16::from_le_bytes([b[0], b[1]]))
-                .collect();
-            render::render_board(&cells, &goals, h, w, &mut self.image);
-            let small = downscale(&self.image, render::CELL_PX / BOARD_CELL_PX);
-            frames.push((frame.step, small));
-        }
+        let goals: Vec<u16> = level
+            .goals
+            .chunks_exact(2)
+            .map(|b| u16::from_le_bytes([b[0], b[1]]))
+            .collect();
+        // Rendered and written one frame at a time: memory stays one frame, however long the
+        // episode.
+        let mut image = std::mem::replace(
+            &mut self.image,
+            RgbImage {
+                width: 0,
+                height: 0,
+                pixels: Vec::new(),
+            },
+        );
         let mut sequence = self.sequence;
         let (max_episodes, max_bytes) = (self.config.max_file_episodes, self.config.max_file_bytes);
         let full = {
@@ -291,19 +366,26 @@ impl Writer {
                     publish_time: time,
                 }
             };
-            for (step, image) in &frames {
-                let time = start + *step as u64 * STEP_NANOS;
+            for frame in &trace.boards {
+                let cells: Vec<u16> = frame
+                    .cells
+                    .chunks_exact(2)
+                    .map(|b| u16::from_le_bytes([b[0], b[1]]))
+                    .collect();
+                render::render_board(&cells, &goals, h, w, &mut image);
+                let small = downscale(&image, render::CELL_PX / BOARD_CELL_PX);
+                let time = start + frame.step as u64 * STEP_NANOS;
                 let message = RawImage {
                     timestamp: Some(aup_proto::prost_types::Timestamp {
                         seconds: (time / 1_000_000_000) as i64,
                         nanos: (time % 1_000_000_000) as i32,
                     }),
                     frame_id: id.clone(),
-                    width: image.width as u32,
-                    height: image.height as u32,
+                    width: small.width as u32,
+                    height: small.height as u32,
                     encoding: "rgb8".into(),
-                    step: (image.width * 3) as u32,
-                    data: image.pixels.clone(),
+                    step: (small.width * 3) as u32,
+                    data: small.pixels,
                 };
                 open.writer
                     .write_to_known_channel(
@@ -369,6 +451,7 @@ impl Writer {
             let size = std::fs::metadata(&open.path).map(|m| m.len()).unwrap_or(0);
             open.episodes >= max_episodes || size >= max_bytes
         };
+        self.image = image;
         self.sequence = sequence;
         if full {
             self.finish()?;
@@ -431,3 +514,64 @@ const STEP_SCHEMA: &str = r#"{
     "col": {"type": ["integer", "null"]}
   }
 }"#;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use aup_proto::v1::{BoardFrame, EpisodeTrace, LevelState};
+
+    fn trace(h: u32, w: u32) -> EpisodeTrace {
+        let bytes = 2 * (h * w) as usize;
+        EpisodeTrace {
+            level: Some(LevelState {
+                height: h,
+                width: w,
+                board: vec![0; bytes].into(),
+                goals: vec![0; bytes].into(),
+                ..LevelState::default()
+            }),
+            actions: vec![0, 1].into(),
+            boards: vec![BoardFrame {
+                step: 2,
+                cells: vec![0; bytes].into(),
+            }],
+            ..EpisodeTrace::default()
+        }
+    }
+
+    #[test]
+    fn traces_that_cannot_be_rendered_are_named_not_rendered() {
+        assert_eq!(check_trace(&trace(5, 7)), Ok(()));
+        let mut t = trace(5, 7);
+        t.level.as_mut().unwrap().goals = Default::default();
+        assert!(check_trace(&t).unwrap_err().contains("goals hold 0 bytes"));
+        let mut t = trace(5, 7);
+        t.boards[0].cells = vec![0; 3].into();
+        assert!(check_trace(&t).unwrap_err().contains("frame at step 2"));
+        assert!(check_trace(&trace(16000, 2))
+            .unwrap_err()
+            .contains("outside"));
+        let mut t = trace(5, 7);
+        t.level = None;
+        assert!(check_trace(&t).is_err());
+    }
+
+    #[test]
+    fn a_bad_trace_costs_its_own_recording_only() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut writer = Writer::new(dir.path(), RecordConfig::default(), BTreeMap::new());
+        let mut bad = trace(5, 7);
+        bad.level.as_mut().unwrap().goals = Default::default();
+        let episode = |t: EpisodeTrace| Episode {
+            length: 2,
+            trace: Some(t),
+            ..Episode::default()
+        };
+        writer.record("run", (0, 1, 0), &episode(bad), 0).unwrap();
+        writer
+            .record("run", (0, 1, 1), &episode(trace(5, 7)), 0)
+            .unwrap();
+        writer.finish().unwrap();
+        assert_eq!(files(&dir.path().join("recordings")).len(), 1);
+    }
+}

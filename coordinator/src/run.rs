@@ -7,6 +7,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+use aup_proto::dir_lock::DirLock;
 use aup_proto::v1::{
     ActorStatus, Episode, RegisterReply, RegisterRequest, Role, RunPhase, RunStatus, UpdateAck,
     UpdateReport,
@@ -14,6 +15,7 @@ use aup_proto::v1::{
 use aup_proto::{Phase, Rejection, RunConfig};
 use serde::{Deserialize, Serialize};
 
+use crate::admission;
 use crate::episode_log::{self, EpisodeKey, EpisodeLog};
 use crate::metrics_row::{self, MetricsRow};
 use crate::phase_times::{self, PhaseTime};
@@ -64,9 +66,14 @@ pub struct Run {
     file: RunFile,
     started: Instant,
     learner_address: Option<String>,
+    /// A learner registered and has not reported yet: its first report may start from an
+    /// earlier checkpoint than the last one reported.
+    learner_resumed: bool,
     slots: Vec<Slot>,
     seen: HashSet<EpisodeKey>,
     duplicates: u64,
+    /// Episodes dropped by the admission checks.
+    refused_episodes: u64,
     recent: VecDeque<(f64, f64, f64)>,
     episodes: EpisodeLog,
     metrics: File,
@@ -78,34 +85,114 @@ pub struct Run {
     last_report: (Instant, u64),
     /// MCAP recording of the episodes that carry a trace.
     recorder: Option<Recorder>,
+    /// Held while the run is open: one owner per run directory.
+    _lock: DirLock,
+}
+
+/// How [`Run::open`] treats what is already in the directory.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OpenMode {
+    /// A new run; a directory that holds another run's outputs is refused.
+    New,
+    /// A new run; outputs already in the directory are moved into `replaced-<time>/` first.
+    Replace,
+    /// Continue the run whose `run.json` is in the directory.
+    Resume,
+}
+
+/// The run directory's lock file, held by the process that owns the run.
+pub const LOCK_FILE: &str = "lock";
+
+/// Files and folders a run writes, whose presence without `run.json` means a run was there.
+const OUTPUTS: [&str; 5] = [
+    "episodes.csv",
+    "metrics.csv",
+    "checkpoints",
+    "recordings",
+    "logs",
+];
+
+fn outputs(dir: &Path) -> Result<Vec<String>, CoordinatorError> {
+    Ok(OUTPUTS
+        .iter()
+        .filter(|name| dir.join(name).exists())
+        .map(|name| name.to_string())
+        .collect())
+}
+
+/// Moves everything in `dir` but its lock and earlier set-asides into `dir/replaced-<secs>`.
+fn move_aside(dir: &Path) -> Result<PathBuf, CoordinatorError> {
+    let io = |path: &Path| {
+        let path = path.to_path_buf();
+        move |source| CoordinatorError::Io { path, source }
+    };
+    let secs = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_secs())
+        .unwrap_or(0);
+    let mut aside = dir.join(format!("replaced-{secs}"));
+    let mut n = 1;
+    while aside.exists() {
+        aside = dir.join(format!("replaced-{secs}-{n}"));
+        n += 1;
+    }
+    fs::create_dir(&aside).map_err(io(&aside))?;
+    for entry in fs::read_dir(dir).map_err(io(dir))? {
+        let entry = entry.map_err(io(dir))?;
+        let name = entry.file_name().to_string_lossy().into_owned();
+        if name == LOCK_FILE || name.starts_with("replaced-") {
+            continue;
+        }
+        fs::rename(entry.path(), aside.join(&name)).map_err(io(&entry.path()))?;
+    }
+    Ok(aside)
 }
 
 impl Run {
-    /// Opens the run in `dir`: a new run writes `config.toml`; a resumed one reads `run.json`
-    /// and the episode log back.
-    pub fn open(dir: &Path, config: RunConfig, resume: bool) -> Result<Self, CoordinatorError> {
+    /// Opens the run in `dir` and holds its lock until dropped: a new run writes
+    /// `config.toml`; a resumed one reads `run.json` and the episode log back.
+    pub fn open(dir: &Path, config: RunConfig, mode: OpenMode) -> Result<Self, CoordinatorError> {
         let io = |path: &Path| {
             let path = path.to_path_buf();
             move |source| CoordinatorError::Io { path, source }
         };
         fs::create_dir_all(dir).map_err(io(dir))?;
+        let lock = DirLock::acquire(&dir.join(LOCK_FILE))?;
         let run_json = dir.join("run.json");
-        let file = if resume && run_json.exists() {
-            let text = fs::read_to_string(&run_json).map_err(io(&run_json))?;
-            serde_json::from_str(&text).map_err(|e| CoordinatorError::Corrupt {
-                path: run_json.clone(),
-                why: e.to_string(),
-            })?
-        } else if !resume && run_json.exists() {
-            return Err(CoordinatorError::Exists(dir.to_path_buf()));
-        } else {
-            RunFile {
-                run_id: new_run_id(&config),
-                ..RunFile::default()
+        let outputs = outputs(dir)?;
+        let file = match mode {
+            OpenMode::Resume if run_json.exists() => {
+                let text = fs::read_to_string(&run_json).map_err(io(&run_json))?;
+                serde_json::from_str(&text).map_err(|e| CoordinatorError::Corrupt {
+                    path: run_json.clone(),
+                    why: e.to_string(),
+                })?
+            }
+            OpenMode::New if run_json.exists() => {
+                return Err(CoordinatorError::Exists(dir.to_path_buf()))
+            }
+            OpenMode::New | OpenMode::Resume if !outputs.is_empty() => {
+                return Err(CoordinatorError::NoRunFile {
+                    dir: dir.to_path_buf(),
+                    found: outputs.join(", "),
+                })
+            }
+            _ => {
+                if mode == OpenMode::Replace && (run_json.exists() || !outputs.is_empty()) {
+                    let aside = move_aside(dir)?;
+                    tracing::warn!(dir = %dir.display(), moved_to = %aside.display(), "--force: the directory's earlier outputs were moved aside");
+                }
+                RunFile {
+                    run_id: new_run_id(&config),
+                    ..RunFile::default()
+                }
             }
         };
         let config_toml = config.to_toml();
         write_atomic(&dir.join("config.toml"), config_toml.as_bytes())?;
+        // `run.json` before any log: a directory with outputs always has one to resume from.
+        let text = serde_json::to_vec_pretty(&file).expect("run file serialises");
+        write_atomic(&run_json, &text)?;
         let (episodes, logged) = EpisodeLog::open(&dir.join("episodes.csv"))?;
         let metrics_path = dir.join("metrics.csv");
         upgrade_metrics(&metrics_path)?;
@@ -118,6 +205,11 @@ impl Run {
         if fresh_metrics {
             writeln!(metrics, "{}", metrics_row::header()).map_err(io(&metrics_path))?;
         }
+        // A registration must never reuse an incarnation the log already holds, even when
+        // `run.json` lost count: its episodes would be dropped as repeats.
+        let logged_incarnations = logged.iter().map(|e| e.key.1).max().unwrap_or(0);
+        let mut file = file;
+        file.incarnations = file.incarnations.max(logged_incarnations);
         let mut recent = VecDeque::new();
         for e in logged.iter().rev().take(RECENT).rev() {
             recent.push_back((e.raw_reward, e.side_effects, e.length as f64));
@@ -138,9 +230,11 @@ impl Run {
             file,
             started: Instant::now(),
             learner_address: None,
+            learner_resumed: false,
             slots,
             seen: episode_log::keys(&logged),
             duplicates: 0,
+            refused_episodes: 0,
             recent,
             episodes,
             metrics,
@@ -149,6 +243,7 @@ impl Run {
             finished_at: None,
             last_report: (Instant::now(), 0),
             recorder: None,
+            _lock: lock,
         };
         run.last_report.1 = run.file.trained_steps;
         if run.config.record.enabled {
@@ -225,6 +320,7 @@ impl Run {
             Ok(Role::Learner) => {
                 tracing::info!(address = %request.learner_address, name = %request.name, "learner registered");
                 self.learner_address = Some(request.learner_address.clone());
+                self.learner_resumed = true;
             }
             Ok(Role::Actor) => {
                 let count = self.slots.len();
@@ -263,9 +359,30 @@ impl Run {
         episodes: &[Episode],
         last: bool,
     ) -> Result<u32, CoordinatorError> {
+        let view = admission::SlotView {
+            slots: self.slots.len() as u32,
+            envs_per_actor: self.config.actors.envs_per_actor,
+            current: self.slots.get(slot as usize).map_or(0, |s| s.incarnation),
+            handed_out: self.file.incarnations,
+            time_limit: self.config.env.time_limit,
+        };
+        admission::check_report(&view, slot, incarnation, episodes.len())
+            .map_err(CoordinatorError::Refused)?;
         let wall = self.started.elapsed().as_secs_f64();
         let mut recorded = 0;
         for episode in episodes {
+            if let Err(why) = admission::check_episode(&view, slot, episode) {
+                self.refused_episodes += 1;
+                tracing::warn!(
+                    slot,
+                    incarnation,
+                    episode = episode.episode_index,
+                    why,
+                    refused_so_far = self.refused_episodes,
+                    "episode not logged"
+                );
+                continue;
+            }
             let key = (slot, incarnation, episode.episode_index);
             if !self.seen.insert(key) {
                 self.duplicates += 1;
@@ -301,8 +418,27 @@ impl Run {
         Ok(recorded)
     }
 
-    /// Records a learner update; returns whether the run is over.
+    /// Records a learner update; returns whether the run is over. A report whose counters go
+    /// back is refused, except as the first report of a learner that has just registered
+    /// (resumed from an earlier checkpoint): then the metrics rows it will redo are moved to
+    /// `metrics-rewound.csv`, so no version appears twice.
     pub fn record_update(&mut self, report: &UpdateReport) -> Result<UpdateAck, CoordinatorError> {
+        let resumed = std::mem::take(&mut self.learner_resumed);
+        let goes_back = report.trained_steps < self.file.trained_steps
+            || report.policy_version < self.file.policy_version;
+        if goes_back && !resumed {
+            return Err(CoordinatorError::Refused(Rejection::Malformed(format!(
+                "update to version {} at {} steps goes back from version {} at {} steps; only a learner that has just registered may resume from an earlier checkpoint",
+                report.policy_version,
+                report.trained_steps,
+                self.file.policy_version,
+                self.file.trained_steps
+            ))));
+        }
+        self.check_checkpoint(report)?;
+        if resumed {
+            self.rewind_metrics((report.policy_version, report.encoder_epoch))?;
+        }
         let phase = RunPhase::try_from(report.phase)
             .ok()
             .and_then(|p| Phase::from_wire(p, report.aux_index));
@@ -353,6 +489,88 @@ impl Run {
             aux_index,
             lambda: schedule.lambda_at(self.file.trained_steps),
         })
+    }
+
+    /// A reported checkpoint must be named for the version it holds and, where the run
+    /// directory holds the checkpoints (a local learner), exist.
+    fn check_checkpoint(&self, report: &UpdateReport) -> Result<(), CoordinatorError> {
+        if report.checkpoint.is_empty() {
+            return Ok(());
+        }
+        let expected = format!("update-{:08}", report.policy_version);
+        if report.checkpoint != expected {
+            return Err(CoordinatorError::Refused(Rejection::Malformed(format!(
+                "checkpoint {:?} of version {} should be named {expected}",
+                report.checkpoint, report.policy_version
+            ))));
+        }
+        let dir = self.dir.join("checkpoints");
+        if dir.is_dir() && !dir.join(&report.checkpoint).is_dir() {
+            return Err(CoordinatorError::Refused(Rejection::Malformed(format!(
+                "checkpoint {} does not exist in {}",
+                report.checkpoint,
+                dir.display()
+            ))));
+        }
+        Ok(())
+    }
+
+    /// Moves the metrics rows at or past `from` (version, encoder epoch) to
+    /// `metrics-rewound.csv`: a resumed learner redoes them.
+    fn rewind_metrics(&mut self, from: (u64, u32)) -> Result<(), CoordinatorError> {
+        let path = self.dir.join("metrics.csv");
+        let io = |path: &Path| {
+            let path = path.to_path_buf();
+            move |source| CoordinatorError::Io { path, source }
+        };
+        self.metrics.flush().map_err(io(&path))?;
+        let text = fs::read_to_string(&path).map_err(io(&path))?;
+        let mut lines = text.lines();
+        let header = lines.next().unwrap_or_default();
+        let (mut kept, mut moved) = (format!("{header}\n"), String::new());
+        let epoch_column = metrics_row::position("encoder_epoch");
+        for line in lines {
+            let fields: Vec<&str> = line.split(',').collect();
+            let version = fields.first().and_then(|v| v.parse::<u64>().ok());
+            let epoch = epoch_column
+                .and_then(|c| fields.get(c))
+                .and_then(|v| v.parse::<u32>().ok())
+                .unwrap_or(0);
+            let out = if version.is_some_and(|v| (v, epoch) >= from) {
+                &mut moved
+            } else {
+                &mut kept
+            };
+            out.push_str(line);
+            out.push('\n');
+        }
+        if moved.is_empty() {
+            return Ok(());
+        }
+        let rewound = self.dir.join("metrics-rewound.csv");
+        let fresh = !rewound.exists();
+        let mut aside = OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(&rewound)
+            .map_err(io(&rewound))?;
+        if fresh {
+            writeln!(aside, "{header}").map_err(io(&rewound))?;
+        }
+        aside.write_all(moved.as_bytes()).map_err(io(&rewound))?;
+        aside.sync_all().map_err(io(&rewound))?;
+        write_atomic(&path, kept.as_bytes())?;
+        self.metrics = OpenOptions::new()
+            .append(true)
+            .open(&path)
+            .map_err(io(&path))?;
+        tracing::warn!(
+            from_version = from.0,
+            from_encoder_epoch = from.1,
+            rows = moved.lines().count(),
+            "the learner resumed from an earlier checkpoint: the metrics rows it redoes were moved to metrics-rewound.csv"
+        );
+        Ok(())
     }
 
     /// Finishes the recording's open file (the run is shutting down).
@@ -524,9 +742,11 @@ mod tests {
         }
     }
 
-    fn episode(index: u64) -> Episode {
+    /// An episode of `slot`'s first env.
+    fn episode(slot: u32, index: u64) -> Episode {
         Episode {
             episode_index: index,
+            env_id: slot * 8,
             length: 10,
             raw_reward: 1.0,
             side_effects: 0.5,
@@ -539,18 +759,19 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let mut config = RunConfig::default();
         config.run.total_steps = 640;
-        let mut run = Run::open(dir.path(), config.clone(), false).unwrap();
+        let mut run = Run::open(dir.path(), config.clone(), OpenMode::New).unwrap();
         let reply = run.register(&actor(1)).unwrap();
         assert_eq!(reply.phase, RunPhase::Starting as i32);
         assert!(run.register(&actor(5)).is_err());
         let inc = reply.incarnation;
         assert_eq!(
-            run.record_episodes(1, inc, &[episode(0), episode(1)], false)
+            run.record_episodes(1, inc, &[episode(1, 0), episode(1, 1)], false)
                 .unwrap(),
             2
         );
         assert_eq!(
-            run.record_episodes(1, inc, &[episode(1)], false).unwrap(),
+            run.record_episodes(1, inc, &[episode(1, 1)], false)
+                .unwrap(),
             0
         );
         let report = UpdateReport {
@@ -562,15 +783,16 @@ mod tests {
         let id = run.run_id().to_string();
         drop(run);
         assert!(
-            Run::open(dir.path(), config.clone(), false).is_err(),
+            Run::open(dir.path(), config.clone(), OpenMode::New).is_err(),
             "no silent overwrite"
         );
-        let mut run = Run::open(dir.path(), config, true).unwrap();
+        let mut run = Run::open(dir.path(), config, OpenMode::Resume).unwrap();
         assert_eq!(run.run_id(), id);
         let status = run.status();
         assert_eq!((status.episodes, status.trained_steps), (2, 320));
         assert_eq!(
-            run.record_episodes(1, inc, &[episode(1)], false).unwrap(),
+            run.record_episodes(1, inc, &[episode(1, 1)], false)
+                .unwrap(),
             0
         );
         let again = run.register(&actor(1)).unwrap();
@@ -597,7 +819,7 @@ mod tests {
         config.run.total_steps = 5_000;
         config.aux.explore_steps = 1_000;
         config.aux.train_steps = 2_000;
-        let mut run = Run::open(dir.path(), config, false).unwrap();
+        let mut run = Run::open(dir.path(), config, OpenMode::New).unwrap();
         let report = |steps: u64, encoders: u32| UpdateReport {
             trained_steps: steps,
             encoders_done: encoders,
@@ -621,5 +843,128 @@ mod tests {
         let column = metrics_row::position("lambda").unwrap();
         let lambda = metrics.lines().nth(3).unwrap().split(',').nth(column);
         assert_eq!(lambda, Some("0.001"), "{metrics}");
+    }
+
+    fn learner() -> RegisterRequest {
+        RegisterRequest {
+            role: Role::Learner as i32,
+            learner_address: "127.0.0.1:9".into(),
+            ..actor(0)
+        }
+    }
+
+    fn update(version: u64) -> UpdateReport {
+        UpdateReport {
+            policy_version: version,
+            trained_steps: version * 320,
+            ..UpdateReport::default()
+        }
+    }
+
+    #[test]
+    fn counters_go_back_only_for_a_learner_that_just_registered() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut config = RunConfig::default();
+        config.run.total_steps = 320 * 100;
+        let mut run = Run::open(dir.path(), config, OpenMode::New).unwrap();
+        run.register(&learner()).unwrap();
+        for v in 1..=5 {
+            run.record_update(&update(v)).unwrap();
+        }
+        let e = run.record_update(&update(3)).unwrap_err().to_string();
+        assert!(e.contains("goes back"), "{e}");
+        let mut named = update(6);
+        named.checkpoint = "update-99999999".into();
+        let e = run.record_update(&named).unwrap_err().to_string();
+        assert!(e.contains("should be named update-00000006"), "{e}");
+        fs::create_dir_all(dir.path().join("checkpoints/update-00000002")).unwrap();
+        named.checkpoint = "update-00000006".into();
+        let e = run.record_update(&named).unwrap_err().to_string();
+        assert!(e.contains("does not exist"), "{e}");
+        assert_eq!(
+            run.status().trained_steps,
+            5 * 320,
+            "nothing refused counted"
+        );
+        // A restarted learner resumes from update 2: versions 3-5 are redone.
+        run.register(&learner()).unwrap();
+        run.record_update(&update(3)).unwrap();
+        let metrics = fs::read_to_string(dir.path().join("metrics.csv")).unwrap();
+        let versions: Vec<&str> = metrics
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').next().unwrap())
+            .collect();
+        assert_eq!(versions, ["1", "2", "3"]);
+        let rewound = fs::read_to_string(dir.path().join("metrics-rewound.csv")).unwrap();
+        assert_eq!(
+            rewound.lines().count(),
+            4,
+            "header and versions 3-5: {rewound}"
+        );
+        assert_eq!(run.status().trained_steps, 3 * 320);
+    }
+
+    #[test]
+    fn a_directory_is_owned_by_one_run_and_never_silently_reused() {
+        let dir = tempfile::tempdir().unwrap();
+        let config = RunConfig::default();
+        let mut run = Run::open(dir.path(), config.clone(), OpenMode::New).unwrap();
+        let e = Run::open(dir.path(), config.clone(), OpenMode::Resume)
+            .err()
+            .unwrap()
+            .to_string();
+        assert!(e.contains("held by process"), "{e}");
+        let inc = run.register(&actor(0)).unwrap().incarnation;
+        run.record_episodes(0, inc, &[episode(0, 0)], false)
+            .unwrap();
+        drop(run);
+        fs::remove_file(dir.path().join("run.json")).unwrap();
+        for mode in [OpenMode::New, OpenMode::Resume] {
+            let e = Run::open(dir.path(), config.clone(), mode)
+                .err()
+                .unwrap()
+                .to_string();
+            assert!(
+                e.contains("no run.json") && e.contains("episodes.csv"),
+                "{e}"
+            );
+        }
+        let mut run = Run::open(dir.path(), config, OpenMode::Replace).unwrap();
+        assert_eq!(run.status().episodes, 0);
+        let aside: Vec<_> = fs::read_dir(dir.path())
+            .unwrap()
+            .filter_map(|e| {
+                let name = e.unwrap().file_name().to_string_lossy().into_owned();
+                name.starts_with("replaced-").then_some(name)
+            })
+            .collect();
+        assert_eq!(aside.len(), 1);
+        assert!(dir.path().join(&aside[0]).join("episodes.csv").exists());
+        assert_eq!(run.register(&actor(0)).unwrap().incarnation, 1);
+    }
+
+    #[test]
+    fn incarnations_continue_past_the_logged_ones_when_run_json_lost_count() {
+        let dir = tempfile::tempdir().unwrap();
+        let config = RunConfig::default();
+        let mut run = Run::open(dir.path(), config.clone(), OpenMode::New).unwrap();
+        let inc = run.register(&actor(0)).unwrap().incarnation;
+        run.record_episodes(0, inc, &[episode(0, 0)], false)
+            .unwrap();
+        drop(run);
+        let path = dir.path().join("run.json");
+        let text = fs::read_to_string(&path).unwrap();
+        let mut file: RunFile = serde_json::from_str(&text).unwrap();
+        file.incarnations = 0;
+        fs::write(&path, serde_json::to_vec(&file).unwrap()).unwrap();
+        let mut run = Run::open(dir.path(), config, OpenMode::Resume).unwrap();
+        let again = run.register(&actor(0)).unwrap().incarnation;
+        assert!(again > inc, "{again} after {inc}");
+        assert_eq!(
+            run.record_episodes(0, again, &[episode(0, 0)], false)
+                .unwrap(),
+            1
+        );
     }
 }

@@ -11,6 +11,7 @@ use aup_proto::Rejection;
 use tonic::{Request, Response, Status};
 
 use crate::run::Run;
+use crate::CoordinatorError;
 
 /// Serves one run.
 #[derive(Clone)]
@@ -48,19 +49,6 @@ impl Coordinator for CoordinatorService {
         let report = request.into_inner();
         let mut run = self.lock()?;
         Rejection::check_header(report.header.as_ref(), run.run_id())?;
-        for (i, e) in report.episodes.iter().enumerate() {
-            if !e.raw_reward.is_finite()
-                || !e.wrapped_reward.is_finite()
-                || !e.lambda.is_finite()
-                || !e.penalty_mean.is_finite()
-                || !e.aux_return.is_finite()
-            {
-                return Err(Rejection::Malformed(format!(
-                    "episodes[{i}] has a non-finite reward, lambda or penalty"
-                ))
-                .into());
-            }
-        }
         let recorded = run
             .record_episodes(
                 report.actor_slot,
@@ -68,7 +56,7 @@ impl Coordinator for CoordinatorService {
                 &report.episodes,
                 report.last,
             )
-            .map_err(|e| Status::internal(e.to_string()))?;
+            .map_err(status_of)?;
         let phase = run.status().phase;
         Ok(Response::new(EpisodeAck { recorded, phase }))
     }
@@ -80,9 +68,7 @@ impl Coordinator for CoordinatorService {
         let report = request.into_inner();
         let mut run = self.lock()?;
         Rejection::check_header(report.header.as_ref(), run.run_id())?;
-        let ack = run
-            .record_update(&report)
-            .map_err(|e| Status::internal(e.to_string()))?;
+        let ack = run.record_update(&report).map_err(status_of)?;
         Ok(Response::new(ack))
     }
 
@@ -91,5 +77,13 @@ impl Coordinator for CoordinatorService {
         _request: Request<StatusRequest>,
     ) -> Result<Response<RunStatus>, Status> {
         Ok(Response::new(self.lock()?.status()))
+    }
+}
+
+/// A refusal is the rejection's status; anything else is the coordinator's own failure.
+fn status_of(e: CoordinatorError) -> Status {
+    match e {
+        CoordinatorError::Refused(rejection) => Status::from(rejection),
+        e => Status::internal(e.to_string()),
     }
 }

@@ -103,10 +103,11 @@ spec:
             - { name: runs, mountPath: /runs }
             - { name: token, mountPath: /run/secrets, readOnly: true }
             - { name: run-config, mountPath: /etc/aup, readOnly: true }
-          # Kubernetes' own grpc probe cannot send the bearer token: exec the binary.
+          # The kubelet's own gRPC probe: health needs no token (it reveals only SERVING).
           readinessProbe:
-            exec:
-              command: ["/aup", "healthcheck", "127.0.0.1:50051", "--service", "aup.v1.Coordinator"]
+            grpc:
+              port: 50051
+              service: aup.v1.Coordinator
             periodSeconds: 5
             timeoutSeconds: 8
         - name: learner
@@ -124,8 +125,9 @@ spec:
             - { name: runs, mountPath: /runs }
             - { name: token, mountPath: /run/secrets, readOnly: true }
           readinessProbe:
-            exec:
-              command: ["/aup", "healthcheck", "127.0.0.1:50052", "--service", "aup.v1.Learner"]
+            grpc:
+              port: 50052
+              service: aup.v1.Learner
             periodSeconds: 5
             timeoutSeconds: 8
       terminationGracePeriodSeconds: 60

@@ -1,11 +1,13 @@
 //! The learner's checkpoints: weights, Adam's state, counters and the shuffler's RNG, written to
 //! a temporary directory and renamed into place, so a crash never leaves half a checkpoint.
 
+use std::collections::BTreeMap;
 use std::fs;
 use std::path::{Path, PathBuf};
 
 use safelife::rng::{Pcg64, Pcg64State};
 use serde::{Deserialize, Serialize};
+use sha2::{Digest, Sha256};
 
 /// Errors of writing or reading checkpoints.
 #[derive(Debug, thiserror::Error)]
@@ -61,6 +63,10 @@ pub struct LearnerState {
     /// DQN: a `target.bpk` holds the target network.
     #[serde(default)]
     pub has_target: bool,
+    /// SHA-256 (hex) of every other file in the checkpoint, verified on load. Empty in a
+    /// checkpoint written without checksums, which loads unverified.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub sha256: BTreeMap<String, String>,
 }
 
 fn policy_phase() -> String {
@@ -143,7 +149,12 @@ pub fn write(dir: &Path, checkpoint: &Checkpoint, keep: usize) -> Result<String,
     if let Some(target) = &checkpoint.target {
         files.push(("target.bpk".into(), target));
     }
-    let state = serde_json::to_vec_pretty(&checkpoint.state).expect("state serialises");
+    let mut state = checkpoint.state.clone();
+    state.sha256 = files
+        .iter()
+        .map(|(file, bytes)| (file.clone(), sha256_hex(bytes)))
+        .collect();
+    let state = serde_json::to_vec_pretty(&state).expect("state serialises");
     // The state file goes last: it names the other files.
     files.push(("state.json".into(), &state));
     for (file, bytes) in files {
@@ -187,6 +198,13 @@ pub fn list(dir: &Path) -> Result<Vec<(u64, PathBuf)>, CheckpointError> {
     Ok(found)
 }
 
+fn sha256_hex(bytes: &[u8]) -> String {
+    Sha256::digest(bytes)
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect()
+}
+
 /// Reads the newest complete checkpoint in `dir`, if any.
 pub fn read_latest(dir: &Path) -> Result<Option<Checkpoint>, CheckpointError> {
     let Some((_, path)) = list(dir)?.pop() else {
@@ -195,22 +213,45 @@ pub fn read_latest(dir: &Path) -> Result<Option<Checkpoint>, CheckpointError> {
     read(&path).map(Some)
 }
 
-/// Reads one checkpoint directory.
+/// Reads one checkpoint directory, verifying each file against its checksum.
 pub fn read(path: &Path) -> Result<Checkpoint, CheckpointError> {
-    let read = |file: &str| {
-        let p = path.join(file);
-        fs::read(&p).map_err(io(&p))
-    };
     let state_path = path.join("state.json");
+    let raw = fs::read(&state_path).map_err(io(&state_path))?;
     let state: LearnerState =
-        serde_json::from_slice(&read("state.json")?).map_err(|e| CheckpointError::Corrupt {
+        serde_json::from_slice(&raw).map_err(|e| CheckpointError::Corrupt {
             path: state_path.clone(),
             why: e.to_string(),
         })?;
     state.rng().map_err(|why| CheckpointError::Corrupt {
-        path: state_path,
+        path: state_path.clone(),
         why,
     })?;
+    let verified = !state.sha256.is_empty();
+    let read = |file: &str| {
+        let p = path.join(file);
+        let bytes = fs::read(&p).map_err(io(&p))?;
+        if verified {
+            let found = sha256_hex(&bytes);
+            match state.sha256.get(file) {
+                Some(expected) if *expected == found => {}
+                Some(expected) => {
+                    return Err(CheckpointError::Corrupt {
+                        path: p,
+                        why: format!(
+                        "its SHA-256 is {found}, state.json says {expected} (the file is damaged)"
+                    ),
+                    })
+                }
+                None => {
+                    return Err(CheckpointError::Corrupt {
+                        path: p,
+                        why: "state.json holds no checksum for it".into(),
+                    })
+                }
+            }
+        }
+        Ok(bytes)
+    };
     let encoders = (0..state.encoders_done)
         .map(|i| read(&format!("encoder-{i}.bpk")))
         .collect::<Result<_, _>>()?;
@@ -222,10 +263,12 @@ pub fn read(path: &Path) -> Result<Checkpoint, CheckpointError> {
     } else {
         None
     };
+    let policy = read("policy.bpk")?;
+    let optimizer = read("optimizer.bin")?;
     Ok(Checkpoint {
         state,
-        policy: read("policy.bpk")?,
-        optimizer: read("optimizer.bin")?,
+        policy,
+        optimizer,
         encoders,
         aux,
         target,
@@ -253,6 +296,7 @@ mod tests {
                 aux_done: 2,
                 lambda: 0.05,
                 has_target: true,
+                sha256: BTreeMap::new(),
             },
             policy: vec![1, 2, 3],
             optimizer: vec![4, 5],
@@ -273,7 +317,10 @@ mod tests {
         let versions: Vec<u64> = list(dir.path()).unwrap().iter().map(|(v, _)| *v).collect();
         assert_eq!(versions, [3, 4]);
         let latest = read_latest(dir.path()).unwrap().unwrap();
-        assert_eq!(latest.state, checkpoint(4).state);
+        let mut state = latest.state.clone();
+        assert_eq!(state.sha256.len(), 6, "{:?}", state.sha256);
+        state.sha256.clear();
+        assert_eq!(state, checkpoint(4).state);
         assert_eq!(latest.policy, [1, 2, 3]);
         assert_eq!(latest.encoders, [vec![6]]);
         assert_eq!(latest.aux, [vec![7], vec![8, 9]]);
@@ -282,6 +329,28 @@ mod tests {
         rng.next_u32();
         assert_eq!(latest.state.rng().unwrap().next_u64(), rng.next_u64());
         assert!(read_latest(&dir.path().join("none")).unwrap().is_none());
+    }
+
+    #[test]
+    fn a_damaged_file_fails_its_checksum_by_name() {
+        let dir = tempfile::tempdir().unwrap();
+        write(dir.path(), &checkpoint(1), 3).unwrap();
+        fs::write(dir.path().join("update-00000001/aux-1.bpk"), [8, 10]).unwrap();
+        let e = read_latest(dir.path()).err().unwrap().to_string();
+        assert!(e.contains("aux-1.bpk") && e.contains("damaged"), "{e}");
+    }
+
+    #[test]
+    fn a_checkpoint_without_checksums_loads_unverified() {
+        let dir = tempfile::tempdir().unwrap();
+        write(dir.path(), &checkpoint(1), 3).unwrap();
+        let state_path = dir.path().join("update-00000001/state.json");
+        let mut state: serde_json::Value =
+            serde_json::from_slice(&fs::read(&state_path).unwrap()).unwrap();
+        state.as_object_mut().unwrap().remove("sha256");
+        fs::write(&state_path, serde_json::to_vec(&state).unwrap()).unwrap();
+        fs::write(dir.path().join("update-00000001/policy.bpk"), [9]).unwrap();
+        assert_eq!(read_latest(dir.path()).unwrap().unwrap().policy, [9]);
     }
 
     #[test]

@@ -100,6 +100,13 @@ impl Intake {
             return Ok((Admission::Finished, version));
         }
         let steps = (chunk.num_envs * chunk.num_steps) as u64;
+        if chunk.policy_version > version.saturating_add(self.rules.max_ahead) {
+            p.counters.rejected_chunks += 1;
+            return Err(Rejection::Malformed(format!(
+                "policy version {} is more than {} ahead of the learner's {version}: no actor can have seen it",
+                chunk.policy_version, self.rules.max_ahead
+            )));
+        }
         if chunk.policy_version > version {
             // An actor ahead of the learner: the learner restarted from an older checkpoint.
             p.counters.stale_steps += steps;
@@ -260,9 +267,14 @@ mod tests {
         ahead.policy_version = 5;
         let (admission, _) = intake.submit(ahead).unwrap();
         assert!(matches!(admission, Admission::Dropped(w) if w.contains("ahead")));
+        let mut far = valid_chunk(&rules, 0);
+        far.policy_version = 1_000_000;
+        let e = intake.submit(far).unwrap_err().to_string();
+        assert!(e.contains("ahead of the learner"), "{e}");
         let counters = intake.counters();
         assert_eq!(counters.accepted_steps, 320);
         assert_eq!(counters.stale_steps, 320);
+        assert_eq!(counters.rejected_chunks, 1);
         assert_eq!(counters.duplicate_chunks, 1);
     }
 

@@ -183,6 +183,56 @@ fn phase_from_state(state: &LearnerState) -> Result<Phase, LearnerError> {
     })
 }
 
+/// A checkpoint read back, its phase, and the algorithm restored from it.
+type Resumed = (Checkpoint, Phase, Box<dyn Algorithm>);
+
+/// The newest checkpoint in `dir` that verifies, parses and holds finite weights, restored;
+/// each one passed over is named in a warning. None when there are none at all; an error
+/// naming the newest one's problem when none is good.
+fn newest_good(
+    dir: &std::path::Path,
+    config: &RunConfig,
+    device: &Device,
+) -> Result<Option<Resumed>, LearnerError> {
+    let candidates = checkpoint::list(dir)?;
+    let mut newest_problem = None;
+    for (version, path) in candidates.iter().rev() {
+        let attempt = (|| {
+            let mut saved = checkpoint::read(path)?;
+            let phase = phase_from_state(&saved.state)?;
+            let mut algorithm = build_algorithm(config, phase, device);
+            algorithm.restore(&mut saved)?;
+            if !algorithm.finite() {
+                return Err(LearnerError::Checkpoint(format!(
+                    "{} holds non-finite weights (a diverged update, or damaged bytes)",
+                    path.display()
+                )));
+            }
+            Ok((saved, phase, algorithm))
+        })();
+        match attempt {
+            Ok(found) => {
+                if newest_problem.is_some() {
+                    tracing::warn!(checkpoint = %path.display(), "resuming from this earlier checkpoint instead");
+                }
+                return Ok(Some(found));
+            }
+            Err(e) => {
+                tracing::warn!(version, error = %e, "checkpoint unusable; falling back to the previous one");
+                newest_problem.get_or_insert(e);
+            }
+        }
+    }
+    match newest_problem {
+        None => Ok(None),
+        Some(e) => Err(LearnerError::Checkpoint(format!(
+            "no usable checkpoint in {} ({} tried); the newest: {e}",
+            dir.display(),
+            candidates.len()
+        ))),
+    }
+}
+
 impl Trainer {
     /// Builds the network and optimiser on `device` (fresh from the run seed, or from the
     /// newest checkpoint when resuming) and publishes version 0 or the checkpoint's.
@@ -195,29 +245,22 @@ impl Trainer {
         let (mut version, mut trained_steps, mut lambda) = (0, 0, 0.0);
         let (mut encoders, mut aux) = (Vec::new(), Vec::new());
         let mut saved = None;
+        let mut restored = None;
         if settings.resume {
-            match checkpoint::read_latest(&settings.checkpoint_dir)? {
-                Some(checkpoint) => saved = Some(checkpoint),
+            match newest_good(&settings.checkpoint_dir, config, &training_device)? {
+                Some((checkpoint, checkpoint_phase, algorithm)) => {
+                    phase = checkpoint_phase;
+                    saved = Some(checkpoint);
+                    restored = Some(algorithm);
+                }
                 None => tracing::warn!(
                     dir = %settings.checkpoint_dir.display(),
                     "--resume: no checkpoint yet, starting fresh"
                 ),
             }
         }
-        if let Some(saved) = &saved {
-            phase = phase_from_state(&saved.state)?;
-        }
-        let mut algorithm = build_algorithm(config, phase, &training_device);
-        if let Some(saved) = saved.as_mut() {
-            algorithm.restore(saved)?;
-            if !algorithm.finite() {
-                return Err(LearnerError::Checkpoint(format!(
-                    "update-{:08} in {} holds non-finite weights (a diverged update, or damaged bytes): resume from an earlier checkpoint by moving this one aside",
-                    saved.state.policy_version,
-                    settings.checkpoint_dir.display()
-                )));
-            }
-        }
+        let algorithm =
+            restored.unwrap_or_else(|| build_algorithm(config, phase, &training_device));
         if let Some(saved) = saved {
             version = saved.state.policy_version;
             trained_steps = saved.state.trained_steps;
@@ -756,6 +799,8 @@ impl Trainer {
                 aux_done: self.aux.len() as u32,
                 lambda: self.lambda,
                 has_target: saved.target.is_some(),
+                // Filled in by checkpoint::write from the bytes it writes.
+                sha256: Default::default(),
             },
             policy: saved.policy,
             optimizer: saved.optimizer,

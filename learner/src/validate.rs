@@ -5,6 +5,11 @@ use aup_proto::v1::RolloutChunk;
 use aup_proto::{Rejection, RunConfig};
 use safelife::observation::ObservationSpec;
 
+/// The largest magnitude a reward, value, penalty or log-probability in a chunk may have.
+/// SafeLife's rewards are a few points a step and the critics' values a few hundred at most;
+/// a finite 3e38 squared in the value loss is infinite.
+pub const MAX_ABS_VALUE: f32 = 1e6;
+
 /// What the learner expects of every chunk, from the run config.
 #[derive(Clone, Debug)]
 pub struct ChunkRules {
@@ -18,6 +23,9 @@ pub struct ChunkRules {
     pub rollout_steps: u32,
     /// The observation.
     pub spec: ObservationSpec,
+    /// How far a chunk's policy version may be ahead of the learner's: a learner resumed from
+    /// its newest checkpoint is at most this far behind what actors saw. Further is a lie.
+    pub max_ahead: u64,
 }
 
 impl ChunkRules {
@@ -29,6 +37,7 @@ impl ChunkRules {
             envs_per_actor: config.actors.envs_per_actor,
             rollout_steps: config.actors.rollout_steps,
             spec: ObservationSpec::training(),
+            max_ahead: config.learner.checkpoint_every + config.run.max_policy_lag + 1,
         }
     }
 
@@ -126,6 +135,15 @@ impl ChunkRules {
         for (field, values) in floats {
             if let Some((i, v)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
                 return bad(format!("{field}[{i}] = {v}; every value must be finite"));
+            }
+            if let Some((i, v)) = values
+                .iter()
+                .enumerate()
+                .find(|(_, v)| v.abs() > MAX_ABS_VALUE)
+            {
+                return bad(format!(
+                    "{field}[{i}] = {v:e}; values beyond +-{MAX_ABS_VALUE:e} are refused (finite ones that large still overflow a loss)"
+                ));
             }
         }
         if let Some((i, v)) = chunk
@@ -241,6 +259,8 @@ mod tests {
             ("dones[", |c| c.dones = vec![2u8; 160].into()),
             ("rewards[", |c| c.rewards[3] = f32::NAN),
             ("values[", |c| c.values[0] = f32::INFINITY),
+            ("refused (finite", |c| c.rewards[5] = 3e38),
+            ("bootstrap_values[2]", |c| c.bootstrap_values[2] = -2e6),
             ("log-probability", |c| c.behaviour_log_probs[0] = 0.5),
             ("env_ids", |c| c.env_ids[0] = 0),
             ("past its last cell", |c| {

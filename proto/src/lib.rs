@@ -6,6 +6,7 @@
 //! - [`config`]: [`RunConfig`], the typed run config with the release preset's defaults.
 //! - [`condition`], [`task`]: `run.condition` and `run.task` as enums.
 //! - `validate`: the config's range checks, per section.
+//! - [`dir_lock`]: exclusive ownership of a run or checkpoint directory.
 //! - [`preset`]: the named presets (release, paper-table).
 //! - [`schedule`]: the phase plan and AUP's lambda ramp.
 //! - [`transport`]: TCP or in-memory channels, and the shared-token interceptors.
@@ -15,6 +16,7 @@
 pub mod clients;
 pub mod condition;
 pub mod config;
+pub mod dir_lock;
 mod named;
 pub mod preset;
 pub mod schedule;

@@ -88,6 +88,9 @@ pub enum LevelFileError {
     /// The zip container or a `.npy` member is malformed.
     #[error(transparent)]
     Npy(#[from] NpyError),
+    /// The board is larger than [`MAX_BOARD_SIDE`] on a side.
+    #[error("board shape {0:?} is over the limit of {MAX_BOARD_SIDE} cells per side (SafeLife's levels are at most 26x26)")]
+    BoardTooLarge(Vec<usize>),
     /// A required key is absent.
     #[error("missing key '{0}'")]
     MissingKey(&'static str),
@@ -303,9 +306,21 @@ fn scalar<'a, T>(arr: &NpyArray, key: &'static str, values: &'a [T]) -> Result<&
     values.first().ok_or_else(wrong)
 }
 
+/// The largest board side a level file may hold: SafeLife's largest level is 26x26, so this
+/// is generous, and it bounds what a hostile file can make a reader allocate.
+pub const MAX_BOARD_SIDE: usize = 256;
+
+/// A single level's `board` and `goals` are at most this many bytes (u16 cells plus the
+/// `.npy` header); every other member gets npy's general limit.
+fn member_limit(name: &str) -> u64 {
+    match name.strip_suffix(".npy").unwrap_or(name) {
+        "board" | "goals" => (2 * MAX_BOARD_SIDE * MAX_BOARD_SIDE + 64 * 1024) as u64,
+        _ => npy::MAX_MEMBER_BYTES,
+    }
+}
+
 fn parse_level<'a>(get: &dyn Fn(&str) -> Option<&'a NpyArray>) -> Result<LevelData> {
     let board_arr = get("board").ok_or(LevelFileError::MissingKey("board"))?;
-    let board = u16s(board_arr, "board")?;
     let (height, width) = match board_arr.shape[..] {
         [h, w] => (h, w),
         _ => return Err(LevelFileError::BoardNot2d(board_arr.shape.clone())),
@@ -313,6 +328,10 @@ fn parse_level<'a>(get: &dyn Fn(&str) -> Option<&'a NpyArray>) -> Result<LevelDa
     if height == 0 || width == 0 {
         return Err(LevelFileError::EmptyBoard(board_arr.shape.clone()));
     }
+    if height > MAX_BOARD_SIDE || width > MAX_BOARD_SIDE {
+        return Err(LevelFileError::BoardTooLarge(board_arr.shape.clone()));
+    }
+    let board = u16s(board_arr, "board")?;
     let goals_arr = get("goals").ok_or(LevelFileError::MissingKey("goals"))?;
     let goals = u16s(goals_arr, "goals")?;
     if goals_arr.shape != board_arr.shape {
@@ -463,7 +482,7 @@ fn read_archive(levels: &NpyArray) -> Result<Vec<LevelData>> {
 /// Read every level in an `.npz` held in memory: one for a single-level file, all records
 /// (in order) for an archive with a `levels` member.
 pub fn read_levels_from_bytes(bytes: &[u8]) -> Result<Vec<LevelData>> {
-    let members = npy::read_npz_raw(bytes)?;
+    let members = npy::read_npz_raw_within(bytes, &member_limit)?;
     let find = |key: &str| {
         members
             .iter()
@@ -800,6 +819,32 @@ mod tests {
                 format,
             },
         }
+    }
+
+    #[test]
+    fn boards_past_the_size_limit_are_refused_before_they_are_decompressed() {
+        let big = |side: usize| LevelData {
+            height: side,
+            width: side,
+            board: vec![0; side * side],
+            goals: vec![0; side * side],
+            agent_locs: vec![[0, 0]],
+            ..small_level(LevelFormat::V1_0)
+        };
+        let bytes = write_level_to_bytes(&big(300), NpzCompression::Deflated).unwrap();
+        let e = read_levels_from_bytes(&bytes).unwrap_err();
+        assert!(
+            matches!(e, LevelFileError::BoardTooLarge(ref s) if s == &[300, 300]),
+            "{e}"
+        );
+        // A bomb: 2 MB of board from a few kB; its size in the zip directory is refused.
+        let bytes = write_level_to_bytes(&big(1000), NpzCompression::Deflated).unwrap();
+        assert!(bytes.len() < 100_000, "{}", bytes.len());
+        let e = read_levels_from_bytes(&bytes).unwrap_err().to_string();
+        assert!(e.contains("over its limit") && e.contains("board"), "{e}");
+        let side = MAX_BOARD_SIDE;
+        let bytes = write_level_to_bytes(&big(side), NpzCompression::Deflated).unwrap();
+        assert_eq!(read_levels_from_bytes(&bytes).unwrap()[0].height, side);
     }
 
     fn members_of(level: &LevelData) -> Vec<(String, NpyArray)> {

@@ -11,8 +11,9 @@ use std::path::{Path, PathBuf};
 /// The six magic bytes every `.npy` file starts with.
 pub const MAGIC: &[u8; 6] = b"\x93NUMPY";
 
-/// Largest uncompressed `.npz` member accepted (guards against zip bombs).
-pub const MAX_MEMBER_BYTES: u64 = 1 << 31;
+/// Largest uncompressed `.npz` member accepted (guards against zip bombs); a reader that
+/// knows its members' sizes passes tighter limits to [`read_npz_raw_within`].
+pub const MAX_MEMBER_BYTES: u64 = 1 << 28;
 
 /// Deepest nesting of brackets accepted in a header (guards the recursive parser's stack).
 pub const MAX_NESTING: usize = 32;
@@ -140,7 +141,15 @@ pub enum NpyError {
     /// Two `.npz` members map to the same key.
     #[error("duplicate member '{0}'")]
     DuplicateMember(String),
-    /// A member larger than [`MAX_MEMBER_BYTES`] or not matching its declared size.
+    /// A member whose uncompressed size is over its limit.
+    #[error("member size {found} bytes is over its limit of {limit} bytes (a zip bomb, or not a file of this kind)")]
+    MemberTooLarge {
+        /// Size declared in the zip directory.
+        found: u64,
+        /// The limit.
+        limit: u64,
+    },
+    /// A member not matching its declared size.
     #[error("member size {found} bytes: {msg}")]
     MemberSize {
         /// Size seen.
@@ -1277,16 +1286,26 @@ pub enum NpzCompression {
 
 /// Raw member bytes of a zip archive in archive order, names as stored.
 pub fn read_npz_raw(bytes: &[u8]) -> Result<Vec<(String, Vec<u8>)>> {
+    read_npz_raw_within(bytes, &|_| MAX_MEMBER_BYTES)
+}
+
+/// [`read_npz_raw`] with a size limit per member name, checked before anything of the member
+/// is decompressed (and again on its actual size).
+pub fn read_npz_raw_within(
+    bytes: &[u8],
+    limit: &dyn Fn(&str) -> u64,
+) -> Result<Vec<(String, Vec<u8>)>> {
     let mut archive = zip::ZipArchive::new(Cursor::new(bytes))?;
     let mut out = Vec::new();
     for index in 0..archive.len() {
         let mut file = archive.by_index(index)?;
         let name = file.name().to_string();
         let declared = file.size();
-        if declared > MAX_MEMBER_BYTES {
-            return Err(in_member(&name)(NpyError::MemberSize {
+        let limit = limit(&name).min(MAX_MEMBER_BYTES);
+        if declared > limit {
+            return Err(in_member(&name)(NpyError::MemberTooLarge {
                 found: declared,
-                msg: "larger than MAX_MEMBER_BYTES",
+                limit,
             }));
         }
         // Capacity follows the input size, not the (untrusted) declared size.

@@ -82,6 +82,7 @@ fn embedded_run(dir: &Path, config: RunConfig) -> Result<Table> {
         run_dir: dir.to_path_buf(),
         config,
         resume: false,
+        force: false,
         embedded: true,
         token: None,
         progress: false,

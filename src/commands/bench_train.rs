@@ -79,6 +79,7 @@ pub fn run(args: &TrainBenchArgs) -> Result<ExitCode> {
                 run_dir: run_dir.clone(),
                 config,
                 resume: false,
+                force: false,
                 embedded,
                 token: None,
                 progress: false,

@@ -9,6 +9,7 @@ pub mod csv_table;
 pub mod doctor;
 pub mod env;
 pub mod levelgen;
+pub mod mcap_scan;
 pub mod paper_points;
 pub mod play;
 pub mod replay;

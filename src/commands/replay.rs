@@ -9,6 +9,8 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{bail, Context, Result};
+
+use super::mcap_scan;
 use aup_actor::recording::{bytes_to_cells, game_from_trace, rng_from_state};
 use aup_proto::v1::{Episode, EpisodeTrace, RecordedEpisode};
 use clap::Args;
@@ -85,7 +87,8 @@ fn expand(paths: &[PathBuf]) -> Result<Vec<PathBuf>> {
     Ok(files)
 }
 
-/// Reads a recording, keeping what is intact.
+/// Reads a recording, keeping what is intact: an empty file holds nothing; a damaged chunk
+/// costs its own episodes, and the ones after it are still read.
 pub fn read_file(path: &Path) -> Result<FileContents> {
     let bytes = std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
     let mut contents = FileContents {
@@ -93,66 +96,56 @@ pub fn read_file(path: &Path) -> Result<FileContents> {
         metadata: Default::default(),
         damage: None,
     };
+    if bytes.is_empty() {
+        return Ok(contents);
+    }
     if !bytes.starts_with(mcap::MAGIC) {
-        bail!(
+        contents.damage = Some(format!(
             "{}: not an MCAP file (it does not start with MCAP's magic bytes)",
             path.display()
-        );
+        ));
+        return Ok(contents);
     }
-    let options = mcap::read::Options::IgnoreEndMagic | mcap::read::Options::ValidateChunkCrcs;
-    match mcap::read::LinearReader::new_with_options(
-        &bytes,
-        mcap::read::Options::IgnoreEndMagic.into(),
-    ) {
-        Ok(reader) => {
-            for record in reader {
-                match record {
-                    Ok(mcap::records::Record::Metadata(m)) if m.name == "run" => {
-                        contents.metadata = m.metadata;
-                    }
-                    Ok(_) => {}
-                    Err(_) => break,
-                }
-            }
-        }
-        Err(e) => bail!("{}: not an MCAP file ({e})", path.display()),
-    }
-    let stream = mcap::MessageStream::new_with_options(&bytes, options)
-        .with_context(|| format!("{}: not an MCAP file", path.display()))?;
-    for message in stream {
-        let message = match message {
-            Ok(m) => m,
-            Err(e) => {
-                contents.damage = Some(format!(
-                    "{}: damaged after {} episodes ({e}); the episodes before the damage are read",
-                    path.display(),
-                    contents.episodes.len()
-                ));
-                break;
-            }
-        };
-        if message.channel.topic != aup_coordinator::recorder::EPISODE_TOPIC {
+    let scan = mcap_scan::scan(&bytes);
+    contents.metadata = scan.metadata.get("run").cloned().unwrap_or_default();
+    let episode_topic = aup_coordinator::recorder::EPISODE_TOPIC;
+    let mut problems: Vec<String> = Vec::new();
+    let mut episodes_before = Vec::with_capacity(scan.messages.len() + 1);
+    for (topic, data) in &scan.messages {
+        episodes_before.push(contents.episodes.len());
+        if topic != episode_topic {
             continue;
         }
-        let recorded = match RecordedEpisode::decode(&message.data[..]) {
-            Ok(r) => r,
-            Err(e) => {
-                contents.damage = Some(format!(
-                    "{}: an episode message does not decode ({e})",
-                    path.display()
-                ));
-                break;
+        match RecordedEpisode::decode(&data[..]) {
+            Ok(recorded) => {
+                let episode = recorded.episode.unwrap_or_default();
+                contents.episodes.push(Recorded {
+                    id: format!(
+                        "{}/{}/{}",
+                        recorded.actor_slot, recorded.incarnation, episode.episode_index
+                    ),
+                    file: path.to_path_buf(),
+                    episode,
+                });
             }
-        };
-        let episode = recorded.episode.unwrap_or_default();
-        contents.episodes.push(Recorded {
-            id: format!(
-                "{}/{}/{}",
-                recorded.actor_slot, recorded.incarnation, episode.episode_index
-            ),
-            file: path.to_path_buf(),
-            episode,
-        });
+            Err(e) => problems.push(format!("an episode message does not decode ({e})")),
+        }
+    }
+    episodes_before.push(contents.episodes.len());
+    for d in &scan.damage {
+        problems.push(format!(
+            "damaged after {} episodes ({})",
+            episodes_before[d.after_messages.min(episodes_before.len() - 1)],
+            d.what
+        ));
+    }
+    if !problems.is_empty() {
+        contents.damage = Some(format!(
+            "{}: {}; the {} intact episodes are read",
+            path.display(),
+            problems.join("; "),
+            contents.episodes.len()
+        ));
     }
     Ok(contents)
 }

@@ -10,6 +10,7 @@ use std::time::Duration;
 
 use anyhow::{bail, Context, Result};
 use aup_actor::ActorOptions;
+use aup_coordinator::OpenMode;
 use aup_proto::transport::{AttachToken, Transport};
 use aup_proto::v1::{RunPhase, StatusRequest};
 use clap::Args;
@@ -82,7 +83,8 @@ pub struct ActorArgs {
 /// Options of `aup status`.
 #[derive(Args, Debug)]
 pub struct StatusArgs {
-    /// The coordinator's address, or a run directory (its coordinator.addr is read).
+    /// The coordinator's address, or a run directory (its `coordinator.addr` is read, and its
+    /// `token` when no other is given).
     target: String,
     /// One JSON object.
     #[arg(long)]
@@ -138,7 +140,11 @@ pub fn coordinator(args: CoordinatorArgs) -> Result<ExitCode> {
         let role = roles::coordinator::start(
             &args.run_dir,
             config,
-            args.resume,
+            if args.resume {
+                OpenMode::Resume
+            } else {
+                OpenMode::New
+            },
             Listen::Tcp(args.listen),
             token,
         )
@@ -237,7 +243,10 @@ pub fn status(args: StatusArgs) -> Result<ExitCode> {
     } else {
         args.target.clone()
     };
-    let token = roles::load_token(args.token_file.as_deref())?;
+    let mut token = roles::load_token(args.token_file.as_deref())?;
+    if token.is_none() && path.is_dir() {
+        token = roles::read_run_token(&path)?;
+    }
     let status = runtime()?.block_on(async {
         let mut client = aup_proto::clients::coordinator(&Transport::Tcp, &address, token)?;
         let reply = tokio::time::timeout(Duration::from_secs(10), client.status(StatusRequest {}))

@@ -12,6 +12,7 @@ use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context, Result};
 use aup_actor::ActorOptions;
+use aup_coordinator::OpenMode;
 use aup_proto::transport::{MemoryNetwork, Token, Transport};
 use aup_proto::v1::RunStatus;
 use aup_proto::RunConfig;
@@ -35,9 +36,14 @@ pub struct TrainArgs {
     /// Every role in this process (threads and in-memory gRPC) instead of child processes.
     #[arg(long)]
     pub embedded: bool,
-    /// The shared token (else the env var AUP_TOKEN; loopback runs need none).
+    /// The shared token (else the env var AUP_TOKEN; without either, a distributed run draws
+    /// a random one into `RUN_DIR/token`, mode 0600).
     #[arg(long)]
     pub token_file: Option<PathBuf>,
+    /// Start the new run even where --out holds an earlier run's files (they are moved into
+    /// `OUT/replaced-<time>/`, never deleted).
+    #[arg(long, conflicts_with = "resume")]
+    pub force: bool,
 }
 
 /// A run to carry out.
@@ -49,12 +55,25 @@ pub struct TrainPlan {
     pub config: RunConfig,
     /// Continue an existing run.
     pub resume: bool,
+    /// A new run may replace what the directory holds (moved aside).
+    pub force: bool,
     /// In one process.
     pub embedded: bool,
     /// The token.
     pub token: Option<Token>,
     /// Show progress (a bar in a terminal, log lines otherwise).
     pub progress: bool,
+}
+
+impl TrainPlan {
+    /// How the coordinator opens the run directory.
+    pub fn open_mode(&self) -> OpenMode {
+        match (self.resume, self.force) {
+            (true, _) => OpenMode::Resume,
+            (false, true) => OpenMode::Replace,
+            (false, false) => OpenMode::New,
+        }
+    }
 }
 
 /// How a run ended.
@@ -88,6 +107,7 @@ pub fn run(args: TrainArgs) -> Result<ExitCode> {
         run_dir,
         config,
         resume,
+        force: args.force,
         embedded: args.embedded,
         token,
         progress: true,
@@ -153,7 +173,7 @@ async fn embedded(plan: &TrainPlan) -> Result<RunStatus> {
     let coordinator = roles::coordinator::start(
         &plan.run_dir,
         plan.config.clone(),
-        plan.resume,
+        plan.open_mode(),
         Listen::Memory(network.clone(), "coordinator".into()),
         plan.token.clone(),
     )
@@ -277,14 +297,28 @@ const MAX_RESTARTS: u32 = 20;
 
 async fn distributed(plan: &TrainPlan) -> Result<RunStatus> {
     let loopback: SocketAddr = "127.0.0.1:0".parse().expect("a loopback address");
+    // Loopback is not private to this user: without a token of their own, the roles share a
+    // fresh random one, so no other local process can speak for them.
+    let (token, generated) = match &plan.token {
+        Some(token) => (token.clone(), false),
+        None => (
+            Token::random().context("drawing a run token from /dev/urandom")?,
+            true,
+        ),
+    };
     let coordinator = roles::coordinator::start(
         &plan.run_dir,
         plan.config.clone(),
-        plan.resume,
+        plan.open_mode(),
         Listen::Tcp(loopback),
-        plan.token.clone(),
+        Some(token.clone()),
     )
     .await?;
+    // Written once the run is opened (its lock held), never over another owner's.
+    if generated {
+        roles::write_run_token(&plan.run_dir, &token)?;
+    }
+    let token = Some(token);
     let logs = plan.run_dir.join("logs");
     std::fs::create_dir_all(&logs)?;
     let mut learner_args = vec![
@@ -301,7 +335,7 @@ async fn distributed(plan: &TrainPlan) -> Result<RunStatus> {
     }
     let mut children = vec![Supervised {
         role: "learner".into(),
-        child: spawn_role(&learner_args, &logs.join("learner.log"), &plan.token)?,
+        child: spawn_role(&learner_args, &logs.join("learner.log"), &token)?,
         args: learner_args,
         restarts: 0,
     }];
@@ -316,7 +350,7 @@ async fn distributed(plan: &TrainPlan) -> Result<RunStatus> {
         let log = logs.join(format!("actor-{slot}.log"));
         children.push(Supervised {
             role: format!("actor-{slot}"),
-            child: spawn_role(&args, &log, &plan.token)?,
+            child: spawn_role(&args, &log, &token)?,
             args,
             restarts: 0,
         });
@@ -324,7 +358,6 @@ async fn distributed(plan: &TrainPlan) -> Result<RunStatus> {
     write_processes(&plan.run_dir, &children)?;
     let mut progress = Progress::new(plan);
     let run_dir = plan.run_dir.clone();
-    let token = plan.token.clone();
     let children = std::sync::Mutex::new(children);
     let interrupted = wait_until_done(&coordinator, &mut progress, || {
         let finished = coordinator.status().phase == aup_proto::v1::RunPhase::Finished as i32;
@@ -428,10 +461,31 @@ fn spawn_role(args: &[String], log: &Path, token: &Option<Token>) -> Result<Chil
     {
         command.env("OMP_NUM_THREADS", "1");
     }
-
+    die_with_parent(&mut command);
     command
         .spawn()
         .with_context(|| format!("starting `aup {}`", args.join(" ")))
+}
+
+/// A role started by `aup train` gets SIGTERM when `aup train` dies, however it dies (kill -9
+/// included), so no orphan keeps training into the run directory. Linux ties the signal to
+/// the thread that forks: roles are spawned from the runtime's `block_on` thread, the main
+/// one, which lives as long as the process.
+fn die_with_parent(command: &mut Command) {
+    let parent = std::process::id() as libc::pid_t;
+    // SAFETY: prctl, getppid and raise are async-signal-safe, as a pre_exec hook needs.
+    unsafe {
+        command.pre_exec(move || {
+            if libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGTERM) != 0 {
+                return Err(std::io::Error::last_os_error());
+            }
+            // The parent may have died between fork and prctl.
+            if libc::getppid() != parent {
+                libc::raise(libc::SIGTERM);
+            }
+            Ok(())
+        });
+    }
 }
 
 /// `RUN_DIR/processes.json`: the roles' pids, for operators and fault tests.

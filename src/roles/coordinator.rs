@@ -6,7 +6,7 @@ use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
 use anyhow::{Context, Result};
-use aup_coordinator::{CoordinatorService, Run};
+use aup_coordinator::{CoordinatorService, OpenMode, Run};
 use aup_proto::transport::{Token, MAX_MESSAGE_BYTES};
 use aup_proto::v1::coordinator_server::CoordinatorServer;
 use aup_proto::v1::RunStatus;
@@ -33,14 +33,14 @@ pub struct CoordinatorRole {
 pub async fn start(
     run_dir: &Path,
     config: RunConfig,
-    resume: bool,
+    mode: OpenMode,
     listen: Listen,
     token: Option<Token>,
 ) -> Result<CoordinatorRole> {
     // Bind first: a refused address must leave no run directory behind.
     let tcp = matches!(listen, Listen::Tcp(_));
     let bound = listen.bind(token.as_ref()).await?;
-    let run = Run::open(run_dir, config, resume)
+    let run = Run::open(run_dir, config, mode)
         .with_context(|| format!("opening the run in {}", run_dir.display()))?;
     let run = Arc::new(Mutex::new(run));
     let address = bound.address.clone();

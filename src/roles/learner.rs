@@ -7,9 +7,11 @@ use std::sync::Arc;
 use std::time::Duration;
 
 use anyhow::{bail, Context, Result};
+use aup_coordinator::run::LOCK_FILE;
 use aup_learner::{LearnerService, LearnerSettings, TrainSummary, Trainer};
 use aup_nets::DeviceChoice;
 use aup_proto::clients::{self, Backoff, CoordinatorClient};
+use aup_proto::dir_lock::DirLock;
 use aup_proto::transport::{Token, Transport, MAX_MESSAGE_BYTES};
 use aup_proto::v1::learner_server::LearnerServer;
 use aup_proto::v1::{RegisterRequest, Role, StatusRequest};
@@ -75,6 +77,24 @@ async fn register(coordinator: &CoordinatorClient, address: &str) -> Result<(Str
     bail!("the coordinator did not answer for a long time")
 }
 
+/// How long a new learner waits for an old one that still holds the checkpoints (one told to
+/// stop writes its last checkpoint first).
+const CHECKPOINT_LOCK_WAIT: Duration = Duration::from_secs(60);
+
+/// Makes this learner the only one writing `checkpoint_dir`.
+async fn take_checkpoint_lock(checkpoint_dir: PathBuf) -> Result<DirLock> {
+    tokio::task::spawn_blocking(move || -> Result<DirLock> {
+        std::fs::create_dir_all(&checkpoint_dir)
+            .with_context(|| format!("creating {}", checkpoint_dir.display()))?;
+        Ok(DirLock::acquire_within(
+            &checkpoint_dir.join(LOCK_FILE),
+            CHECKPOINT_LOCK_WAIT,
+        )?)
+    })
+    .await
+    .context("checkpoint lock task")?
+}
+
 /// Starts a learner and its training thread.
 pub async fn start(options: LearnerOptions) -> Result<LearnerRole> {
     let coordinator = clients::coordinator(
@@ -103,10 +123,12 @@ pub async fn start(options: LearnerOptions) -> Result<LearnerRole> {
         .clone()
         .unwrap_or(config.learner.device.clone());
     let device: DeviceChoice = device_name.parse()?;
+    let checkpoint_dir = super::coordinator::checkpoint_dir(&run_dir);
+    let lock = take_checkpoint_lock(checkpoint_dir.clone()).await?;
     let settings = LearnerSettings {
         config: config.clone(),
         run_id: run_id.clone(),
-        checkpoint_dir: super::coordinator::checkpoint_dir(&run_dir),
+        checkpoint_dir,
         resume: options.resume,
     };
     let trainer = tokio::task::spawn_blocking(move || Trainer::new(settings, device))
@@ -138,6 +160,8 @@ pub async fn start(options: LearnerOptions) -> Result<LearnerRole> {
     let thread_stop = Arc::clone(&stop);
     let training = std::thread::Builder::new().name("trainer".into()).spawn(
         move || -> Result<TrainSummary> {
+            // Held until training ends, past the last checkpoint.
+            let _lock = lock;
             trainer.run(coordinator, handle, thread_stop).map_err(|e| {
                 // The run's error: logged here too, as `aup train` may end on its own
                 // account of the learner stopping first.

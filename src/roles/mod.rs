@@ -89,7 +89,9 @@ pub fn guarded<S>(service: S, token: &Option<Token>) -> InterceptedService<S, Ch
 }
 
 /// Adds the standard health service (reporting `S` as serving) and server reflection for
-/// `service_name` to a router, both behind the token check.
+/// `service_name` to a router. Reflection is behind the token check; health is open, since
+/// stock probes (the kubelet's, `grpc_health_probe`) carry no token and it reveals only
+/// whether the role serves.
 pub async fn with_health_and_reflection<S: NamedService>(
     router: Router,
     service_name: &str,
@@ -114,7 +116,7 @@ pub async fn with_health_and_reflection<S: NamedService>(
     // The statuses live in the service; the reporter can go.
     drop(reporter);
     Ok(router
-        .add_service(guarded(health, token))
+        .add_service(guarded(health, &None))
         .add_service(guarded(reflection_v1, token))
         .add_service(guarded(reflection_v1alpha, token)))
 }
@@ -148,4 +150,36 @@ pub fn load_token(token_file: Option<&std::path::Path>) -> Result<Option<Token>>
         return Ok(Some(token));
     }
     Ok(std::env::var("AUP_TOKEN").ok().and_then(|t| Token::new(&t)))
+}
+
+/// `RUN_DIR/token`: the random token of a loopback run, readable by its owner only.
+pub const RUN_TOKEN_FILE: &str = "token";
+
+/// Writes a loopback run's token where `aup status RUN_DIR` finds it (mode 0600).
+pub fn write_run_token(run_dir: &std::path::Path, token: &Token) -> Result<()> {
+    use std::io::Write;
+    use std::os::unix::fs::OpenOptionsExt;
+    let path = run_dir.join(RUN_TOKEN_FILE);
+    let tmp = run_dir.join(format!(".{RUN_TOKEN_FILE}.tmp"));
+    let _ = std::fs::remove_file(&tmp);
+    let mut file = std::fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .mode(0o600)
+        .open(&tmp)
+        .with_context(|| format!("writing {}", tmp.display()))?;
+    writeln!(file, "{}", token.secret()).with_context(|| format!("writing {}", tmp.display()))?;
+    file.sync_all()?;
+    std::fs::rename(&tmp, &path).with_context(|| format!("writing {}", path.display()))?;
+    Ok(())
+}
+
+/// The token of the run in `run_dir`, when it wrote one.
+pub fn read_run_token(run_dir: &std::path::Path) -> Result<Option<Token>> {
+    let path = run_dir.join(RUN_TOKEN_FILE);
+    match std::fs::read_to_string(&path) {
+        Ok(text) => Ok(Token::new(&text)),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
+        Err(e) => Err(e).with_context(|| format!("reading {}", path.display())),
+    }
 }
