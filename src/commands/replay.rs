@@ -1,8 +1,8 @@
 //! `aup replay FILE...`: reads the MCAP recordings a run writes (`RUN_DIR/recordings`), lists
 //! their episodes, plays one in the terminal or writes it as PNG frames or a GIF, and verifies
 //! every recorded episode by re-simulating it with the safelife crate from its recorded level,
-//! generator states and actions. A truncated or corrupt file yields what is intact before the
-//! damage, and says where it stopped.
+//! generator states and actions. A truncated or corrupt file yields what is intact around the
+//! damage (`mcap_scan`), and says where the damage is.
 
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
