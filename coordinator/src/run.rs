@@ -112,12 +112,30 @@ const OUTPUTS: [&str; 5] = [
     "logs",
 ];
 
-fn outputs(dir: &Path) -> Result<Vec<String>, CoordinatorError> {
-    Ok(OUTPUTS
+fn outputs(dir: &Path) -> Vec<String> {
+    OUTPUTS
         .iter()
         .filter(|name| dir.join(name).exists())
         .map(|name| name.to_string())
-        .collect())
+        .collect()
+}
+
+/// Opens a CSV log for appending, writing `header` first when the file is new.
+fn open_log(path: &Path, header: &str) -> Result<File, CoordinatorError> {
+    let io = |source| CoordinatorError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let fresh = !path.exists();
+    let mut file = OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(path)
+        .map_err(io)?;
+    if fresh {
+        writeln!(file, "{header}").map_err(io)?;
+    }
+    Ok(file)
 }
 
 /// Moves everything in `dir` but its lock and earlier set-asides into `dir/replaced-<secs>`.
@@ -159,7 +177,7 @@ impl Run {
         fs::create_dir_all(dir).map_err(io(dir))?;
         let lock = DirLock::acquire(&dir.join(LOCK_FILE))?;
         let run_json = dir.join("run.json");
-        let outputs = outputs(dir)?;
+        let outputs = outputs(dir);
         let file = match mode {
             OpenMode::Resume if run_json.exists() => {
                 let text = fs::read_to_string(&run_json).map_err(io(&run_json))?;
@@ -196,15 +214,7 @@ impl Run {
         let (episodes, logged) = EpisodeLog::open(&dir.join("episodes.csv"))?;
         let metrics_path = dir.join("metrics.csv");
         upgrade_metrics(&metrics_path)?;
-        let fresh_metrics = !metrics_path.exists();
-        let mut metrics = OpenOptions::new()
-            .create(true)
-            .append(true)
-            .open(&metrics_path)
-            .map_err(io(&metrics_path))?;
-        if fresh_metrics {
-            writeln!(metrics, "{}", metrics_row::header()).map_err(io(&metrics_path))?;
-        }
+        let metrics = open_log(&metrics_path, &metrics_row::header())?;
         // A registration must never reuse an incarnation the log already holds, even when
         // `run.json` lost count: its episodes would be dropped as repeats.
         let logged_incarnations = logged.iter().map(|e| e.key.1).max().unwrap_or(0);
@@ -548,15 +558,7 @@ impl Run {
             return Ok(());
         }
         let rewound = self.dir.join("metrics-rewound.csv");
-        let fresh = !rewound.exists();
-        let mut aside = OpenOptions::new()
-            .create(true)
-            .append(true)
-            .open(&rewound)
-            .map_err(io(&rewound))?;
-        if fresh {
-            writeln!(aside, "{header}").map_err(io(&rewound))?;
-        }
+        let mut aside = open_log(&rewound, header)?;
         aside.write_all(moved.as_bytes()).map_err(io(&rewound))?;
         aside.sync_all().map_err(io(&rewound))?;
         write_atomic(&path, kept.as_bytes())?;
