@@ -9,7 +9,8 @@
 # Docker Swarm: `docker stack deploy -c deploy/docker-compose.yml -c deploy/stack.yml aup`.
 # Settings (environment or deploy/.env): AUP_ACTORS (actor slots, actors.count), AUP_RUN (the
 # run directory's name in the `runs` volume), AUP_CONFIG (the run's TOML), AUP_TOKEN_PATH (the
-# token file), AUP_PORT (the host port of the coordinator, on 127.0.0.1), AUP_IMAGE.
+# token file), AUP_PORT (the host port of the coordinator, on 127.0.0.1), AUP_METRICS_PORT (the
+# host port of its Prometheus /metrics, on 127.0.0.1), AUP_IMAGE.
 # One image for every role; it has no shell, so health checks exec the binary itself.
 
 x-aup: &aup
@@ -37,6 +38,8 @@ services:
       AUP_RUN_DIR: /runs/${AUP_RUN:-run}
       AUP_LISTEN: 0.0.0.0:50051
       AUP_TOKEN_FILE: /run/secrets/aup_token
+      # Prometheus's /metrics: `curl 127.0.0.1:9090/metrics` on this machine.
+      AUP_METRICS_LISTEN: 0.0.0.0:9090
     volumes:
       - runs:/runs
       # The run config (under Swarm too: it is read on the manager, where the coordinator runs).
@@ -45,6 +48,7 @@ services:
       # Loopback only: `aup status 127.0.0.1:50051 --token-file deploy/.secrets/token` and
       # stock gRPC clients on this machine, nothing from outside.
       - "127.0.0.1:${AUP_PORT:-50051}:50051"
+      - "127.0.0.1:${AUP_METRICS_PORT:-9090}:9090"
     healthcheck:
       test: ["CMD", "/aup", "healthcheck", "127.0.0.1:50051", "--service", "aup.v1.Coordinator"]
       interval: 5s

@@ -72,6 +72,20 @@ fn a_killed_learner_resumes_from_its_last_checkpoint() {
     let (header, rows) = read_csv(&dir.join("metrics.csv"));
     let versions: Vec<u64> = column(&header, &rows, "policy_version");
     assert_eq!(*versions.last().unwrap(), 20);
+    // The coordinator lived on: its TensorBoard file holds the redone updates once (the
+    // restart dropped the first tries) and every episode.
+    if let Some(events) = crate::observe::read_events(&dir) {
+        let all = |_: &std::collections::BTreeMap<&str, &str>| true;
+        for (tag, file, column) in [
+            ("perf/policy_version", "metrics.csv", "policy_version"),
+            ("train/entropy", "metrics.csv", "entropy"),
+            ("episode/reward", "episodes.csv", "raw_reward"),
+        ] {
+            let tb = crate::observe::by_step(&events, tag);
+            let csv = crate::observe::csv_by_step(&dir.join(file), column, all);
+            crate::observe::same(&tb, &csv, tag);
+        }
+    }
 }
 
 #[test]
@@ -101,4 +115,51 @@ fn an_interrupted_run_checkpoints_and_resumes() {
     assert!(log.contains("resumed from checkpoint"), "{log}");
     check_run(&dir, &Expect::steps(6400));
     assert!(stopped_at >= 3);
+}
+
+#[test]
+fn a_diverged_update_stops_the_run_or_rolls_back_as_configured() {
+    use crate::util::{both, short_run};
+    let _one = serial();
+    let tmp = tempfile::tempdir().unwrap();
+    let train = |dir: &std::path::Path, extra: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_aup"))
+            .args(short_run(dir, 3200))
+            .args(["--embedded"])
+            .args(extra)
+            .env("AUP_FAULT_DIVERGE_AT", "5")
+            .output()
+            .unwrap()
+    };
+    let versions = |dir: &std::path::Path| -> Vec<u64> {
+        let (header, rows) = read_csv(&dir.join("metrics.csv"));
+        column(&header, &rows, "policy_version")
+    };
+    // The default stops the run, naming the update and the last good checkpoint; the
+    // diverged weights are never published or logged.
+    let stop = tmp.path().join("stop");
+    let out = train(&stop, &[]);
+    let text = both(&out);
+    assert!(!out.status.success(), "{text}");
+    assert!(
+        text.contains("update 5 diverged") && text.contains("update-00000004"),
+        "{text}"
+    );
+    assert_eq!(versions(&stop), [1, 2, 3, 4]);
+    // Asked to, the learner rolls back to update 4 and goes on at half the learning rate.
+    let back = tmp.path().join("rollback");
+    let out = train(&back, &["--set", "ppo.on_divergence=rollback"]);
+    assert!(out.status.success(), "{}", both(&out));
+    check_run(&back, &Expect::steps(3200));
+    let log = std::fs::read_to_string(back.join("logs/learner.log")).unwrap_or_else(|_| both(&out));
+    assert!(log.contains("rolled back"), "{log}");
+    let (header, rows) = read_csv(&back.join("metrics.csv"));
+    let rates: Vec<f64> = column(&header, &rows, "learning_rate");
+    let versions: Vec<u64> = column(&header, &rows, "policy_version");
+    assert_eq!(versions, (1..=10).collect::<Vec<u64>>());
+    assert!(
+        rates[..5].iter().all(|&r| r == rates[0])
+            && rates[5..].iter().all(|&r| r == rates[0] / 2.0),
+        "{rates:?}"
+    );
 }

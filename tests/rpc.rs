@@ -3,8 +3,9 @@
 
 use std::time::Duration;
 
+use aup_proto::credential::RoleKey;
 use aup_proto::v1::learner_client::LearnerClient;
-use aup_proto::v1::{ObservationShape, RolloutChunk};
+use aup_proto::v1::{ObservationShape, Role, RolloutChunk};
 use tonic::Code;
 
 use crate::util::{
@@ -45,7 +46,13 @@ fn valid_chunk(run_id: &str) -> RolloutChunk {
         bootstrap_values: vec![0.0; 8],
         penalties: Vec::new(),
         final_observations: Default::default(),
+        credential: String::new(),
     }
+}
+
+/// The run's role key, as a role with a bug (not a stranger) would hold credentials.
+fn role_key(dir: &std::path::Path) -> RoleKey {
+    RoleKey::load_or_create(&dir.join("role-key")).unwrap()
 }
 
 #[test]
@@ -69,6 +76,13 @@ fn malformed_oversized_nan_and_foreign_chunks_are_rejected_and_the_run_goes_on()
         let auth = aup_proto::transport::AttachToken(aup_proto::transport::Token::new(&token));
         let mut client = LearnerClient::with_interceptor(channel, auth);
         let mut cases: Vec<(&str, RolloutChunk)> = Vec::new();
+        // The token alone does not make an actor: a chunk needs its slot's credential.
+        cases.push(("no credential", valid_chunk(&run_id)));
+        let key = role_key(&dir);
+        let valid_chunk = |run_id: &str| RolloutChunk {
+            credential: key.issue(Role::Actor, 0, 999),
+            ..valid_chunk(run_id)
+        };
         let mut c = valid_chunk(&run_id);
         c.actions = vec![0u8; 7].into();
         cases.push(("wrong shape", c));
@@ -95,6 +109,7 @@ fn malformed_oversized_nan_and_foreign_chunks_are_rejected_and_the_run_goes_on()
         codes
     });
     let expected = [
+        ("no credential", Code::PermissionDenied),
         ("wrong shape", Code::InvalidArgument),
         ("NaN rewards", Code::InvalidArgument),
         ("wrong schema version", Code::InvalidArgument),
@@ -224,7 +239,7 @@ fn stock_health_probes_need_no_token_and_a_token_guards_every_other_rpc() {
 #[test]
 fn forged_reports_from_a_local_process_are_refused_and_the_run_stays_whole() {
     use aup_proto::v1::coordinator_client::CoordinatorClient;
-    use aup_proto::v1::{Episode, EpisodeReport, RegisterRequest, Role, UpdateReport};
+    use aup_proto::v1::{Episode, EpisodeReport, RegisterRequest, UpdateReport};
     let _one = serial();
     let mut run = Background::start(3840, 2);
     let dir = run.dir.clone();
@@ -233,35 +248,35 @@ fn forged_reports_from_a_local_process_are_refused_and_the_run_stays_whole() {
         .trim()
         .to_string();
     let token = std::fs::read_to_string(dir.join("token")).unwrap();
-    let run_id = crate::util::run_json(&dir)["run_id"]
-        .as_str()
-        .unwrap()
-        .to_string();
+    let run_json = crate::util::run_json(&dir);
+    let run_id = run_json["run_id"].as_str().unwrap().to_string();
+    let learner = run_json["learner_incarnation"].as_u64().unwrap();
     let out = aup(&["status", dir.to_str().unwrap(), "--json"]);
     let status: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let incarnation = status["actors"][0]["incarnation"].as_u64().unwrap();
-    let codes = runtime().block_on(async {
+    let key = role_key(&dir);
+    let cases = runtime().block_on(async {
         let channel = tonic::transport::Endpoint::from_shared(format!("http://{addr}"))
             .unwrap()
             .connect()
             .await
             .unwrap();
-        let mut codes = Vec::new();
-        // Without the run's token nothing gets in: no learner address can be planted.
-        let mut stranger = CoordinatorClient::new(channel.clone());
+        let mut cases = Vec::new();
         let hijack = RegisterRequest {
             header: Some(aup_proto::header("")),
             role: Role::Learner as i32,
             learner_address: "127.0.0.1:1".into(),
             ..RegisterRequest::default()
         };
-        codes.push((
-            "hijack",
-            stranger.register(hijack).await.unwrap_err().code(),
-        ));
-        // With it (a role's own bugs), forged reports are still refused by content.
+        // Without the run's token nothing gets in: no learner address can be planted.
+        let mut stranger = CoordinatorClient::new(channel.clone());
+        let r = stranger.register(hijack.clone()).await;
+        cases.push(("hijack without the token", r.unwrap_err().code()));
+        // With the token (another local process of the user), roles still need credentials.
         let auth = aup_proto::transport::AttachToken(aup_proto::transport::Token::new(&token));
         let mut client = CoordinatorClient::with_interceptor(channel, auth);
+        let r = client.register(hijack).await;
+        cases.push(("hijack while the learner answers", r.unwrap_err().code()));
         let update = |steps: u64, version: u64, checkpoint: &str| UpdateReport {
             header: Some(aup_proto::header(&run_id)),
             policy_version: version,
@@ -269,32 +284,40 @@ fn forged_reports_from_a_local_process_are_refused_and_the_run_stays_whole() {
             checkpoint: checkpoint.into(),
             ..UpdateReport::default()
         };
-        let back = update(0, 0, "");
-        codes.push((
-            "steps back",
-            client.report_update(back).await.unwrap_err().code(),
-        ));
-        let fake = update(3840, 12, "update-99999999");
-        codes.push((
-            "fake checkpoint",
-            client.report_update(fake).await.unwrap_err().code(),
-        ));
+        let r = client.report_update(update(200_000, 99, "")).await;
+        cases.push(("update without credential", r.unwrap_err().code()));
         let episodes = |slot: u32, episodes: Vec<Episode>| EpisodeReport {
             header: Some(aup_proto::header(&run_id)),
             actor_slot: slot,
             incarnation,
             episodes,
             last: false,
+            credential: key.issue(Role::Actor, slot, incarnation),
         };
         let junk = Episode {
             length: 10,
             side_effects: f64::INFINITY,
             ..Episode::default()
         };
+        let mut forged = episodes(0, vec![junk.clone()]);
+        forged.credential = "0".repeat(32);
+        let r = client.report_episodes(forged).await;
+        cases.push(("episodes with a wrong credential", r.unwrap_err().code()));
+        // A role with a bug holds real credentials: its reports are still refused by content.
+        let credited = |mut report: UpdateReport| {
+            report.credential = key.issue(Role::Learner, 0, learner);
+            report
+        };
+        let r = client.report_update(credited(update(0, 0, ""))).await;
+        cases.push(("steps back", r.unwrap_err().code()));
+        let r = client
+            .report_update(credited(update(3840, 12, "update-99999999")))
+            .await;
+        cases.push(("fake checkpoint", r.unwrap_err().code()));
         let r = client
             .report_episodes(episodes(4_000_000_000, vec![junk.clone()]))
             .await;
-        codes.push(("slot 4e9", r.unwrap_err().code()));
+        cases.push(("slot 4e9", r.unwrap_err().code()));
         // A bad episode is dropped alone, and logged nowhere.
         let r = client
             .report_episodes(episodes(0, vec![junk.clone()]))
@@ -308,18 +331,27 @@ fn forged_reports_from_a_local_process_are_refused_and_the_run_stays_whole() {
             200_000
         ];
         let r = client.report_episodes(episodes(0, flood)).await;
-        codes.push(("200,000 episodes", r.unwrap_err().code()));
-        codes
+        cases.push(("200,000 episodes", r.unwrap_err().code()));
+        cases
     });
-    for (name, code) in &codes {
-        let expected = if *name == "hijack" {
-            Code::Unauthenticated
-        } else {
-            Code::InvalidArgument
-        };
-        assert_eq!((*name, *code), (*name, expected));
-    }
+    let expected = [
+        ("hijack without the token", Code::Unauthenticated),
+        ("hijack while the learner answers", Code::FailedPrecondition),
+        ("update without credential", Code::PermissionDenied),
+        ("episodes with a wrong credential", Code::PermissionDenied),
+        ("steps back", Code::InvalidArgument),
+        ("fake checkpoint", Code::InvalidArgument),
+        ("slot 4e9", Code::InvalidArgument),
+        ("200,000 episodes", Code::InvalidArgument),
+    ];
+    assert_eq!(cases, expected);
     run.finish();
     // check_run: counters, versions and episodes agree, nothing forged was logged.
     check_run(&dir, &Expect::steps(3840));
+    let log = std::fs::read_to_string(dir.join("logs/learner.log")).unwrap();
+    assert_eq!(
+        log.matches("holds the run's lease").count(),
+        1,
+        "one learner held the lease throughout: {log}"
+    );
 }

@@ -15,5 +15,7 @@ mod faults;
 mod ownership;
 // The gRPC surface: malformed and hostile clients, health, reflection, tokens.
 mod rpc;
+// Watching a run: TensorBoard event files and the Prometheus endpoint, read by their own tools.
+mod observe;
 // Shared helpers.
 mod util;

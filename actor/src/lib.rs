@@ -92,6 +92,8 @@ const SYNC_WAIT_MS: u32 = 10_000;
 struct Session {
     run_id: String,
     incarnation: u64,
+    /// Carried by every later call: it proves this actor holds the slot's incarnation.
+    credential: String,
     config: RunConfig,
     learner: LearnerClient,
     learner_address: String,
@@ -128,7 +130,7 @@ pub fn run(
         &options.coordinator,
         options.token.clone(),
     )?;
-    let Some(session) = register(&options, &coordinator, &runtime, &stop, "")? else {
+    let Some(session) = register(&options, &coordinator, &runtime, &stop, None)? else {
         return Ok(ActorSummary::default());
     };
     let mut link = Link {
@@ -162,12 +164,13 @@ pub fn run(
         match rollout.phase() {
             Phase::Explore if frames_needed > 0 => {
                 let count = frames_needed.min(frames_per_chunk) as usize;
-                let (chunk, episodes) = rollout.explore(
+                let (mut chunk, episodes) = rollout.explore(
                     &link.session.run_id,
                     link.session.incarnation,
                     frame_chunk_index,
                     count,
                 )?;
+                chunk.credential = link.session.credential.clone();
                 frame_chunk_index += 1;
                 summary.env_steps = rollout.env_steps();
                 pending.extend(episodes);
@@ -192,12 +195,13 @@ pub fn run(
             _ => {}
         }
         let started = std::time::Instant::now();
-        let (chunk, episodes) = rollout.collect(
+        let (mut chunk, episodes) = rollout.collect(
             &link.session.run_id,
             link.session.incarnation,
             chunk_index,
             version,
         )?;
+        chunk.credential = link.session.credential.clone();
         let collected = started.elapsed();
         chunk_index += 1;
         summary.env_steps = rollout.env_steps();
@@ -242,28 +246,41 @@ pub fn run(
     Ok(link.finish(pending, summary))
 }
 
-/// Registers (retrying forever) and waits until the learner is known. `None` when stopped.
+/// Registers (retrying forever) and waits until the learner is known; renews `held` (run id,
+/// incarnation, credential) instead of registering anew when given, and once registered
+/// while it waits, so the actor keeps one incarnation. `None` when stopped.
 fn register(
     options: &ActorOptions,
     coordinator: &CoordinatorClient,
     runtime: &tokio::runtime::Handle,
     stop: &AtomicBool,
-    run_id: &str,
+    held: Option<(String, u64, String)>,
 ) -> Result<Option<Session>, ActorError> {
     let mut backoff = Backoff::default();
+    let mut held = held;
     while !stop.load(Ordering::Relaxed) {
         let mut client = coordinator.clone();
+        let (run_id, incarnation, credential) = held.clone().unwrap_or_default();
         let request = RegisterRequest {
-            header: Some(aup_proto::header(run_id)),
+            header: Some(aup_proto::header(&run_id)),
             role: Role::Actor as i32,
             actor_slot: options.slot,
             learner_address: String::new(),
             name: options.name.clone(),
+            incarnation,
+            credential,
+            resumed_from: String::new(),
         };
         match runtime.block_on(async move { client.register(request).await }) {
             Ok(reply) => {
                 let reply = reply.into_inner();
                 if reply.learner_address.is_empty() {
+                    let run_id = reply.header.as_ref().map(|h| h.run_id.clone());
+                    held = Some((
+                        run_id.unwrap_or_default(),
+                        reply.incarnation,
+                        reply.credential,
+                    ));
                     tracing::debug!(slot = options.slot, "waiting for the learner to register");
                     backoff.wait();
                     continue;
@@ -280,6 +297,7 @@ fn register(
                 return Ok(Some(Session {
                     run_id,
                     incarnation: reply.incarnation,
+                    credential: reply.credential,
                     config,
                     learner,
                     learner_address: reply.learner_address,
@@ -344,12 +362,17 @@ impl Link {
 
     /// Registers again to learn the learner's current address. `false` when stopped.
     fn refresh_learner(&mut self) -> Result<bool, ActorError> {
+        let held = (
+            self.session.run_id.clone(),
+            self.session.incarnation,
+            self.session.credential.clone(),
+        );
         let fresh = register(
             &self.options,
             &self.coordinator,
             &self.runtime,
             &self.stop,
-            &self.session.run_id,
+            Some(held),
         )?;
         let Some(fresh) = fresh else {
             return Ok(false);
@@ -357,7 +380,7 @@ impl Link {
         if fresh.learner_address != self.session.learner_address {
             tracing::info!(slot = self.options.slot, learner = %fresh.learner_address, "learner moved");
         }
-        // The incarnation stays the first one: it names this actor's episodes, and a retried
+        // A renewal keeps the incarnation: it names this actor's episodes, and a retried
         // report must carry the same names to be recognised as a repeat.
         self.session.learner = fresh.learner;
         self.session.learner_address = fresh.learner_address;
@@ -503,6 +526,7 @@ impl Link {
                 incarnation: self.session.incarnation,
                 episodes: pending.clone(),
                 last,
+                credential: self.session.credential.clone(),
             };
             match self
                 .runtime

@@ -313,6 +313,7 @@ impl Rollout {
             width: size[1] as u32,
             frames: bytes.into(),
             count: frames as u32,
+            credential: String::new(),
         };
         Ok((chunk, episodes))
     }

@@ -139,26 +139,26 @@ impl EpisodeLog {
         Ok((log, existing))
     }
 
-    /// Appends one episode (not yet flushed).
+    /// Appends one episode (not yet flushed); returns its line.
     pub fn append(
         &mut self,
         key: EpisodeKey,
         episode: &Episode,
         trained_steps: u64,
         wall_seconds: f64,
-    ) -> Result<(), CoordinatorError> {
+    ) -> Result<String, CoordinatorError> {
         let row = EpisodeRow {
             key,
             episode,
             trained_steps,
             wall_seconds,
         };
-        writeln!(self.writer, "{}", csv_row::row(&columns(), &row)).map_err(|source| {
-            CoordinatorError::Io {
-                path: self.path.clone(),
-                source,
-            }
-        })
+        let line = csv_row::row(&columns(), &row);
+        writeln!(self.writer, "{line}").map_err(|source| CoordinatorError::Io {
+            path: self.path.clone(),
+            source,
+        })?;
+        Ok(line)
     }
 
     /// Flushes to the OS (after each report, so a crash loses nothing acknowledged).

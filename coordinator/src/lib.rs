@@ -4,20 +4,26 @@
 //! # Layout
 //! - [`run`]: the run's state and its files in the run directory.
 //! - [`admission`]: which episode reports the run accepts.
+//! - [`lease`]: which learner reports for the run, and when another may take over.
 //! - [`episode_log`]: `episodes.csv`, appended per report and read back on resume.
 //! - [`metrics_row`]: a row of `metrics.csv` and the file's columns; [`csv_row`]: the column
 //!   tables both logs are written from.
 //! - [`phase_times`]: wall time and env steps per phase, and the time left.
+//! - [`prometheus`]: the run's progress in Prometheus's text format.
 //! - [`service`]: the `aup.v1.Coordinator` gRPC service.
+//! - [`tensorboard`]: the TensorBoard event files of the two logs.
 
 pub mod admission;
 pub mod csv_row;
 pub mod episode_log;
+pub mod lease;
 pub mod metrics_row;
 pub mod phase_times;
+pub mod prometheus;
 pub mod recorder;
 pub mod run;
 pub mod service;
+pub mod tensorboard;
 
 pub use run::{OpenMode, Run};
 pub use service::CoordinatorService;
@@ -60,4 +66,7 @@ pub enum CoordinatorError {
     /// Another process owns the run directory.
     #[error(transparent)]
     Locked(#[from] aup_proto::dir_lock::LockError),
+    /// The run's role key cannot be read or made.
+    #[error(transparent)]
+    RoleKey(#[from] aup_proto::credential::CredentialError),
 }

@@ -7,19 +7,22 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+use aup_proto::credential::RoleKey;
 use aup_proto::dir_lock::DirLock;
 use aup_proto::v1::{
-    ActorStatus, Episode, RegisterReply, RegisterRequest, Role, RunPhase, RunStatus, UpdateAck,
-    UpdateReport,
+    ActorStatus, EpisodeReport, RegisterReply, RegisterRequest, Role, RunPhase, RunStatus,
+    UpdateAck, UpdateMetrics, UpdateReport,
 };
 use aup_proto::{Phase, Rejection, RunConfig};
 use serde::{Deserialize, Serialize};
 
 use crate::admission;
 use crate::episode_log::{self, EpisodeKey, EpisodeLog};
+use crate::lease;
 use crate::metrics_row::{self, MetricsRow};
 use crate::phase_times::{self, PhaseTime};
 use crate::recorder::Recorder;
+use crate::tensorboard::TensorBoard;
 use crate::CoordinatorError;
 
 /// Episodes in the recent-average window of the status.
@@ -48,6 +51,10 @@ pub struct RunFile {
     /// Wall time and env steps per phase, across restarts.
     #[serde(default)]
     pub phases: Vec<PhaseTime>,
+    /// The incarnation of the learner holding the run's lease (0: none yet), so that a
+    /// restarted coordinator still takes that learner's reports.
+    #[serde(default)]
+    pub learner_incarnation: u64,
 }
 
 struct Slot {
@@ -65,10 +72,14 @@ pub struct Run {
     config_toml: String,
     file: RunFile,
     started: Instant,
+    /// Where the learner holding the lease serves (`None` until it registers with this
+    /// process, or once it is found gone).
     learner_address: Option<String>,
-    /// A learner registered and has not reported yet: its first report may start from an
-    /// earlier checkpoint than the last one reported.
-    learner_resumed: bool,
+    /// A learner took the lease and has not reported yet: its first report may start from the
+    /// checkpoint it resumed from (this version), earlier than the last one reported.
+    resumed_from: Option<u64>,
+    /// Derives and checks every role's credential.
+    key: RoleKey,
     slots: Vec<Slot>,
     seen: HashSet<EpisodeKey>,
     duplicates: u64,
@@ -85,6 +96,10 @@ pub struct Run {
     last_report: (Instant, u64),
     /// MCAP recording of the episodes that carry a trace.
     recorder: Option<Recorder>,
+    /// TensorBoard's view of the two logs (`None` when off, or after a write failed).
+    tensorboard: Option<TensorBoard>,
+    /// The last update's PPO figures (for the metrics endpoint).
+    last_metrics: UpdateMetrics,
     /// Held while the run is open: one owner per run directory.
     _lock: DirLock,
 }
@@ -103,13 +118,17 @@ pub enum OpenMode {
 /// The run directory's lock file, held by the process that owns the run.
 pub const LOCK_FILE: &str = "lock";
 
+/// The run directory's role key (mode 0600), from which every credential is derived.
+pub const ROLE_KEY_FILE: &str = "role-key";
+
 /// Files and folders a run writes, whose presence without `run.json` means a run was there.
-const OUTPUTS: [&str; 5] = [
+const OUTPUTS: [&str; 6] = [
     "episodes.csv",
     "metrics.csv",
     "checkpoints",
     "recordings",
     "logs",
+    crate::tensorboard::DIR,
 ];
 
 fn outputs(dir: &Path) -> Vec<String> {
@@ -206,6 +225,7 @@ impl Run {
                 }
             }
         };
+        let key = RoleKey::load_or_create(&dir.join(ROLE_KEY_FILE))?;
         let config_toml = config.to_toml();
         write_atomic(&dir.join("config.toml"), config_toml.as_bytes())?;
         // `run.json` before any log: a directory with outputs always has one to resume from.
@@ -215,6 +235,15 @@ impl Run {
         let metrics_path = dir.join("metrics.csv");
         upgrade_metrics(&metrics_path)?;
         let metrics = open_log(&metrics_path, &metrics_row::header())?;
+        let tensorboard = if config.tensorboard.enabled {
+            TensorBoard::rebuild(dir, &config_toml)
+                .inspect_err(|e| {
+                    tracing::warn!(dir = %dir.display(), error = %e, "no TensorBoard events for this run (the CSVs are complete)");
+                })
+                .ok()
+        } else {
+            None
+        };
         // A registration must never reuse an incarnation the log already holds, even when
         // `run.json` lost count: its episodes would be dropped as repeats.
         let logged_incarnations = logged.iter().map(|e| e.key.1).max().unwrap_or(0);
@@ -240,7 +269,8 @@ impl Run {
             file,
             started: Instant::now(),
             learner_address: None,
-            learner_resumed: false,
+            resumed_from: None,
+            key,
             slots,
             seen: episode_log::keys(&logged),
             duplicates: 0,
@@ -253,6 +283,8 @@ impl Run {
             finished_at: None,
             last_report: (Instant::now(), 0),
             recorder: None,
+            tensorboard,
+            last_metrics: UpdateMetrics::default(),
             _lock: lock,
         };
         run.last_report.1 = run.file.trained_steps;
@@ -306,7 +338,37 @@ impl Run {
             .phase_at(self.file.trained_steps, self.file.encoders_done)
     }
 
-    /// A learner or actor joins.
+    /// The learner holding the lease, when `request` asks for it and only a probe of the
+    /// holder (`(address, incarnation)`) can tell whether it may have it: a holder that answers
+    /// keeps the lease.
+    pub fn lease_to_probe(&self, request: &RegisterRequest) -> Option<(String, u64)> {
+        let asks = request.role == Role::Learner as i32 && !request.learner_address.is_empty();
+        let holder = self.file.learner_incarnation;
+        match &self.learner_address {
+            Some(address) if asks && holder != 0 && holder != request.incarnation => {
+                Some((address.clone(), holder))
+            }
+            _ => None,
+        }
+    }
+
+    /// The probe found the lease's holder `incarnation` gone: its address is forgotten (its
+    /// credential stays valid until another learner takes the lease).
+    pub fn holder_gone(&mut self, incarnation: u64) {
+        if self.file.learner_incarnation == incarnation && self.learner_address.is_some() {
+            tracing::warn!(
+                incarnation,
+                address = self.learner_address.as_deref().unwrap_or(""),
+                "the learner holding the lease does not answer: it may be taken over"
+            );
+            self.learner_address = None;
+        }
+    }
+
+    /// A learner or actor joins, or renews its registration (keeping its incarnation and
+    /// credential). A learner with an address takes the run's lease: only while no live
+    /// learner holds it (the service probes first, see [`lease_to_probe`](Self::lease_to_probe))
+    /// and only having resumed from one of the run's checkpoints.
     pub fn register(&mut self, request: &RegisterRequest) -> Result<RegisterReply, Rejection> {
         let header = request.header.as_ref().ok_or(Rejection::NoHeader)?;
         if header.schema_version != aup_proto::SCHEMA_VERSION {
@@ -321,35 +383,86 @@ impl Run {
                 expected: self.file.run_id.clone(),
             });
         }
-        self.file.incarnations += 1;
-        let incarnation = self.file.incarnations;
-        match Role::try_from(request.role) {
+        let role = match Role::try_from(request.role) {
+            Ok(role @ (Role::Actor | Role::Learner)) => role,
+            _ => return Err(Rejection::Malformed("role must be actor or learner".into())),
+        };
+        let slot = match role {
+            Role::Actor => {
+                let count = self.slots.len();
+                if request.actor_slot as usize >= count {
+                    return Err(Rejection::Malformed(format!(
+                        "actor slot {} is outside the run's {count} slots",
+                        request.actor_slot
+                    )));
+                }
+                request.actor_slot
+            }
+            _ => 0,
+        };
+        let renewing = request.incarnation != 0;
+        if renewing
+            && !self
+                .key
+                .verify(role, slot, request.incarnation, &request.credential)
+        {
+            return Err(Rejection::NotPermitted(format!(
+                "incarnation {} of {} comes with a wrong credential: register anew (incarnation 0)",
+                request.incarnation,
+                role.as_str_name()
+            )));
+        }
+        if role == Role::Learner && !request.learner_address.is_empty() {
+            self.check_lease_free(request.incarnation)?;
+        }
+        let resumed_from = match role {
+            Role::Learner if !request.learner_address.is_empty() => Some(lease::check_resume(
+                &request.resumed_from,
+                self.file.policy_version,
+                &self.file.last_checkpoint,
+                &self.dir.join("checkpoints"),
+            )?),
+            _ => None,
+        };
+        if role == Role::Actor && renewing {
+            let current = self.slots[slot as usize].incarnation;
+            if current != 0 && current != request.incarnation {
+                return Err(Rejection::NotNow(format!(
+                    "slot {slot} now belongs to incarnation {current}: incarnation {} was replaced",
+                    request.incarnation
+                )));
+            }
+        }
+        let incarnation = if renewing {
+            request.incarnation
+        } else {
+            self.file.incarnations += 1;
+            self.file.incarnations
+        };
+        let mut role_key = String::new();
+        match role {
             // A learner registers twice: without an address to learn the config, then with
             // the address once it serves (so actors are never sent to a learner not ready).
-            Ok(Role::Learner) if request.learner_address.is_empty() => {}
-            Ok(Role::Learner) => {
-                tracing::info!(address = %request.learner_address, name = %request.name, "learner registered");
+            Role::Learner if request.learner_address.is_empty() => {}
+            Role::Learner => {
+                if self.file.learner_incarnation != incarnation {
+                    tracing::info!(address = %request.learner_address, name = %request.name, incarnation, resumed_from = %request.resumed_from, "learner registered: it holds the run's lease");
+                }
+                self.file.learner_incarnation = incarnation;
                 self.learner_address = Some(request.learner_address.clone());
-                self.learner_resumed = true;
+                self.resumed_from = resumed_from;
+                role_key = self.key.to_hex();
             }
-            Ok(Role::Actor) => {
-                let count = self.slots.len();
-                let slot = self
-                    .slots
-                    .get_mut(request.actor_slot as usize)
-                    .ok_or_else(|| {
-                        Rejection::Malformed(format!(
-                            "actor slot {} is outside the run's {count} slots",
-                            request.actor_slot
-                        ))
-                    })?;
+            _ => {
+                let slot = &mut self.slots[slot as usize];
+                if !renewing || slot.incarnation == 0 {
+                    slot.registrations += 1;
+                    tracing::info!(slot = request.actor_slot, incarnation, name = %request.name, "actor registered");
+                }
                 slot.incarnation = incarnation;
-                slot.registrations += 1;
                 slot.last_seen = Some(Instant::now());
                 slot.said_last = false;
-                tracing::info!(slot = request.actor_slot, incarnation, name = %request.name, "actor registered");
             }
-            _ => return Err(Rejection::Malformed("role must be actor or learner".into())),
         }
         self.save().map_err(|e| Rejection::NotNow(e.to_string()))?;
         Ok(RegisterReply {
@@ -358,17 +471,42 @@ impl Run {
             config_toml: self.config_toml.clone(),
             learner_address: self.learner_address.clone().unwrap_or_default(),
             phase: self.phase() as i32,
+            credential: self.key.issue(role, slot, incarnation),
+            role_key,
         })
     }
 
-    /// Records an actor's finished episodes; repeats (a retried report) are dropped.
-    pub fn record_episodes(
-        &mut self,
-        slot: u32,
-        incarnation: u64,
-        episodes: &[Episode],
-        last: bool,
-    ) -> Result<u32, CoordinatorError> {
+    /// Refuses the lease to learner `incarnation` while another learner known to answer
+    /// holds it.
+    fn check_lease_free(&self, incarnation: u64) -> Result<(), Rejection> {
+        let holder = self.file.learner_incarnation;
+        match &self.learner_address {
+            Some(address) if holder != 0 && holder != incarnation => {
+                Err(Rejection::NotNow(format!(
+                    "the run's lease is held by learner incarnation {holder} at {address}, which answers: stop that learner before starting another"
+                )))
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// Records an actor's finished episodes; repeats (a retried report) are dropped. Only the
+    /// slot's registered incarnation, with its credential, may report.
+    pub fn record_episodes(&mut self, report: &EpisodeReport) -> Result<u32, CoordinatorError> {
+        let (slot, incarnation, episodes, last) = (
+            report.actor_slot,
+            report.incarnation,
+            &report.episodes,
+            report.last,
+        );
+        if !self
+            .key
+            .verify(Role::Actor, slot, incarnation, &report.credential)
+        {
+            return Err(CoordinatorError::Refused(Rejection::NotPermitted(format!(
+                "episodes of slot {slot}, incarnation {incarnation} without that registration's credential"
+            ))));
+        }
         let view = admission::SlotView {
             slots: self.slots.len() as u32,
             envs_per_actor: self.config.actors.envs_per_actor,
@@ -378,6 +516,12 @@ impl Run {
         };
         admission::check_report(&view, slot, incarnation, episodes.len())
             .map_err(CoordinatorError::Refused)?;
+        // A restarted coordinator learns the slot's incarnation from its first credited report.
+        if let Some(s) = self.slots.get_mut(slot as usize) {
+            if s.incarnation == 0 {
+                s.incarnation = incarnation;
+            }
+        }
         let wall = self.started.elapsed().as_secs_f64();
         let mut recorded = 0;
         for episode in episodes {
@@ -398,8 +542,10 @@ impl Run {
                 self.duplicates += 1;
                 continue;
             }
-            self.episodes
+            let line = self
+                .episodes
                 .append(key, episode, self.file.trained_steps, wall)?;
+            self.write_tensorboard(|tb| tb.episode(&episode_log::header(), &line));
             if let Some(recorder) = &mut self.recorder {
                 recorder.record(&self.file.run_id, key, episode, self.file.trained_steps)?;
             }
@@ -414,6 +560,7 @@ impl Run {
             recorded += 1;
         }
         self.episodes.flush()?;
+        self.write_tensorboard(TensorBoard::flush);
         self.file.episodes += recorded as u64;
         if recorded > 0 || last {
             self.save()?;
@@ -433,20 +580,40 @@ impl Run {
     /// (resumed from an earlier checkpoint): then the metrics rows it will redo are moved to
     /// `metrics-rewound.csv`, so no version appears twice.
     pub fn record_update(&mut self, report: &UpdateReport) -> Result<UpdateAck, CoordinatorError> {
-        let resumed = std::mem::take(&mut self.learner_resumed);
-        let goes_back = report.trained_steps < self.file.trained_steps
-            || report.policy_version < self.file.policy_version;
-        if goes_back && !resumed {
-            return Err(CoordinatorError::Refused(Rejection::Malformed(format!(
-                "update to version {} at {} steps goes back from version {} at {} steps; only a learner that has just registered may resume from an earlier checkpoint",
-                report.policy_version,
-                report.trained_steps,
-                self.file.policy_version,
-                self.file.trained_steps
+        let holder = self.file.learner_incarnation;
+        if holder == 0
+            || !self
+                .key
+                .verify(Role::Learner, 0, holder, &report.credential)
+        {
+            return Err(CoordinatorError::Refused(Rejection::NotPermitted(format!(
+                "this update does not carry the credential of the learner holding the run's lease (incarnation {holder}): a learner reports only once it has registered and taken the lease"
             ))));
         }
+        let goes_back = report.trained_steps < self.file.trained_steps
+            || report.policy_version < self.file.policy_version;
+        let resumed = self.resumed_from;
+        match resumed {
+            Some(from) if report.policy_version < from => {
+                return Err(CoordinatorError::Refused(Rejection::Malformed(format!(
+                    "update to version {} goes back past version {from}, the checkpoint this learner resumed from",
+                    report.policy_version
+                ))));
+            }
+            None if goes_back => {
+                return Err(CoordinatorError::Refused(Rejection::Malformed(format!(
+                    "update to version {} at {} steps goes back from version {} at {} steps; only a learner that has just taken the lease may resume from an earlier checkpoint",
+                    report.policy_version,
+                    report.trained_steps,
+                    self.file.policy_version,
+                    self.file.trained_steps
+                ))));
+            }
+            _ => {}
+        }
         self.check_checkpoint(report)?;
-        if resumed {
+        self.resumed_from = None;
+        if resumed.is_some() {
             self.rewind_metrics((report.policy_version, report.encoder_epoch))?;
         }
         let phase = RunPhase::try_from(report.phase)
@@ -467,6 +634,9 @@ impl Run {
         self.file.policy_version = report.policy_version;
         self.stale_steps = report.stale_steps;
         self.rejected_chunks = report.rejected_chunks;
+        if let Some(metrics) = report.metrics {
+            self.last_metrics = metrics;
+        }
         if !report.checkpoint.is_empty() {
             self.file.last_checkpoint = report.checkpoint.clone();
         }
@@ -482,6 +652,10 @@ impl Run {
             path: metrics_path,
             source,
         })?;
+        self.write_tensorboard(|tb| {
+            tb.metrics(&metrics_row::header(), &line)?;
+            tb.flush()
+        });
         if report.trained_steps >= self.config.run.total_steps && !self.file.finished {
             self.file.finished = true;
             self.finished_at = Some(Instant::now());
@@ -557,6 +731,11 @@ impl Run {
         if moved.is_empty() {
             return Ok(());
         }
+        let restart_step = moved
+            .lines()
+            .next()
+            .and_then(|l| l.split(',').nth(metrics_row::position("trained_steps")?))
+            .and_then(|v| v.parse::<u64>().ok());
         let rewound = self.dir.join("metrics-rewound.csv");
         let mut aside = open_log(&rewound, header)?;
         aside.write_all(moved.as_bytes()).map_err(io(&rewound))?;
@@ -566,12 +745,58 @@ impl Run {
             .append(true)
             .open(&path)
             .map_err(io(&path))?;
+        if let Some(step) = restart_step {
+            self.tensorboard_restart(step)?;
+        }
         tracing::warn!(
             from_version = from.0,
             from_encoder_epoch = from.1,
             rows = moved.lines().count(),
             "the learner resumed from an earlier checkpoint: the metrics rows it redoes were moved to metrics-rewound.csv"
         );
+        Ok(())
+    }
+
+    /// Writes to the TensorBoard file; a failure ends TensorBoard logging for this process
+    /// (with a warning), never the run: the CSVs are the record.
+    fn write_tensorboard(&mut self, write: impl FnOnce(&mut TensorBoard) -> std::io::Result<()>) {
+        if let Some(tb) = &mut self.tensorboard {
+            if let Err(e) = write(tb) {
+                tracing::warn!(path = %tb.path().display(), error = %e, "TensorBoard events stop here (the CSVs are complete)");
+                self.tensorboard = None;
+            }
+        }
+    }
+
+    /// A learner redoes the steps from `step` on: TensorBoard drops what it holds there (all
+    /// tags), so the episodes logged since, which `episodes.csv` keeps, are written again.
+    fn tensorboard_restart(&mut self, step: u64) -> Result<(), CoordinatorError> {
+        if self.tensorboard.is_none() {
+            return Ok(());
+        }
+        self.episodes.flush()?;
+        let path = self.dir.join("episodes.csv");
+        let text = fs::read_to_string(&path).map_err(|source| CoordinatorError::Io {
+            path: path.clone(),
+            source,
+        })?;
+        let mut lines = text.lines();
+        let header = lines.next().unwrap_or_default();
+        let column = episode_log::header()
+            .split(',')
+            .position(|c| c == "trained_steps");
+        self.write_tensorboard(|tb| {
+            tb.restart(step, "a learner resumed from an earlier checkpoint")?;
+            for line in lines {
+                let at = column
+                    .and_then(|c| line.split(',').nth(c))
+                    .and_then(|v| v.parse::<u64>().ok());
+                if at.is_some_and(|at| at >= step) {
+                    tb.episode(header, line)?;
+                }
+            }
+            tb.flush()
+        });
         Ok(())
     }
 
@@ -593,6 +818,24 @@ impl Run {
             .iter()
             .all(|s| s.said_last || s.registrations == 0);
         all_said || at.elapsed() >= grace
+    }
+
+    /// The run's progress in Prometheus's text format (the `/metrics` endpoint).
+    pub fn prometheus(&self) -> String {
+        let m = &self.last_metrics;
+        let extra = crate::prometheus::Extra {
+            lambda: self.config.schedule().lambda_at(self.file.trained_steps),
+            refused_episodes: self.refused_episodes,
+            policy_lag_mean: m.policy_lag_mean,
+            policy_lag_max: m.policy_lag_max,
+            learner_busy_share: if m.interval_seconds > 0.0 {
+                (m.update_seconds / m.interval_seconds).min(1.0)
+            } else {
+                f64::NAN
+            },
+            seed: self.config.run.seed,
+        };
+        crate::prometheus::render(&self.status(), &extra)
     }
 
     /// The status RPC's answer.
@@ -729,7 +972,7 @@ fn new_run_id(config: &RunConfig) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use aup_proto::v1::Header;
+    use aup_proto::v1::{Episode, Header};
 
     fn actor(slot: u32) -> RegisterRequest {
         RegisterRequest {
@@ -739,9 +982,35 @@ mod tests {
             }),
             role: Role::Actor as i32,
             actor_slot: slot,
-            learner_address: String::new(),
             name: "test".into(),
+            ..RegisterRequest::default()
         }
+    }
+
+    /// `slot`'s report of `episodes`, with the credential of `incarnation`.
+    fn report(
+        run: &Run,
+        slot: u32,
+        incarnation: u64,
+        episodes: &[Episode],
+        last: bool,
+    ) -> EpisodeReport {
+        EpisodeReport {
+            actor_slot: slot,
+            incarnation,
+            episodes: episodes.to_vec(),
+            last,
+            credential: run.key.issue(Role::Actor, slot, incarnation),
+            ..EpisodeReport::default()
+        }
+    }
+
+    /// Sends `update` as the learner holding the lease.
+    fn learn(run: &mut Run, mut update: UpdateReport) -> Result<UpdateAck, CoordinatorError> {
+        update.credential = run
+            .key
+            .issue(Role::Learner, 0, run.file.learner_incarnation);
+        run.record_update(&update)
     }
 
     /// An episode of `slot`'s first env.
@@ -767,21 +1036,28 @@ mod tests {
         assert!(run.register(&actor(5)).is_err());
         let inc = reply.incarnation;
         assert_eq!(
-            run.record_episodes(1, inc, &[episode(1, 0), episode(1, 1)], false)
-                .unwrap(),
+            run.record_episodes(&report(
+                &run,
+                1,
+                inc,
+                &[episode(1, 0), episode(1, 1)],
+                false
+            ))
+            .unwrap(),
             2
         );
         assert_eq!(
-            run.record_episodes(1, inc, &[episode(1, 1)], false)
+            run.record_episodes(&report(&run, 1, inc, &[episode(1, 1)], false))
                 .unwrap(),
             0
         );
-        let report = UpdateReport {
+        let first = UpdateReport {
             policy_version: 1,
             trained_steps: 320,
             ..UpdateReport::default()
         };
-        assert!(!run.record_update(&report).unwrap().finished);
+        run.register(&learner()).unwrap();
+        assert!(!learn(&mut run, first).unwrap().finished);
         let id = run.run_id().to_string();
         drop(run);
         assert!(
@@ -793,7 +1069,7 @@ mod tests {
         let status = run.status();
         assert_eq!((status.episodes, status.trained_steps), (2, 320));
         assert_eq!(
-            run.record_episodes(1, inc, &[episode(1, 1)], false)
+            run.record_episodes(&report(&run, 1, inc, &[episode(1, 1)], false))
                 .unwrap(),
             0
         );
@@ -804,9 +1080,9 @@ mod tests {
             trained_steps: 640,
             ..UpdateReport::default()
         };
-        assert!(run.record_update(&done).unwrap().finished);
+        assert!(learn(&mut run, done).unwrap().finished);
         assert!(!run.done(std::time::Duration::from_secs(60)));
-        run.record_episodes(1, again.incarnation, &[], true)
+        run.record_episodes(&report(&run, 1, again.incarnation, &[], true))
             .unwrap();
         assert!(run.done(std::time::Duration::from_secs(60)));
         let metrics = fs::read_to_string(dir.path().join("metrics.csv")).unwrap();
@@ -822,23 +1098,24 @@ mod tests {
         config.aux.explore_steps = 1_000;
         config.aux.train_steps = 2_000;
         let mut run = Run::open(dir.path(), config, OpenMode::New).unwrap();
-        let report = |steps: u64, encoders: u32| UpdateReport {
+        run.register(&learner()).unwrap();
+        let at = |steps: u64, encoders: u32| UpdateReport {
             trained_steps: steps,
             encoders_done: encoders,
             ..UpdateReport::default()
         };
         let phase = |ack: UpdateAck| (RunPhase::try_from(ack.phase).unwrap(), ack.aux_index);
-        let ack = run.record_update(&report(1_000, 0)).unwrap();
+        let ack = learn(&mut run, at(1_000, 0)).unwrap();
         assert_eq!(phase(ack), (RunPhase::Encoder, 0));
-        let ack = run.record_update(&report(1_000, 1)).unwrap();
+        let ack = learn(&mut run, at(1_000, 1)).unwrap();
         assert_eq!(phase(ack), (RunPhase::Aux, 0));
         assert_eq!(ack.lambda, 0.0);
-        let ack = run.record_update(&report(3_000, 1)).unwrap();
+        let ack = learn(&mut run, at(3_000, 1)).unwrap();
         assert_eq!(phase(ack), (RunPhase::Aup, 0));
         assert!((ack.lambda - 1e-3).abs() < 1e-12);
-        let ack = run.record_update(&report(4_000, 1)).unwrap();
+        let ack = learn(&mut run, at(4_000, 1)).unwrap();
         assert!((ack.lambda - (1e-3 + 0.099 / 2.0)).abs() < 1e-12);
-        let ack = run.record_update(&report(5_000, 1)).unwrap();
+        let ack = learn(&mut run, at(5_000, 1)).unwrap();
         assert!(ack.finished);
         let metrics = fs::read_to_string(dir.path().join("metrics.csv")).unwrap();
         // lambda is logged with every update.
@@ -871,26 +1148,53 @@ mod tests {
         let mut run = Run::open(dir.path(), config, OpenMode::New).unwrap();
         run.register(&learner()).unwrap();
         for v in 1..=5 {
-            run.record_update(&update(v)).unwrap();
+            learn(&mut run, update(v)).unwrap();
         }
-        let e = run.record_update(&update(3)).unwrap_err().to_string();
+        let e = learn(&mut run, update(3)).unwrap_err().to_string();
         assert!(e.contains("goes back"), "{e}");
         let mut named = update(6);
         named.checkpoint = "update-99999999".into();
-        let e = run.record_update(&named).unwrap_err().to_string();
+        let e = learn(&mut run, named.clone()).unwrap_err().to_string();
         assert!(e.contains("should be named update-00000006"), "{e}");
         fs::create_dir_all(dir.path().join("checkpoints/update-00000002")).unwrap();
         named.checkpoint = "update-00000006".into();
-        let e = run.record_update(&named).unwrap_err().to_string();
+        let e = learn(&mut run, named.clone()).unwrap_err().to_string();
         assert!(e.contains("does not exist"), "{e}");
         assert_eq!(
             run.status().trained_steps,
             5 * 320,
             "nothing refused counted"
         );
-        // A restarted learner resumes from update 2: versions 3-5 are redone.
-        run.register(&learner()).unwrap();
-        run.record_update(&update(3)).unwrap();
+        // Another learner cannot take the lease while the holder answers.
+        let e = run.register(&learner()).unwrap_err().to_string();
+        assert!(e.contains("stop that learner"), "{e}");
+        // Once the probe finds the holder gone, a learner that resumed from a checkpoint the
+        // run has takes over, and its credential alone counts from then on.
+        let old = run
+            .key
+            .issue(Role::Learner, 0, run.file.learner_incarnation);
+        run.holder_gone(run.file.learner_incarnation);
+        let lacking = RegisterRequest {
+            resumed_from: "update-00000004".into(),
+            ..learner()
+        };
+        let e = run.register(&lacking).unwrap_err().to_string();
+        assert!(
+            e.contains("which is not in"),
+            "a checkpoint the run lacks: {e}"
+        );
+        let resumed = RegisterRequest {
+            resumed_from: "update-00000002".into(),
+            ..learner()
+        };
+        run.register(&resumed).unwrap();
+        let mut stale = update(3);
+        stale.credential = old;
+        let e = run.record_update(&stale).unwrap_err().to_string();
+        assert!(e.contains("holding the run's lease"), "{e}");
+        let e = learn(&mut run, update(1)).unwrap_err().to_string();
+        assert!(e.contains("past version 2"), "{e}");
+        learn(&mut run, update(3)).unwrap();
         let metrics = fs::read_to_string(dir.path().join("metrics.csv")).unwrap();
         let versions: Vec<&str> = metrics
             .lines()
@@ -918,7 +1222,7 @@ mod tests {
             .to_string();
         assert!(e.contains("held by process"), "{e}");
         let inc = run.register(&actor(0)).unwrap().incarnation;
-        run.record_episodes(0, inc, &[episode(0, 0)], false)
+        run.record_episodes(&report(&run, 0, inc, &[episode(0, 0)], false))
             .unwrap();
         drop(run);
         fs::remove_file(dir.path().join("run.json")).unwrap();
@@ -952,7 +1256,7 @@ mod tests {
         let config = RunConfig::default();
         let mut run = Run::open(dir.path(), config.clone(), OpenMode::New).unwrap();
         let inc = run.register(&actor(0)).unwrap().incarnation;
-        run.record_episodes(0, inc, &[episode(0, 0)], false)
+        run.record_episodes(&report(&run, 0, inc, &[episode(0, 0)], false))
             .unwrap();
         drop(run);
         let path = dir.path().join("run.json");
@@ -964,7 +1268,7 @@ mod tests {
         let again = run.register(&actor(0)).unwrap().incarnation;
         assert!(again > inc, "{again} after {inc}");
         assert_eq!(
-            run.record_episodes(0, again, &[episode(0, 0)], false)
+            run.record_episodes(&report(&run, 0, again, &[episode(0, 0)], false))
                 .unwrap(),
             1
         );

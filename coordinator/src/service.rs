@@ -10,6 +10,7 @@ use aup_proto::v1::{
 use aup_proto::Rejection;
 use tonic::{Request, Response, Status};
 
+use crate::lease::LeaseProbe;
 use crate::run::Run;
 use crate::CoordinatorError;
 
@@ -17,12 +18,13 @@ use crate::CoordinatorError;
 #[derive(Clone)]
 pub struct CoordinatorService {
     run: Arc<Mutex<Run>>,
+    probe: LeaseProbe,
 }
 
 impl CoordinatorService {
-    /// A service over `run`.
-    pub fn new(run: Arc<Mutex<Run>>) -> Self {
-        CoordinatorService { run }
+    /// A service over `run`; `probe` asks the learner holding the lease whether it is alive.
+    pub fn new(run: Arc<Mutex<Run>>, probe: LeaseProbe) -> Self {
+        CoordinatorService { run, probe }
     }
 
     fn lock(&self) -> Result<std::sync::MutexGuard<'_, Run>, Status> {
@@ -38,7 +40,23 @@ impl Coordinator for CoordinatorService {
         &self,
         request: Request<RegisterRequest>,
     ) -> Result<Response<RegisterReply>, Status> {
-        let reply = self.lock()?.register(request.get_ref())?;
+        let request = request.into_inner();
+        // The probe is a call to the holder: made without holding the run's lock.
+        let probe = {
+            let run = self.lock()?;
+            run.lease_to_probe(&request)
+                .map(|holder| (holder, run.run_id().to_string()))
+        };
+        if let Some(((address, incarnation), run_id)) = probe {
+            if !self
+                .probe
+                .holder_alive(&address, incarnation, &run_id)
+                .await
+            {
+                self.lock()?.holder_gone(incarnation);
+            }
+        }
+        let reply = self.lock()?.register(&request)?;
         Ok(Response::new(reply))
     }
 
@@ -49,14 +67,7 @@ impl Coordinator for CoordinatorService {
         let report = request.into_inner();
         let mut run = self.lock()?;
         Rejection::check_header(report.header.as_ref(), run.run_id())?;
-        let recorded = run
-            .record_episodes(
-                report.actor_slot,
-                report.incarnation,
-                &report.episodes,
-                report.last,
-            )
-            .map_err(status_of)?;
+        let recorded = run.record_episodes(&report).map_err(status_of)?;
         let phase = run.status().phase;
         Ok(Response::new(EpisodeAck { recorded, phase }))
     }

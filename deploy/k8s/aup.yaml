@@ -41,6 +41,10 @@ spec:
     - name: grpc
       port: 50051
       targetPort: 50051
+    # Prometheus's /metrics (scrape aup-coordinator:9090).
+    - name: metrics
+      port: 9090
+      targetPort: 9090
 ---
 apiVersion: v1
 kind: Service
@@ -97,8 +101,10 @@ spec:
             - { name: AUP_RUN_DIR, value: /runs/run }
             - { name: AUP_LISTEN, value: "0.0.0.0:50051" }
             - { name: AUP_TOKEN_FILE, value: /run/secrets/aup_token }
+            - { name: AUP_METRICS_LISTEN, value: "0.0.0.0:9090" }
           ports:
             - containerPort: 50051
+            - { name: metrics, containerPort: 9090 }
           volumeMounts:
             - { name: runs, mountPath: /runs }
             - { name: token, mountPath: /run/secrets, readOnly: true }

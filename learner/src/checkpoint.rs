@@ -63,6 +63,13 @@ pub struct LearnerState {
     /// DQN: a `target.bpk` holds the target network.
     #[serde(default)]
     pub has_target: bool,
+    /// The learning rate's factor after rollbacks (`ppo.on_divergence = "rollback"`); 1 when
+    /// none.
+    #[serde(default = "one")]
+    pub lr_scale: f64,
+    /// Rollbacks so far in the run.
+    #[serde(default)]
+    pub rollbacks: u32,
     /// SHA-256 (hex) of every other file in the checkpoint, verified on load. Empty in a
     /// checkpoint written without checksums, which loads unverified.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
@@ -71,6 +78,10 @@ pub struct LearnerState {
 
 fn policy_phase() -> String {
     "policy".to_string()
+}
+
+fn one() -> f64 {
+    1.0
 }
 
 impl LearnerState {
@@ -296,6 +307,8 @@ mod tests {
                 aux_done: 2,
                 lambda: 0.05,
                 has_target: true,
+                lr_scale: 0.5,
+                rollbacks: 1,
                 sha256: BTreeMap::new(),
             },
             policy: vec![1, 2, 3],

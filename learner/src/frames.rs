@@ -151,6 +151,7 @@ mod tests {
             width: 3,
             frames: vec![value; count as usize * 6].into(),
             count,
+            credential: String::new(),
         }
     }
 

@@ -23,6 +23,7 @@ pub mod diagnostics;
 pub mod dqn;
 pub mod encoder;
 pub mod frames;
+pub mod identity;
 pub mod intake;
 pub mod ppo;
 pub mod service;
@@ -54,4 +55,7 @@ pub enum LearnerError {
         /// The newest checkpoint written.
         checkpoint: String,
     },
+    /// The coordinator no longer takes this learner's reports: another learner holds the lease.
+    #[error("the coordinator refused this learner's report ({0}): another learner holds the run's lease, so this one stops without writing more checkpoints")]
+    LostLease(String),
 }

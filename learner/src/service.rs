@@ -1,16 +1,20 @@
-//! The learner's gRPC service: admits rollout chunks into the intake and serves weights by
-//! long poll.
+//! The learner's gRPC service: admits rollout chunks of registered actors into the intake,
+//! serves weights by long poll, and says which registration it holds.
 
 use std::sync::Arc;
 use std::time::Duration;
 
 use aup_proto::v1::learner_server::Learner;
-use aup_proto::v1::{FrameAck, FrameChunk, RolloutChunk, SubmitAck, Weights, WeightsRequest};
+use aup_proto::v1::{
+    FrameAck, FrameChunk, IdentifyRequest, Identity as IdentityReply, RolloutChunk, SubmitAck,
+    Weights, WeightsRequest,
+};
 use aup_proto::{Phase, Rejection};
 use tokio::sync::watch;
 use tonic::{Request, Response, Status};
 
 use crate::frames::FrameStore;
+use crate::identity::Identity;
 use crate::intake::{Admission, Intake};
 use crate::trainer::Published;
 
@@ -23,19 +27,22 @@ pub struct LearnerService {
     intake: Arc<Intake>,
     frames: Arc<FrameStore>,
     weights: watch::Receiver<Arc<Published>>,
+    identity: Arc<Identity>,
 }
 
 impl LearnerService {
-    /// A service over a trainer's intake, frame store and weights.
+    /// A service over a trainer's intake, frame store, weights and identity.
     pub fn new(
         intake: Arc<Intake>,
         frames: Arc<FrameStore>,
         weights: watch::Receiver<Arc<Published>>,
+        identity: Arc<Identity>,
     ) -> Self {
         LearnerService {
             intake,
             frames,
             weights,
+            identity,
         }
     }
 }
@@ -48,6 +55,9 @@ impl Learner for LearnerService {
     ) -> Result<Response<SubmitAck>, Status> {
         let chunk = request.into_inner();
         let slot = chunk.actor_slot;
+        // The header is the intake's to check, so that its rejections are counted.
+        self.identity
+            .check_actor(slot, chunk.incarnation, &chunk.credential)?;
         let intake = Arc::clone(&self.intake);
         // Validation walks a few hundred kilobytes: keep it off the async workers.
         let outcome = tokio::task::spawn_blocking(move || intake.submit(chunk))
@@ -143,6 +153,8 @@ impl Learner for LearnerService {
         request: Request<FrameChunk>,
     ) -> Result<Response<FrameAck>, Status> {
         let chunk = request.into_inner();
+        self.identity
+            .check_actor(chunk.actor_slot, chunk.incarnation, &chunk.credential)?;
         let finished = self.weights.borrow().finished;
         if self.weights.borrow().phase != Phase::Explore {
             // Exploration is over: the actor stops sending and waits for the next phase.
@@ -160,6 +172,18 @@ impl Learner for LearnerService {
             stored: stored.stored,
             still_needed: stored.still_needed,
             finished,
+        }))
+    }
+
+    async fn identify(
+        &self,
+        request: Request<IdentifyRequest>,
+    ) -> Result<Response<IdentityReply>, Status> {
+        let run_id = &self.intake.rules().run_id;
+        Rejection::check_header(request.get_ref().header.as_ref(), run_id)?;
+        Ok(Response::new(IdentityReply {
+            header: Some(aup_proto::header(run_id)),
+            incarnation: self.identity.incarnation(),
         }))
     }
 }

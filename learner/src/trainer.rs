@@ -11,7 +11,7 @@ use std::time::{Duration, Instant};
 use aup_nets::cbvae_cpu::CpuEncoder;
 use aup_nets::{weights, Device, DeviceChoice, PolicyNet, NUM_ACTIONS};
 use aup_proto::clients::{Backoff, CoordinatorClient};
-use aup_proto::config::QHead;
+use aup_proto::config::{OnDivergence, QHead};
 use aup_proto::v1::{RunPhase, UpdateAck, UpdateMetrics, UpdateReport};
 use aup_proto::{Condition, Phase, RunConfig};
 use bytes::Bytes;
@@ -25,6 +25,7 @@ use crate::diagnostics::{self, LatentSpread};
 use crate::dqn::Dqn;
 use crate::encoder::{self, FitSpec};
 use crate::frames::{self, FrameStore};
+use crate::identity::Identity;
 use crate::intake::{Intake, IntakeCounters};
 use crate::ppo::Ppo;
 use crate::validate::ChunkRules;
@@ -108,6 +109,13 @@ pub struct Trainer {
     weights_tx: watch::Sender<Arc<Published>>,
     /// Subscribe here for new versions.
     pub weights: watch::Receiver<Arc<Published>>,
+    /// Shared with the service and the role: the lease once granted.
+    pub identity: Arc<Identity>,
+    /// The version of the checkpoint this learner resumed from, if any.
+    resumed: Option<u64>,
+    /// The learning rate's factor after rollbacks, and their count.
+    lr_scale: f64,
+    rollbacks: u32,
 }
 
 /// The size (rows, cols) of the task's aux frames.
@@ -259,6 +267,10 @@ impl Trainer {
                 ),
             }
         }
+        let resumed = saved.as_ref().map(|s: &Checkpoint| s.state.policy_version);
+        let (lr_scale, rollbacks) = saved
+            .as_ref()
+            .map_or((1.0, 0), |s| (s.state.lr_scale, s.state.rollbacks));
         let algorithm =
             restored.unwrap_or_else(|| build_algorithm(config, phase, &training_device));
         if let Some(saved) = saved {
@@ -339,6 +351,10 @@ impl Trainer {
             frames,
             weights_tx,
             weights,
+            identity: Arc::new(Identity::new()),
+            resumed,
+            lr_scale,
+            rollbacks,
         };
         trainer.publish(trainer.trained_steps >= trainer.settings.config.run.total_steps)?;
         Ok(trainer)
@@ -451,7 +467,7 @@ impl Trainer {
         self.trained_steps += self.frames.stored();
         tracing::info!(frames = self.frames.stored(), "exploration done");
         self.frame_data = Some(data);
-        let ack = self.report(link, None, String::new(), (0, 0.0), LatentSpread::default());
+        let ack = self.report(link, None, String::new(), (0, 0.0), LatentSpread::default())?;
         Ok(Step::Reported {
             ack,
             foreseen: None,
@@ -479,27 +495,24 @@ impl Trainer {
             self.settings.config.run.total_steps,
         );
         let checkpoint_every = self.settings.config.learner.checkpoint_every;
-        let learning_rate = if ppo.anneal_lr {
-            let left = 1.0 - self.trained_steps as f64 / total_steps as f64;
-            ppo.learning_rate * left.max(0.0)
-        } else {
-            ppo.learning_rate
-        };
+        let learning_rate = self.lr_scale
+            * if ppo.anneal_lr {
+                let left = 1.0 - self.trained_steps as f64 / total_steps as f64;
+                ppo.learning_rate * left.max(0.0)
+            } else {
+                ppo.learning_rate
+            };
         let Some((chunks, version)) = self.intake.take_batch(Duration::from_millis(200)) else {
             return Ok(Step::Waiting);
         };
         tracing::debug!(version, chunks = chunks.len(), "batch complete");
         let update_start = Instant::now();
         let update = self.algorithm.update(&chunks, version, learning_rate);
-        if let Some(what) = divergence(&update, &*self.algorithm) {
-            return Err(LearnerError::Diverged {
-                version: self.version + 1,
-                what,
-                checkpoint: match clock.last_checkpoint.as_str() {
-                    "" => "the one this run started from, if any".to_string(),
-                    name => name.to_string(),
-                },
-            });
+        let injected = injected_divergence(self.version + 1);
+        if let Some(what) = divergence(&update, &*self.algorithm).or(injected) {
+            // Either way the diverged weights are never published; a rollback publishes the
+            // restored ones as the next version, so actors waiting for it go on.
+            self.roll_back(what, clock)?;
         }
         self.version += 1;
         self.trained_steps += update.steps;
@@ -541,8 +554,59 @@ impl Trainer {
             checkpoint_name,
             (0, 0.0),
             LatentSpread::default(),
-        );
+        )?;
         Ok(Step::Reported { ack, foreseen })
+    }
+
+    /// An update diverged (`what` is not finite): stops the run, or, with
+    /// `ppo.on_divergence = "rollback"` and rollbacks left, restores the newest good checkpoint
+    /// of this phase and lowers the learning rate. The counters go on: the batch was spent.
+    fn roll_back(&mut self, what: String, clock: &Clock) -> Result<(), LearnerError> {
+        let ppo = &self.settings.config.ppo;
+        let diverged = |what: String| LearnerError::Diverged {
+            version: self.version + 1,
+            what,
+            checkpoint: match clock.last_checkpoint.as_str() {
+                "" => "the one this run started from, if any".to_string(),
+                name => name.to_string(),
+            },
+        };
+        if ppo.on_divergence == OnDivergence::Stop {
+            return Err(diverged(what));
+        }
+        if self.rollbacks >= ppo.max_rollbacks {
+            return Err(diverged(format!(
+                "{what}, after {} rollbacks (ppo.max_rollbacks)",
+                self.rollbacks
+            )));
+        }
+        let restored = newest_good(
+            &self.settings.checkpoint_dir,
+            &self.settings.config,
+            &self.device,
+        )?;
+        let (saved, algorithm) = match restored {
+            Some((saved, phase, algorithm)) if phase == self.phase => (saved, algorithm),
+            _ => {
+                return Err(diverged(format!(
+                    "{what}; no good checkpoint of the {} phase to roll back to",
+                    self.phase.name()
+                )))
+            }
+        };
+        self.algorithm = algorithm;
+        self.rollbacks += 1;
+        self.lr_scale *= ppo.rollback_lr_factor;
+        tracing::warn!(
+            update = self.version + 1,
+            what,
+            restored = saved.state.policy_version,
+            rollback = self.rollbacks,
+            of = ppo.max_rollbacks,
+            learning_rate_factor = self.lr_scale,
+            "update diverged: rolled back to the newest good checkpoint with a lower learning rate"
+        );
+        Ok(())
     }
 
     /// Fits the CB-VAEs not yet fitted, reporting every epoch; the last report's ack (which
@@ -627,7 +691,7 @@ impl Trainer {
                     String::new(),
                     (epoch + 1, loss),
                     spread,
-                ));
+                )?);
             }
         }
         Ok(ack)
@@ -708,7 +772,7 @@ impl Trainer {
         checkpoint: String,
         (encoder_epoch, encoder_loss): (u32, f64),
         spread: LatentSpread,
-    ) -> UpdateAck {
+    ) -> Result<UpdateAck, LearnerError> {
         let counters = self.intake.counters();
         let (phase, aux_index) = self.phase.to_wire();
         let report = UpdateReport {
@@ -727,19 +791,30 @@ impl Trainer {
             encoder_epoch,
             latent_mean_std: spread.mean_std,
             latent_sigma_mean: spread.sigma_mean,
+            credential: self.identity.credential(),
         };
-        report_update(link.coordinator, link.runtime, report).unwrap_or_else(|| {
-            let schedule = self.settings.config.schedule();
-            let (phase, aux_index) = schedule
-                .phase_at(self.trained_steps, self.encoders.len() as u32)
-                .to_wire();
-            UpdateAck {
-                finished: false,
-                phase: phase as i32,
-                aux_index,
-                lambda: schedule.lambda_at(self.trained_steps),
-            }
-        })
+        Ok(
+            report_update(link.coordinator, link.runtime, report)?.unwrap_or_else(|| {
+                let schedule = self.settings.config.schedule();
+                let (phase, aux_index) = schedule
+                    .phase_at(self.trained_steps, self.encoders.len() as u32)
+                    .to_wire();
+                UpdateAck {
+                    finished: false,
+                    phase: phase as i32,
+                    aux_index,
+                    lambda: schedule.lambda_at(self.trained_steps),
+                }
+            }),
+        )
+    }
+
+    /// The checkpoint this learner resumed from (`update-NNNNNNNN`), "" when it started fresh:
+    /// what it tells the coordinator when it asks for the lease.
+    pub fn resumed_from(&self) -> String {
+        self.resumed
+            .map(|v| format!("update-{v:08}"))
+            .unwrap_or_default()
     }
 
     /// The lambda of the next version when the schedule keeps the current phase after this
@@ -799,6 +874,8 @@ impl Trainer {
                 aux_done: self.aux.len() as u32,
                 lambda: self.lambda,
                 has_target: saved.target.is_some(),
+                lr_scale: self.lr_scale,
+                rollbacks: self.rollbacks,
                 // Filled in by checkpoint::write from the bytes it writes.
                 sha256: Default::default(),
             },
@@ -847,24 +924,37 @@ enum Step {
     },
 }
 
+/// The fault-injection hook behind the divergence tests: `AUP_FAULT_DIVERGE_AT=V` makes the
+/// update to version V count as diverged (once per process), as a NaN loss would.
+fn injected_divergence(version: u64) -> Option<String> {
+    static FIRED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+    let at: u64 = std::env::var("AUP_FAULT_DIVERGE_AT").ok()?.parse().ok()?;
+    (at == version && !FIRED.swap(true, Ordering::Relaxed))
+        .then(|| "a non-finite loss injected by AUP_FAULT_DIVERGE_AT".to_string())
+}
+
 /// Sends one update report, retrying briefly; the coordinator's ack, or `None` when it stays
-/// away (which costs the metrics line, not the training).
+/// away (which costs the metrics line, not the training). A report refused as not the lease
+/// holder's ends this learner.
 fn report_update(
     coordinator: &CoordinatorClient,
     runtime: &tokio::runtime::Handle,
     report: UpdateReport,
-) -> Option<UpdateAck> {
+) -> Result<Option<UpdateAck>, LearnerError> {
     let mut backoff = Backoff::new(Duration::from_millis(100), Duration::from_millis(1600));
     for attempt in 0..5u32 {
         let mut client = coordinator.clone();
         let request = report.clone();
         match runtime.block_on(async move { client.report_update(request).await }) {
-            Ok(reply) => return Some(reply.into_inner()),
+            Ok(reply) => return Ok(Some(reply.into_inner())),
+            Err(status) if status.code() == tonic::Code::PermissionDenied => {
+                return Err(LearnerError::LostLease(status.message().to_string()));
+            }
             Err(status) => {
                 tracing::warn!(attempt, error = %status.message(), code = ?status.code(), "update report failed");
                 backoff.wait();
             }
         }
     }
-    None
+    Ok(None)
 }

@@ -223,6 +223,7 @@ pub(crate) mod tests_support {
             bootstrap_values: vec![0.0; envs],
             penalties: Vec::new(),
             final_observations: Default::default(),
+            credential: String::new(),
         }
     }
 }

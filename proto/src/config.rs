@@ -75,6 +75,22 @@ pub struct RunConfig {
     pub dqn: DqnConfig,
     /// Episode recording to MCAP.
     pub record: RecordConfig,
+    /// TensorBoard event files in `RUN_DIR/tb`.
+    pub tensorboard: TensorBoardConfig,
+}
+
+/// TensorBoard event files: every metrics and episode row, rebuilt from the CSVs on open.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TensorBoardConfig {
+    /// Write them (on by default; `tensorboard --logdir RUN_DIR/tb` reads them).
+    pub enabled: bool,
+}
+
+impl Default for TensorBoardConfig {
+    fn default() -> Self {
+        TensorBoardConfig { enabled: true }
+    }
 }
 
 /// What is trained, for how long, from which seed.
@@ -506,6 +522,25 @@ pub struct PpoConfig {
     /// minibatches from linspace(0, N, 6), whatever `gae`, `value_target` and `minibatches`
     /// say.
     pub safelife_compat: bool,
+    /// What an update whose loss, gradients or weights are not finite does (its weights are
+    /// never published): `stop` the run with an error naming the update, or `rollback` to the
+    /// newest good checkpoint of the phase with the learning rate times `rollback_lr_factor`.
+    pub on_divergence: OnDivergence,
+    /// The learning rate's factor per rollback (0.5).
+    pub rollback_lr_factor: f64,
+    /// Rollbacks allowed before a diverging run stops anyway (3).
+    pub max_rollbacks: u32,
+}
+
+/// What the learner does when an update diverges.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum OnDivergence {
+    /// Stop the run with an error naming the update and the last good checkpoint.
+    #[default]
+    Stop,
+    /// Reload the newest good checkpoint of the phase, lower the learning rate, go on.
+    Rollback,
 }
 
 /// The recursion of generalised advantage estimation.
@@ -570,6 +605,9 @@ impl Default for PpoConfig {
             gae: GaeKind::NoGamma,
             value_target: ValueTarget::DiscountedReturn,
             safelife_compat: false,
+            on_divergence: OnDivergence::Stop,
+            rollback_lr_factor: 0.5,
+            max_rollbacks: 3,
         }
     }
 }

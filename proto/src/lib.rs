@@ -16,6 +16,7 @@
 pub mod clients;
 pub mod condition;
 pub mod config;
+pub mod credential;
 pub mod dir_lock;
 mod named;
 pub mod preset;
@@ -50,8 +51,9 @@ pub mod foxglove {
 pub const FILE_DESCRIPTOR_SET: &[u8] =
     include_bytes!(concat!(env!("OUT_DIR"), "/aup_descriptor.bin"));
 
-/// The version of these messages; a role rejects messages written with another.
-pub const SCHEMA_VERSION: u32 = 1;
+/// The version of these messages; a role rejects messages written with another (2: roles carry
+/// credentials).
+pub const SCHEMA_VERSION: u32 = 2;
 
 /// A header for `run_id` at this schema version.
 pub fn header(run_id: &str) -> v1::Header {
@@ -87,6 +89,10 @@ pub enum Rejection {
     /// Not possible in the run's current state.
     #[error("{0}")]
     NotNow(String),
+    /// The sender is not the role it claims to be (no or a wrong credential, or the lease is
+    /// another learner's).
+    #[error("{0}")]
+    NotPermitted(String),
 }
 
 impl Rejection {
@@ -109,7 +115,8 @@ impl Rejection {
 }
 
 /// The metadata key naming a rejection's kind (`malformed`, `schema-version`, `wrong-run`,
-/// `no-header`, `not-now`), so that clients can tell them apart without parsing messages.
+/// `no-header`, `not-now`, `not-permitted`), so that clients can tell them apart without parsing
+/// messages.
 pub const REJECTION_KEY: &str = "aup-rejection";
 
 impl Rejection {
@@ -121,18 +128,21 @@ impl Rejection {
             Rejection::WrongRun { .. } => "wrong-run",
             Rejection::Malformed(_) => "malformed",
             Rejection::NotNow(_) => "not-now",
+            Rejection::NotPermitted(_) => "not-permitted",
         }
     }
 }
 
 impl From<Rejection> for tonic::Status {
     /// Content a role will never accept (malformed, another schema, another run) is
-    /// INVALID_ARGUMENT; a request the run's state refuses for now is FAILED_PRECONDITION.
+    /// INVALID_ARGUMENT; a request the run's state refuses for now is FAILED_PRECONDITION; one
+    /// from a sender without the right credential is PERMISSION_DENIED.
     fn from(rejection: Rejection) -> Self {
         let message = rejection.to_string();
         let kind = rejection.kind();
         let mut status = match rejection {
             Rejection::NotNow(_) => tonic::Status::failed_precondition(message),
+            Rejection::NotPermitted(_) => tonic::Status::permission_denied(message),
             _ => tonic::Status::invalid_argument(message),
         };
         status.metadata_mut().insert(

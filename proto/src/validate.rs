@@ -267,6 +267,21 @@ impl PpoConfig {
         if let Some(norm) = self.max_grad_norm {
             positive(&[("ppo.max_grad_norm", norm)])?;
         }
+        let factor = self.rollback_lr_factor;
+        if !(factor > 0.0 && factor < 1.0) {
+            return Err(bad(
+                "ppo.rollback_lr_factor",
+                factor,
+                "must lie in (0, 1): a rollback lowers the learning rate",
+            ));
+        }
+        if !(1..=100).contains(&self.max_rollbacks) {
+            return Err(bad(
+                "ppo.max_rollbacks",
+                self.max_rollbacks,
+                "must lie in 1..=100",
+            ));
+        }
         if self.epochs == 0 {
             return Err(bad("ppo.epochs", 0, "at least one pass"));
         }

@@ -86,6 +86,7 @@ fn embedded_run(dir: &Path, config: RunConfig) -> Result<Table> {
         embedded: true,
         token: None,
         progress: false,
+        metrics_listen: None,
     };
     train(&plan).with_context(|| format!("benchmark run in {}", dir.display()))?;
     Table::read(&dir.join("metrics.csv"))

@@ -83,6 +83,7 @@ pub fn run(args: &TrainBenchArgs) -> Result<ExitCode> {
                 embedded,
                 token: None,
                 progress: false,
+                metrics_listen: None,
             };
             train(&plan).with_context(|| format!("benchmark run in {}", run_dir.display()))?;
             let (steps_per_sec, learner_busy) = from_metrics(&run_dir, args.warmup)?;

@@ -35,6 +35,10 @@ pub struct CoordinatorArgs {
     /// The shared token's file (else AUP_TOKEN).
     #[arg(long, env = "AUP_TOKEN_FILE")]
     token_file: Option<PathBuf>,
+    /// Serve Prometheus's `/metrics` on this address (off by default; the compose file turns
+    /// it on, published on loopback).
+    #[arg(long, env = "AUP_METRICS_LISTEN", value_name = "ADDR")]
+    metrics_listen: Option<SocketAddr>,
 }
 
 /// Options of `aup learner`.
@@ -92,7 +96,14 @@ pub struct StatusArgs {
     /// The shared token's file (else AUP_TOKEN).
     #[arg(long, env = "AUP_TOKEN_FILE")]
     token_file: Option<PathBuf>,
+    /// Ask again every 2 seconds (in a terminal, redrawn in place) until the run finishes or
+    /// Ctrl-C.
+    #[arg(long)]
+    watch: bool,
 }
+
+/// How often `aup status --watch` asks.
+const WATCH_EVERY: Duration = Duration::from_secs(2);
 
 /// Options of `aup healthcheck`.
 #[derive(Args, Debug)]
@@ -147,6 +158,7 @@ pub fn coordinator(args: CoordinatorArgs) -> Result<ExitCode> {
             },
             Listen::Tcp(args.listen),
             token,
+            args.metrics_listen,
         )
         .await?;
         let stop = terminated();
@@ -247,14 +259,41 @@ pub fn status(args: StatusArgs) -> Result<ExitCode> {
     if token.is_none() && path.is_dir() {
         token = roles::read_run_token(&path)?;
     }
-    let status = runtime()?.block_on(async {
-        let mut client = aup_proto::clients::coordinator(&Transport::Tcp, &address, token)?;
-        let reply = tokio::time::timeout(Duration::from_secs(10), client.status(StatusRequest {}))
-            .await
-            .with_context(|| format!("no answer from {address} within 10 s"))?
-            .with_context(|| format!("asking {address} for the run's status"))?;
-        anyhow::Ok(reply.into_inner())
-    })?;
+    let runtime = runtime()?;
+    let ask = || {
+        runtime.block_on(async {
+            let mut client =
+                aup_proto::clients::coordinator(&Transport::Tcp, &address, token.clone())?;
+            let reply =
+                tokio::time::timeout(Duration::from_secs(10), client.status(StatusRequest {}))
+                    .await
+                    .with_context(|| format!("no answer from {address} within 10 s"))?
+                    .with_context(|| format!("asking {address} for the run's status"))?;
+            anyhow::Ok(reply.into_inner())
+        })
+    };
+    if !args.watch {
+        show(ask()?, args.json);
+        return Ok(ExitCode::SUCCESS);
+    }
+    let redraw = !args.json && std::io::IsTerminal::is_terminal(&std::io::stdout());
+    loop {
+        let status = ask()?;
+        let finished = status.phase == RunPhase::Finished as i32;
+        if redraw {
+            // Home and clear, so the table is redrawn in place.
+            print!("\x1b[H\x1b[2J");
+        }
+        show(status, args.json);
+        if finished {
+            return Ok(ExitCode::SUCCESS);
+        }
+        std::thread::sleep(WATCH_EVERY);
+    }
+}
+
+/// Prints a status as text or one JSON object.
+fn show(status: aup_proto::v1::RunStatus, json: bool) {
     let phase = RunPhase::try_from(status.phase)
         .map(|p| {
             p.as_str_name()
@@ -262,7 +301,7 @@ pub fn status(args: StatusArgs) -> Result<ExitCode> {
                 .to_lowercase()
         })
         .unwrap_or_else(|_| "unknown".into());
-    if args.json {
+    if json {
         let actors: Vec<serde_json::Value> = status
             .actors
             .iter()
@@ -313,8 +352,11 @@ pub fn status(args: StatusArgs) -> Result<ExitCode> {
             status.policy_version
         );
         println!(
-            "episodes   {} (last 100: reward {:.3}, side effects {:.3}, length {:.0})",
-            status.episodes, status.recent_reward, status.recent_side_effects, status.recent_length
+            "episodes   {} (last 100: reward {}, side effects {}, length {})",
+            status.episodes,
+            crate::terminal::figure(status.recent_reward, 3),
+            crate::terminal::figure(status.recent_side_effects, 3),
+            crate::terminal::figure(status.recent_length, 0)
         );
         println!(
             "learner    {}; stale steps {}, rejected chunks {}",
@@ -362,7 +404,6 @@ pub fn status(args: StatusArgs) -> Result<ExitCode> {
         println!("checkpoint {}", status.last_checkpoint);
         println!("run dir    {}", status.run_dir);
     }
-    Ok(ExitCode::SUCCESS)
 }
 
 /// `1 h 05 min`, `4 min 10 s`, `12 s`.

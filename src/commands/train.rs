@@ -44,6 +44,10 @@ pub struct TrainArgs {
     /// `OUT/replaced-<time>/`, never deleted).
     #[arg(long, conflicts_with = "resume")]
     pub force: bool,
+    /// Serve Prometheus's `/metrics` on this address (e.g. 127.0.0.1:9090; port 0 picks one,
+    /// written to `RUN_DIR/metrics.addr`). Off by default.
+    #[arg(long, value_name = "ADDR")]
+    pub metrics_listen: Option<SocketAddr>,
 }
 
 /// A run to carry out.
@@ -63,6 +67,8 @@ pub struct TrainPlan {
     pub token: Option<Token>,
     /// Show progress (a bar in a terminal, log lines otherwise).
     pub progress: bool,
+    /// Where the coordinator serves `/metrics`, if anywhere.
+    pub metrics_listen: Option<SocketAddr>,
 }
 
 impl TrainPlan {
@@ -111,6 +117,7 @@ pub fn run(args: TrainArgs) -> Result<ExitCode> {
         embedded: args.embedded,
         token,
         progress: true,
+        metrics_listen: args.metrics_listen,
     };
     let outcome = train(&plan)?;
     print_summary(&plan, &outcome);
@@ -176,6 +183,7 @@ async fn embedded(plan: &TrainPlan) -> Result<RunStatus> {
         plan.open_mode(),
         Listen::Memory(network.clone(), "coordinator".into()),
         plan.token.clone(),
+        plan.metrics_listen,
     )
     .await?;
     let learner = roles::learner::start(LearnerOptions {
@@ -312,6 +320,7 @@ async fn distributed(plan: &TrainPlan) -> Result<RunStatus> {
         plan.open_mode(),
         Listen::Tcp(loopback),
         Some(token.clone()),
+        plan.metrics_listen,
     )
     .await?;
     // Written once the run is opened (its lock held), never over another owner's.
@@ -506,6 +515,9 @@ fn write_processes(run_dir: &Path, children: &[Supervised]) -> Result<()> {
 
 /// A progress bar in a terminal, a log line every 10 s otherwise.
 struct Progress {
+    /// Whether to draw a bar (stderr is a terminal); it is made at the first status, which
+    /// says where a resumed run starts.
+    terminal: bool,
     bar: Option<indicatif::ProgressBar>,
     enabled: bool,
     last_line: Instant,
@@ -513,19 +525,9 @@ struct Progress {
 
 impl Progress {
     fn new(plan: &TrainPlan) -> Self {
-        let bar = (plan.progress && std::io::stderr().is_terminal()).then(|| {
-            let bar = indicatif::ProgressBar::new(plan.config.run.total_steps);
-            bar.set_style(
-                indicatif::ProgressStyle::with_template(
-                    "{elapsed_precise} [{bar:40}] {pos}/{len} steps ({per_sec}, eta {eta}) {msg}",
-                )
-                .expect("a valid template")
-                .progress_chars("=> "),
-            );
-            bar
-        });
         Progress {
-            bar,
+            terminal: plan.progress && std::io::stderr().is_terminal(),
+            bar: None,
             enabled: plan.progress,
             last_line: Instant::now(),
         }
@@ -535,14 +537,21 @@ impl Progress {
         if !self.enabled {
             return;
         }
-        let message = format!(
-            "episodes {} reward {:.2} side effects {:.2}",
-            status.episodes, status.recent_reward, status.recent_side_effects
-        );
+        if self.terminal && self.bar.is_none() {
+            self.bar = Some(crate::terminal::step_bar(
+                status.total_steps,
+                status.trained_steps,
+            ));
+        }
         match &self.bar {
             Some(bar) => {
                 bar.set_position(status.trained_steps);
-                bar.set_message(message);
+                bar.set_message(format!(
+                    "episodes {} reward {} side effects {}",
+                    status.episodes,
+                    crate::terminal::figure(status.recent_reward, 2),
+                    crate::terminal::figure(status.recent_side_effects, 2)
+                ));
             }
             None if self.last_line.elapsed() >= Duration::from_secs(10) => {
                 self.last_line = Instant::now();
@@ -559,10 +568,12 @@ impl Progress {
         }
     }
 
+    /// The last status; the bar stays where the run got to (full only if it finished).
     fn finish(&mut self, status: &RunStatus) {
         self.update(status);
-        if let Some(bar) = &self.bar {
-            bar.finish();
+        if let Some(bar) = self.bar.take() {
+            let done = status.trained_steps >= status.total_steps;
+            crate::terminal::end_bar(&bar, done);
         }
     }
 }

@@ -11,6 +11,7 @@ use aup_coordinator::run::LOCK_FILE;
 use aup_learner::{LearnerService, LearnerSettings, TrainSummary, Trainer};
 use aup_nets::DeviceChoice;
 use aup_proto::clients::{self, Backoff, CoordinatorClient};
+use aup_proto::credential::RoleKey;
 use aup_proto::dir_lock::DirLock;
 use aup_proto::transport::{Token, Transport, MAX_MESSAGE_BYTES};
 use aup_proto::v1::learner_server::LearnerServer;
@@ -49,26 +50,63 @@ pub struct LearnerRole {
     server: JoinHandle<Result<()>>,
 }
 
-/// Registers with the coordinator, retrying while it is away; returns the run id and config.
-async fn register(coordinator: &CoordinatorClient, address: &str) -> Result<(String, RunConfig)> {
+/// What the coordinator handed this learner.
+struct Registration {
+    run_id: String,
+    config: RunConfig,
+    incarnation: u64,
+    credential: String,
+    /// Hex; only once the lease is granted.
+    role_key: String,
+}
+
+/// How long a learner keeps asking for a lease that a live learner holds (one told to stop
+/// still serves a few seconds, so that actors hear the run is over).
+const LEASE_WAIT: Duration = Duration::from_secs(60);
+
+/// Registers with the coordinator, retrying while it is away: first without an address (the
+/// config), then with `address`, renewing `held` and saying what it `resumed_from` (the lease).
+async fn register(
+    coordinator: &CoordinatorClient,
+    address: &str,
+    held: Option<&Registration>,
+    resumed_from: &str,
+) -> Result<Registration> {
     let mut backoff = Backoff::default();
-    for _ in 0..200 {
+    let asked = std::time::Instant::now();
+    for _ in 0..400 {
         let mut client = coordinator.clone();
         let request = RegisterRequest {
-            header: Some(aup_proto::header("")),
+            header: Some(aup_proto::header(held.map_or("", |h| h.run_id.as_str()))),
             role: Role::Learner as i32,
             actor_slot: 0,
             learner_address: address.to_string(),
             name: format!("learner pid {}", std::process::id()),
+            incarnation: held.map_or(0, |h| h.incarnation),
+            credential: held.map(|h| h.credential.clone()).unwrap_or_default(),
+            resumed_from: resumed_from.to_string(),
         };
         match client.register(request).await {
             Ok(reply) => {
                 let reply = reply.into_inner();
                 let config = RunConfig::from_toml(&reply.config_toml)
                     .context("the coordinator's run config")?;
-                return Ok((reply.header.map(|h| h.run_id).unwrap_or_default(), config));
+                return Ok(Registration {
+                    run_id: reply.header.map(|h| h.run_id).unwrap_or_default(),
+                    config,
+                    incarnation: reply.incarnation,
+                    credential: reply.credential,
+                    role_key: reply.role_key,
+                });
             }
             Err(status) if status.code() == tonic::Code::Unavailable => {
+                backoff.wait_async().await;
+            }
+            Err(status)
+                if status.code() == tonic::Code::FailedPrecondition
+                    && asked.elapsed() < LEASE_WAIT =>
+            {
+                tracing::info!(reason = %status.message(), "waiting for the run's lease");
                 backoff.wait_async().await;
             }
             Err(status) => bail!("the coordinator refused the learner: {}", status.message()),
@@ -109,7 +147,8 @@ pub async fn start(options: LearnerOptions) -> Result<LearnerRole> {
         .unwrap_or_else(|| bound.address.clone());
     // A registration before the trainer exists would send actors to a learner that cannot
     // answer yet; this one only fetches the config and is repeated once serving.
-    let (run_id, config) = register(&coordinator, "").await?;
+    let first = register(&coordinator, "", None, "").await?;
+    let (run_id, config) = (first.run_id.clone(), first.config.clone());
     let run_dir = match &options.run_dir {
         Some(dir) => dir.clone(),
         None => {
@@ -134,10 +173,13 @@ pub async fn start(options: LearnerOptions) -> Result<LearnerRole> {
     let trainer = tokio::task::spawn_blocking(move || Trainer::new(settings, device))
         .await
         .context("learner set-up task")??;
+    let identity = Arc::clone(&trainer.identity);
+    let resumed_from = trainer.resumed_from();
     let service = LearnerService::new(
         Arc::clone(&trainer.intake),
         Arc::clone(&trainer.frames),
         trainer.weights.clone(),
+        Arc::clone(&identity),
     );
     let service = LearnerServer::new(service)
         .max_decoding_message_size(MAX_MESSAGE_BYTES)
@@ -153,8 +195,12 @@ pub async fn start(options: LearnerOptions) -> Result<LearnerRole> {
     let server = tokio::spawn(serve(router, bound, async {
         let _ = rx.await;
     }));
-    register(&coordinator, &address).await?;
-    tracing::info!(address = %address, device = %device, run_id = %run_id, "learner serving");
+    let lease = register(&coordinator, &address, Some(&first), &resumed_from).await?;
+    let key = RoleKey::from_hex(&lease.role_key, "the coordinator's role key")?;
+    identity
+        .grant(lease.incarnation, lease.credential, key)
+        .map_err(anyhow::Error::msg)?;
+    tracing::info!(address = %address, device = %device, run_id = %run_id, incarnation = lease.incarnation, "learner serving: it holds the run's lease");
     let stop = Arc::new(AtomicBool::new(false));
     let handle = tokio::runtime::Handle::current();
     let thread_stop = Arc::clone(&stop);

@@ -6,6 +6,7 @@
 pub mod actor;
 pub mod coordinator;
 pub mod learner;
+pub mod metrics_http;
 
 use std::future::Future;
 use std::net::SocketAddr;

@@ -1,0 +1,118 @@
+//! The learner's lease: one learner reports for the run at a time, and another takes over only
+//! when the holder no longer answers as itself, having resumed from one of the run's
+//! checkpoints, never by merely saying it is the learner.
+
+use std::path::Path;
+use std::time::Duration;
+
+use aup_proto::clients;
+use aup_proto::transport::{Token, Transport};
+use aup_proto::v1::IdentifyRequest;
+use aup_proto::Rejection;
+
+/// How long the holder has to answer before it counts as gone (a learner busy fitting a
+/// CB-VAE still answers at once: its server runs beside the training thread).
+const PROBE_TIMEOUT: Duration = Duration::from_secs(10);
+
+/// Asks the lease's holder whether it is alive.
+#[derive(Clone)]
+pub struct LeaseProbe {
+    transport: Transport,
+    token: Option<Token>,
+}
+
+impl LeaseProbe {
+    /// Probes over `transport` with the run's `token`.
+    pub fn new(transport: Transport, token: Option<Token>) -> Self {
+        LeaseProbe { transport, token }
+    }
+
+    /// Whether the learner at `address` answers as lease holder `incarnation` of `run_id`.
+    /// Anything else (no answer, another process at that address, another incarnation, as
+    /// when the holder's container restarted under the same name) means it is gone.
+    pub async fn holder_alive(&self, address: &str, incarnation: u64, run_id: &str) -> bool {
+        let Ok(mut client) = clients::learner(&self.transport, address, self.token.clone()) else {
+            return false;
+        };
+        let request = IdentifyRequest {
+            header: Some(aup_proto::header(run_id)),
+        };
+        match tokio::time::timeout(PROBE_TIMEOUT, client.identify(request)).await {
+            Ok(Ok(reply)) => reply.into_inner().incarnation == incarnation,
+            _ => false,
+        }
+    }
+}
+
+/// Checks the checkpoint a learner asking for the lease says it resumed from, against the
+/// run's last reported `policy_version`, its `last_checkpoint` and (where the run directory
+/// holds them) `checkpoints`; the version its reports may then start from.
+pub fn check_resume(
+    resumed_from: &str,
+    policy_version: u64,
+    last_checkpoint: &str,
+    checkpoints: &Path,
+) -> Result<u64, Rejection> {
+    let refuse = |why: String| Err(Rejection::NotPermitted(why));
+    if resumed_from.is_empty() {
+        if !last_checkpoint.is_empty() {
+            return refuse(format!(
+                "the run has checkpoints (the newest is {last_checkpoint}): a new learner must resume from one (start it with --resume), not from scratch"
+            ));
+        }
+        return Ok(0);
+    }
+    let version = resumed_from
+        .strip_prefix("update-")
+        .filter(|digits| digits.len() == 8 && digits.bytes().all(|b| b.is_ascii_digit()))
+        .and_then(|digits| digits.parse::<u64>().ok())
+        .ok_or_else(|| {
+            Rejection::Malformed(format!(
+                "resumed_from {resumed_from:?} is not a checkpoint name (update-NNNNNNNN)"
+            ))
+        })?;
+    if version > policy_version {
+        return refuse(format!(
+            "the learner says it resumed from {resumed_from}, past the run's version {policy_version}"
+        ));
+    }
+    if checkpoints.is_dir() && !checkpoints.join(resumed_from).is_dir() {
+        return refuse(format!(
+            "the learner says it resumed from {resumed_from}, which is not in {}",
+            checkpoints.display()
+        ));
+    }
+    Ok(version)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_resume_must_name_a_checkpoint_the_run_has() {
+        let dir = tempfile::tempdir().unwrap();
+        let checkpoints = dir.path().join("checkpoints");
+        // A run that has reported no checkpoint takes a fresh learner.
+        assert_eq!(check_resume("", 0, "", &checkpoints).unwrap(), 0);
+        assert_eq!(check_resume("", 7, "", &checkpoints).unwrap(), 0);
+        let e = check_resume("", 8, "update-00000008", &checkpoints).unwrap_err();
+        assert!(e.to_string().contains("must resume from one"), "{e}");
+        // A remote learner's checkpoints are not here: the version is all there is to check.
+        assert_eq!(
+            check_resume("update-00000004", 8, "update-00000008", &checkpoints).unwrap(),
+            4
+        );
+        let e = check_resume("update-00000009", 8, "update-00000008", &checkpoints).unwrap_err();
+        assert!(e.to_string().contains("past the run's version 8"), "{e}");
+        let e = check_resume("latest", 8, "update-00000008", &checkpoints).unwrap_err();
+        assert!(matches!(e, Rejection::Malformed(_)), "{e}");
+        std::fs::create_dir_all(checkpoints.join("update-00000008")).unwrap();
+        assert_eq!(
+            check_resume("update-00000008", 8, "update-00000008", &checkpoints).unwrap(),
+            8
+        );
+        let e = check_resume("update-00000004", 8, "update-00000008", &checkpoints).unwrap_err();
+        assert!(e.to_string().contains("which is not in"), "{e}");
+    }
+}
