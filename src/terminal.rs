@@ -44,7 +44,7 @@ pub fn step_bar(total: u64, start: u64) -> ProgressBar {
         (seconds > 1.0 && done > 0.0).then(|| done / seconds)
     };
     let style = ProgressStyle::with_template(
-        "{elapsed_precise} [{bar:40}] {pos}/{len} steps ({rate}, {left} left) {msg}",
+        "{elapsed_precise} [{wide_bar}] {pos}/{len} steps ({rate}, {left} left) {msg}",
     )
     .expect("a valid template")
     .with_key(

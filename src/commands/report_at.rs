@@ -10,9 +10,11 @@ use anyhow::Result;
 use super::paper_points::{self, Metric};
 use super::report::{curriculum_name, mean_sd, Ep, RunData};
 
-/// One run's figures at one step (`None` when the run has not reached it).
-fn at(episodes: &[Ep], step: f64, last: usize) -> Option<(f64, f64, f64, usize)> {
-    if episodes.last().is_none_or(|e| e.steps < step) {
+/// One run's figures at one step (`None` when the run has not reached it). `reach` is where
+/// the last episode must have ended for the run to count as there: the step itself, or for a
+/// step equal to the run's budget, its last batch (no episode ends after the final update).
+fn at(episodes: &[Ep], step: f64, reach: f64, last: usize) -> Option<(f64, f64, f64, usize)> {
+    if episodes.last().is_none_or(|e| e.steps < reach.min(step)) {
         return None;
     }
     let before: Vec<&Ep> = episodes.iter().filter(|e| e.steps <= step).collect();
@@ -67,7 +69,13 @@ pub(super) fn tables(runs: &[RunData], steps: &[u64], last: usize) -> Result<(St
             let figures: Vec<(f64, f64, f64, usize)> = rs
                 .iter()
                 .filter_map(|r| {
-                    let f = at(&r.episodes, x, last)?;
+                    let budget = r.config.run.total_steps;
+                    let reach = if step == budget {
+                        budget.saturating_sub(r.config.batch_steps()) as f64
+                    } else {
+                        x
+                    };
+                    let f = at(&r.episodes, x, reach, last)?;
                     writeln!(
                         csv,
                         "{condition},{task},{curriculum},{},{step},{:.4},{:.4},{:.2},{}",
@@ -117,10 +125,13 @@ mod tests {
     #[test]
     fn a_step_takes_the_episodes_before_it_and_unreached_steps_are_empty() {
         let episodes: Vec<Ep> = (1..=10).map(|i| ep(i as f64 * 100.0, i as f64)).collect();
-        let (reward, side, length, n) = at(&episodes, 500.0, 2).unwrap();
+        let (reward, side, length, n) = at(&episodes, 500.0, 500.0, 2).unwrap();
         assert_eq!((reward, side, length, n), (4.5, 2.25, 100.0, 2));
-        assert!(at(&episodes, 1_001.0, 2).is_none(), "not reached");
-        assert!(at(&episodes, 50.0, 2).is_none(), "no episode yet");
+        assert!(at(&episodes, 1_001.0, 1_001.0, 2).is_none(), "not reached");
+        assert!(at(&episodes, 50.0, 50.0, 2).is_none(), "no episode yet");
+        // The run's budget: its last episode ended in the final batch, before the budget.
+        let (reward, ..) = at(&episodes, 1_050.0, 950.0, 2).unwrap();
+        assert_eq!(reward, 9.5);
         assert_eq!(
             paper("append-still-easy", "ppo", Metric::Reward, 5e5),
             "8.00"
