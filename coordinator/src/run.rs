@@ -523,6 +523,7 @@ impl Run {
             }
         }
         let wall = self.started.elapsed().as_secs_f64();
+        let header = episode_log::header();
         let mut recorded = 0;
         for episode in episodes {
             if let Err(why) = admission::check_episode(&view, slot, episode) {
@@ -545,7 +546,7 @@ impl Run {
             let line = self
                 .episodes
                 .append(key, episode, self.file.trained_steps, wall)?;
-            self.write_tensorboard(|tb| tb.episode(&episode_log::header(), &line));
+            self.write_tensorboard(|tb| tb.episode(&header, &line));
             if let Some(recorder) = &mut self.recorder {
                 recorder.record(&self.file.run_id, key, episode, self.file.trained_steps)?;
             }
