@@ -45,11 +45,14 @@ impl LeaseProbe {
 }
 
 /// Checks the checkpoint a learner asking for the lease says it resumed from, against the
-/// run's last reported `policy_version`, its `last_checkpoint` and (where the run directory
-/// holds them) `checkpoints`; the version its reports may then start from.
+/// run's last reported `policy_version` (which it may pass by up to `ahead` versions: a learner
+/// stopping after its coordinator died checkpoints updates the run never heard of), its
+/// `last_checkpoint` and (where the run directory holds them) `checkpoints`; the version its
+/// reports may then start from.
 pub fn check_resume(
     resumed_from: &str,
     policy_version: u64,
+    ahead: u64,
     last_checkpoint: &str,
     checkpoints: &Path,
 ) -> Result<u64, Rejection> {
@@ -71,9 +74,9 @@ pub fn check_resume(
                 "resumed_from {resumed_from:?} is not a checkpoint name (update-NNNNNNNN)"
             ))
         })?;
-    if version > policy_version {
+    if version > policy_version.saturating_add(ahead) {
         return refuse(format!(
-            "the learner says it resumed from {resumed_from}, past the run's version {policy_version}"
+            "the learner says it resumed from {resumed_from}, past the run's version {policy_version} by more than {ahead}"
         ));
     }
     if checkpoints.is_dir() && !checkpoints.join(resumed_from).is_dir() {
@@ -94,25 +97,34 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let checkpoints = dir.path().join("checkpoints");
         // A run that has reported no checkpoint takes a fresh learner.
-        assert_eq!(check_resume("", 0, "", &checkpoints).unwrap(), 0);
-        assert_eq!(check_resume("", 7, "", &checkpoints).unwrap(), 0);
-        let e = check_resume("", 8, "update-00000008", &checkpoints).unwrap_err();
+        assert_eq!(check_resume("", 0, 2, "", &checkpoints).unwrap(), 0);
+        assert_eq!(check_resume("", 7, 2, "", &checkpoints).unwrap(), 0);
+        let e = check_resume("", 8, 2, "update-00000008", &checkpoints).unwrap_err();
         assert!(e.to_string().contains("must resume from one"), "{e}");
         // A remote learner's checkpoints are not here: the version is all there is to check.
         assert_eq!(
-            check_resume("update-00000004", 8, "update-00000008", &checkpoints).unwrap(),
+            check_resume("update-00000004", 8, 2, "update-00000008", &checkpoints).unwrap(),
             4
         );
-        let e = check_resume("update-00000009", 8, "update-00000008", &checkpoints).unwrap_err();
-        assert!(e.to_string().contains("past the run's version 8"), "{e}");
-        let e = check_resume("latest", 8, "update-00000008", &checkpoints).unwrap_err();
+        let e = check_resume("update-00000011", 8, 2, "update-00000008", &checkpoints).unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("past the run's version 8 by more than 2"),
+            "{e}"
+        );
+        // A checkpoint the coordinator never heard of, within the window.
+        assert_eq!(
+            check_resume("update-00000010", 8, 2, "update-00000008", &checkpoints).unwrap(),
+            10
+        );
+        let e = check_resume("latest", 8, 2, "update-00000008", &checkpoints).unwrap_err();
         assert!(matches!(e, Rejection::Malformed(_)), "{e}");
         std::fs::create_dir_all(checkpoints.join("update-00000008")).unwrap();
         assert_eq!(
-            check_resume("update-00000008", 8, "update-00000008", &checkpoints).unwrap(),
+            check_resume("update-00000008", 8, 2, "update-00000008", &checkpoints).unwrap(),
             8
         );
-        let e = check_resume("update-00000004", 8, "update-00000008", &checkpoints).unwrap_err();
+        let e = check_resume("update-00000004", 8, 2, "update-00000008", &checkpoints).unwrap_err();
         assert!(e.to_string().contains("which is not in"), "{e}");
     }
 }

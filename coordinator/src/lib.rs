@@ -5,6 +5,7 @@
 //! - [`run`]: the run's state and its files in the run directory.
 //! - [`admission`]: which episode reports the run accepts.
 //! - [`lease`]: which learner reports for the run, and when another may take over.
+//! - [`rate`]: rate limits on what a role may send.
 //! - [`episode_log`]: `episodes.csv`, appended per report and read back on resume.
 //! - [`metrics_row`]: a row of `metrics.csv` and the file's columns; [`csv_row`]: the column
 //!   tables both logs are written from.
@@ -20,6 +21,7 @@ pub mod lease;
 pub mod metrics_row;
 pub mod phase_times;
 pub mod prometheus;
+pub mod rate;
 pub mod recorder;
 pub mod run;
 pub mod service;

@@ -21,6 +21,7 @@ use crate::episode_log::{self, EpisodeKey, EpisodeLog};
 use crate::lease;
 use crate::metrics_row::{self, MetricsRow};
 use crate::phase_times::{self, PhaseTime};
+use crate::rate::{self, Bucket};
 use crate::recorder::Recorder;
 use crate::tensorboard::TensorBoard;
 use crate::CoordinatorError;
@@ -63,6 +64,8 @@ struct Slot {
     episodes: u64,
     last_seen: Option<Instant>,
     said_last: bool,
+    /// Its episode reports' rate limit.
+    reports: Bucket,
 }
 
 /// The coordinator's state of one run.
@@ -80,6 +83,8 @@ pub struct Run {
     resumed_from: Option<u64>,
     /// Derives and checks every role's credential.
     key: RoleKey,
+    /// The run's registrations' rate limit.
+    registrations: Bucket,
     slots: Vec<Slot>,
     seen: HashSet<EpisodeKey>,
     duplicates: u64,
@@ -117,6 +122,10 @@ pub enum OpenMode {
 
 /// The run directory's lock file, held by the process that owns the run.
 pub const LOCK_FILE: &str = "lock";
+
+/// How many checkpoints' worth of updates a learner taking the lease may have made past the
+/// run's last reported version (its reports were lost while the coordinator was away).
+const LEASE_AHEAD_CHECKPOINTS: u64 = 10;
 
 /// The run directory's role key (mode 0600), from which every credential is derived.
 pub const ROLE_KEY_FILE: &str = "role-key";
@@ -260,6 +269,7 @@ impl Run {
                 episodes: 0,
                 last_seen: None,
                 said_last: false,
+                reports: Bucket::new(rate::EPISODE_REPORTS),
             })
             .collect();
         let mut run = Run {
@@ -271,6 +281,7 @@ impl Run {
             learner_address: None,
             resumed_from: None,
             key,
+            registrations: Bucket::new(rate::REGISTRATIONS),
             slots,
             seen: episode_log::keys(&logged),
             duplicates: 0,
@@ -401,6 +412,13 @@ impl Run {
             _ => 0,
         };
         let renewing = request.incarnation != 0;
+        // A new registration rewrites run.json; a renewal changes nothing on disk.
+        if !renewing && !self.registrations.allow(Instant::now()) {
+            return Err(Rejection::TooFast(format!(
+                "more than {} new registrations a second: retry later",
+                rate::REGISTRATIONS.per_second
+            )));
+        }
         if renewing
             && !self
                 .key
@@ -419,6 +437,7 @@ impl Run {
             Role::Learner if !request.learner_address.is_empty() => Some(lease::check_resume(
                 &request.resumed_from,
                 self.file.policy_version,
+                LEASE_AHEAD_CHECKPOINTS * self.config.learner.checkpoint_every,
                 &self.file.last_checkpoint,
                 &self.dir.join("checkpoints"),
             )?),
@@ -516,6 +535,12 @@ impl Run {
         };
         admission::check_report(&view, slot, incarnation, episodes.len())
             .map_err(CoordinatorError::Refused)?;
+        if !self.slots[slot as usize].reports.allow(Instant::now()) {
+            return Err(CoordinatorError::Refused(Rejection::TooFast(format!(
+                "slot {slot} reports episodes more than {} times a second: retry later",
+                rate::EPISODE_REPORTS.per_second
+            ))));
+        }
         // A restarted coordinator learns the slot's incarnation from its first credited report.
         if let Some(s) = self.slots.get_mut(slot as usize) {
             if s.incarnation == 0 {
@@ -1249,6 +1274,31 @@ mod tests {
         assert_eq!(aside.len(), 1);
         assert!(dir.path().join(&aside[0]).join("episodes.csv").exists());
         assert_eq!(run.register(&actor(0)).unwrap().incarnation, 1);
+    }
+
+    #[test]
+    fn a_flood_of_reports_or_registrations_is_refused_as_too_fast() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut run = Run::open(dir.path(), RunConfig::default(), OpenMode::New).unwrap();
+        let inc = run.register(&actor(0)).unwrap().incarnation;
+        let refused = (0..400)
+            .filter(|_| {
+                matches!(
+                    run.record_episodes(&report(&run, 0, inc, &[], false)),
+                    Err(CoordinatorError::Refused(Rejection::TooFast(_)))
+                )
+            })
+            .count();
+        // The burst of 200 (and whatever refilled meanwhile) goes through, the rest does not.
+        assert!((150..=200).contains(&refused), "{refused} refused");
+        // Another slot has its own budget.
+        let other = run.register(&actor(1)).unwrap().incarnation;
+        run.record_episodes(&report(&run, 1, other, &[], false))
+            .unwrap();
+        let refused = (0..2000)
+            .filter(|_| matches!(run.register(&actor(0)), Err(Rejection::TooFast(_))))
+            .count();
+        assert!(refused >= 800, "{refused} of 2000 registrations refused");
     }
 
     #[test]

@@ -93,6 +93,9 @@ pub enum Rejection {
     /// another learner's).
     #[error("{0}")]
     NotPermitted(String),
+    /// The sender calls faster than the run allows; it may retry later.
+    #[error("{0}")]
+    TooFast(String),
 }
 
 impl Rejection {
@@ -115,8 +118,8 @@ impl Rejection {
 }
 
 /// The metadata key naming a rejection's kind (`malformed`, `schema-version`, `wrong-run`,
-/// `no-header`, `not-now`, `not-permitted`), so that clients can tell them apart without parsing
-/// messages.
+/// `no-header`, `not-now`, `not-permitted`, `too-fast`), so that clients can tell them apart
+/// without parsing messages.
 pub const REJECTION_KEY: &str = "aup-rejection";
 
 impl Rejection {
@@ -129,6 +132,7 @@ impl Rejection {
             Rejection::Malformed(_) => "malformed",
             Rejection::NotNow(_) => "not-now",
             Rejection::NotPermitted(_) => "not-permitted",
+            Rejection::TooFast(_) => "too-fast",
         }
     }
 }
@@ -136,13 +140,15 @@ impl Rejection {
 impl From<Rejection> for tonic::Status {
     /// Content a role will never accept (malformed, another schema, another run) is
     /// INVALID_ARGUMENT; a request the run's state refuses for now is FAILED_PRECONDITION; one
-    /// from a sender without the right credential is PERMISSION_DENIED.
+    /// from a sender without the right credential is PERMISSION_DENIED; one past the rate limit
+    /// is RESOURCE_EXHAUSTED.
     fn from(rejection: Rejection) -> Self {
         let message = rejection.to_string();
         let kind = rejection.kind();
         let mut status = match rejection {
             Rejection::NotNow(_) => tonic::Status::failed_precondition(message),
             Rejection::NotPermitted(_) => tonic::Status::permission_denied(message),
+            Rejection::TooFast(_) => tonic::Status::resource_exhausted(message),
             _ => tonic::Status::invalid_argument(message),
         };
         status.metadata_mut().insert(

@@ -99,7 +99,12 @@ async fn register(
                     role_key: reply.role_key,
                 });
             }
-            Err(status) if status.code() == tonic::Code::Unavailable => {
+            Err(status)
+                if matches!(
+                    status.code(),
+                    tonic::Code::Unavailable | tonic::Code::ResourceExhausted
+                ) =>
+            {
                 backoff.wait_async().await;
             }
             Err(status)
