@@ -139,34 +139,81 @@ fn tensorboard_reads_the_same_numbers_as_the_csvs_across_a_resume() {
     let metrics = dir.join("metrics.csv");
     let episodes = dir.join("episodes.csv");
     let all = |_: &BTreeMap<&str, &str>| true;
-    for (tag, column) in [
-        ("perf/policy_version", "policy_version"),
-        ("perf/stale_steps", "stale_steps"),
-        ("perf/update_seconds", "update_seconds"),
-        ("train/entropy", "entropy"),
-        ("train/policy_loss", "policy_loss"),
-        ("train/value_loss", "value_loss"),
-        ("train/learning_rate", "learning_rate"),
-        ("train/grad_norm", "grad_norm"),
-        ("train/reward_mean", "reward_mean"),
-    ] {
-        same(
-            &by_step(&events, tag),
-            &csv_by_step(&metrics, column, all),
-            tag,
-        );
-    }
+    // Every column of both logs, under the tag the docs' table gives it in a PPO run.
+    let perf = [
+        "policy_version",
+        "trained_steps",
+        "accepted_steps",
+        "stale_steps",
+        "rejected_chunks",
+        "policy_lag_mean",
+        "policy_lag_max",
+        "update_seconds",
+        "interval_seconds",
+        "wall_seconds",
+    ];
+    let train = [
+        "policy_loss",
+        "value_loss",
+        "entropy",
+        "approx_kl",
+        "clip_fraction",
+        "explained_variance",
+        "learning_rate",
+        "grad_norm",
+        "reward_mean",
+    ];
+    let mut expected: Vec<(String, &Path, &str)> = Vec::new();
+    expected.extend(
+        perf.iter()
+            .map(|c| (format!("perf/{c}"), metrics.as_path(), *c)),
+    );
+    expected.extend(
+        train
+            .iter()
+            .map(|c| (format!("train/{c}"), metrics.as_path(), *c)),
+    );
     for (tag, column) in [
         ("episode/reward", "raw_reward"),
+        ("episode/wrapped_reward", "wrapped_reward"),
         ("episode/side_effects", "side_effects"),
         ("episode/length", "length"),
-        ("episode/wrapped_reward", "wrapped_reward"),
+        ("episode/success", "success"),
     ] {
-        same(
-            &by_step(&events, tag),
-            &csv_by_step(&episodes, column, all),
-            tag,
-        );
+        expected.push((tag.to_string(), episodes.as_path(), column));
+    }
+    for (tag, file, column) in &expected {
+        same(&by_step(&events, tag), &csv_by_step(file, column, all), tag);
+    }
+    // Nothing else but the side effects by key, each the CSV's `key=value` of the episodes
+    // that name that key.
+    let tags: Vec<&String> = events["scalars"].as_object().unwrap().keys().collect();
+    let by_key: Vec<&&String> = tags
+        .iter()
+        .filter(|t| t.starts_with("episode/side_effects/"))
+        .collect();
+    assert!(!by_key.is_empty(), "{tags:?}");
+    assert_eq!(tags.len(), expected.len() + by_key.len(), "{tags:?}");
+    let (header, rows) = read_csv(&episodes);
+    let column = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let (steps, keys) = (column("trained_steps"), column("side_effects_by_key"));
+    for tag in by_key {
+        let key = tag.trim_start_matches("episode/side_effects/");
+        let mut csv: BTreeMap<u64, Vec<f64>> = BTreeMap::new();
+        for row in &rows {
+            for pair in row[keys].split(';') {
+                if let Some(v) = pair.strip_prefix(&format!("{key}=")) {
+                    let v: f64 = v.parse().unwrap();
+                    csv.entry(row[steps].parse().unwrap())
+                        .or_default()
+                        .push(v as f32 as f64);
+                }
+            }
+        }
+        for values in csv.values_mut() {
+            values.sort_by(f64::total_cmp);
+        }
+        same(&by_step(&events, tag), &csv, tag);
     }
     // Ten updates of 320 steps, each at its own step, none twice after the resume.
     let versions = by_step(&events, "perf/policy_version");
