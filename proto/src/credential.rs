@@ -49,9 +49,7 @@ impl std::fmt::Debug for RoleKey {
 impl RoleKey {
     /// A fresh key from the kernel's random source.
     pub fn random() -> std::io::Result<Self> {
-        let mut key = [0u8; KEY_BYTES];
-        std::fs::File::open("/dev/urandom")?.read_exact(&mut key)?;
-        Ok(RoleKey(key))
+        random_bytes().map(RoleKey)
     }
 
     /// Parses a key written by [`to_hex`](Self::to_hex); `what` names its source in errors.
@@ -125,7 +123,15 @@ impl RoleKey {
     }
 }
 
-fn hex(bytes: &[u8]) -> String {
+/// `N` bytes from the kernel's random source (the run token and the role key).
+pub(crate) fn random_bytes<const N: usize>() -> std::io::Result<[u8; N]> {
+    let mut bytes = [0u8; N];
+    std::fs::File::open("/dev/urandom")?.read_exact(&mut bytes)?;
+    Ok(bytes)
+}
+
+/// Lower-case hex of `bytes`.
+pub(crate) fn hex(bytes: &[u8]) -> String {
     bytes.iter().map(|b| format!("{b:02x}")).collect()
 }
 

@@ -201,11 +201,8 @@ impl Token {
 
     /// A fresh random secret (32 bytes from the kernel, hex).
     pub fn random() -> std::io::Result<Self> {
-        use std::io::Read;
-        let mut bytes = [0u8; 32];
-        std::fs::File::open("/dev/urandom")?.read_exact(&mut bytes)?;
-        let hex: String = bytes.iter().map(|b| format!("{b:02x}")).collect();
-        Ok(Token(Arc::from(hex.as_str())))
+        let bytes: [u8; 32] = crate::credential::random_bytes()?;
+        Ok(Token(Arc::from(crate::credential::hex(&bytes).as_str())))
     }
 
     /// The secret itself (to hand to a child process).
