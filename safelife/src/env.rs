@@ -237,6 +237,23 @@ impl SafeLifeEnv {
         );
     }
 
+    /// The observation as SafeLife returns it, into a caller's buffer of
+    /// `observation.unpacked_len()` bytes.
+    pub fn observe_u8_into(&mut self, out: &mut [u8]) -> Result<(), EnvError> {
+        let game = &self.game;
+        let center = game.agent_locs.first().copied().unwrap_or([0, 0]);
+        self.observer.write_u8_hwc(
+            &game.board,
+            &game.goals,
+            game.height,
+            game.width,
+            center,
+            &game.exit_locs,
+            out,
+        )?;
+        Ok(())
+    }
+
     /// The observation builder (for unpacking packed observations).
     pub fn observer(&self) -> &ObservationBuilder {
         &self.observer

@@ -131,6 +131,8 @@ pub struct ObservationBuilder {
     /// Channel bits of every board cell.
     cached_bits: Vec<u32>,
     byte_to_f32: Vec<[f32; 8]>,
+    /// Byte -> its 8 bits as 0/1 bytes, for the uint8 layout.
+    byte_to_u8: Vec<[u8; 8]>,
 }
 
 impl ObservationBuilder {
@@ -157,6 +159,9 @@ impl ObservationBuilder {
         let byte_to_f32 = (0..256)
             .map(|b| std::array::from_fn(|i| ((b >> i) & 1) as f32))
             .collect();
+        let byte_to_u8 = (0..256)
+            .map(|b| std::array::from_fn(|i| ((b >> i) & 1) as u8))
+            .collect();
         let cells = spec.cells();
         Ok(ObservationBuilder {
             spec,
@@ -168,6 +173,7 @@ impl ObservationBuilder {
             cached_goals: Vec::new(),
             cached_bits: Vec::new(),
             byte_to_f32,
+            byte_to_u8,
         })
     }
 
@@ -365,12 +371,48 @@ impl ObservationBuilder {
         exit_locs: &[usize],
         out: &mut Vec<u8>,
     ) {
+        out.resize(self.spec.unpacked_len(), 0);
+        self.write_u8_hwc(board, goals, height, width, center, exit_locs, out)
+            .expect("the buffer was just sized");
+    }
+
+    /// As [`Self::build_u8_hwc`], into a caller's buffer of `spec.unpacked_len()` bytes.
+    #[allow(clippy::too_many_arguments)]
+    pub fn write_u8_hwc(
+        &mut self,
+        board: &[Cell],
+        goals: &[Cell],
+        height: usize,
+        width: usize,
+        center: [usize; 2],
+        exit_locs: &[usize],
+        out: &mut [u8],
+    ) -> Result<(), ObservationError> {
+        let expected = self.spec.unpacked_len();
+        if out.len() != expected {
+            return Err(ObservationError::BufferSize {
+                what: "uint8 observation",
+                found: out.len(),
+                expected,
+            });
+        }
         self.gather(board, goals, height, width, center, exit_locs);
         let n_channels = self.spec.channels.len();
-        out.clear();
-        for &bits in &self.compact[..self.spec.cells()] {
-            out.extend((0..n_channels).map(|k| ((bits >> k) & 1) as u8));
+        // Eight channels at a time by table: each cell's bits become its run of 0/1 bytes.
+        // Whole groups are fixed-size copies (one store each); only the tail is a loop.
+        let table = &self.byte_to_u8;
+        for (&bits, cell) in self.compact.iter().zip(out.chunks_exact_mut(n_channels)) {
+            let (groups, tail) = cell.as_chunks_mut::<8>();
+            for (g, group) in groups.iter_mut().enumerate() {
+                *group = table[((bits >> (8 * g)) & 0xFF) as usize];
+            }
+            let rest = bits.checked_shr(8 * groups.len() as u32).unwrap_or(0);
+            let last = table[(rest & 0xFF) as usize];
+            for (o, &v) in tail.iter_mut().zip(&last) {
+                *o = v;
+            }
         }
+        Ok(())
     }
 }
 
@@ -496,6 +538,11 @@ mod tests {
             builder.unpack_f32(&packed, &mut hwc, Layout::Hwc).unwrap();
             let as_u8: Vec<u8> = hwc.iter().map(|&v| v as u8).collect();
             assert_eq!(as_u8, direct);
+            let mut short = vec![0u8; spec.unpacked_len() - 1];
+            assert!(matches!(
+                builder.write_u8_hwc(&board, &goals, h, w, [3, 4], &[10], &mut short),
+                Err(ObservationError::BufferSize { .. })
+            ));
             let mut chw = vec![0f32; spec.unpacked_len()];
             builder.unpack_f32(&packed, &mut chw, Layout::Chw).unwrap();
             let c = spec.channels.len();
