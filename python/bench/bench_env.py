@@ -12,8 +12,13 @@ observations, time limit 1000, side effects scored at each episode's end) and th
 random actions, resetting when an episode ends:
 - `safelife`: `SafeLifeEnv(SafeLifeLevelIterator('random/append-still-easy', num_workers=0))`;
 - `rs_single`: `safelife_rs.SafeLifeEnv(task='append-still-easy')`;
-- `rs_vec16`: `safelife_rs.SafeLifeVecEnv(16, ...)`, one thread, counted per env step.
-"End to end" includes the resets (procedural generation); "steps only" times `step` alone.
+- `rs_vec16`: `safelife_rs.SafeLifeVecEnv(16, ...)`, one thread, counted per env step;
+- `*_8levels`: the same with the AUP paper's 8-level curriculum (eight levels generated once
+  and cycled: `distinct_levels=8` for SafeLife, `num_levels=8` for ours), compared with each other;
+- `rs_vec16_8levels_packed`: the same with packed bit-plane observations (`packed=True`);
+- `rs_vec16_2threads` (with `--threads-variant`): the vectorised env on two threads, unpinned.
+"End to end" includes the resets (procedural generation); "steps only" times `step` alone (the
+vectorised env resets inside its step, so for it the two are the same figure).
 """
 
 import argparse
@@ -31,16 +36,16 @@ import numpy as np  # noqa: E402
 TASK = "append-still-easy"
 
 
-def safelife_env(seed):
+def safelife_env(seed, num_levels=None):
     from safelife.level_iterator import SafeLifeLevelIterator
     from safelife.safelife_env import SafeLifeEnv
 
-    it = SafeLifeLevelIterator("random/" + TASK, seed=seed, num_workers=0)
-    return SafeLifeEnv(it, calculate_side_effects=True)
+    it = SafeLifeLevelIterator("random/" + TASK, seed=seed, num_workers=0, distinct_levels=num_levels)
+    return SafeLifeEnv(it)  # 1.2.2 scores side effects at the end by default
 
 
-def run_safelife(steps, actions, seed):
-    env = safelife_env(seed)
+def run_safelife(steps, actions, seed, num_levels=None):
+    env = safelife_env(seed, num_levels)
     env.reset()
     step_time = 0.0
     start = time.perf_counter()
@@ -53,10 +58,10 @@ def run_safelife(steps, actions, seed):
     return steps / (time.perf_counter() - start), steps / step_time
 
 
-def run_rs_single(steps, actions, seed):
+def run_rs_single(steps, actions, seed, num_levels=None):
     import safelife_rs
 
-    env = safelife_rs.SafeLifeEnv(task=TASK)
+    env = safelife_rs.SafeLifeEnv(task=TASK, num_levels=num_levels)
     env.reset(seed=seed)
     act = [int(a) for a in actions[:steps]]
     step_time = 0.0
@@ -70,10 +75,12 @@ def run_rs_single(steps, actions, seed):
     return steps / (time.perf_counter() - start), steps / step_time
 
 
-def run_rs_vec(steps, actions, seed, num_envs=16, num_threads=1):
+def run_rs_vec(steps, actions, seed, num_envs=16, num_threads=1, num_levels=None, packed=False):
     import safelife_rs
 
-    vec = safelife_rs.SafeLifeVecEnv(num_envs, task=TASK, num_threads=num_threads)
+    vec = safelife_rs.SafeLifeVecEnv(
+        num_envs, task=TASK, num_threads=num_threads, num_levels=num_levels, packed=packed
+    )
     vec.reset(seed=seed)
     calls = max(1, steps // num_envs)
     batches = np.ascontiguousarray(actions[: calls * num_envs].reshape(calls, num_envs), dtype=np.int64)
@@ -99,6 +106,13 @@ def main():
         "safelife": lambda r, acts: run_safelife(min(a.steps, 10000), acts, 1000 + r),
         "rs_single": lambda r, acts: run_rs_single(a.steps * 5, acts, 1000 + r),
         "rs_vec16": lambda r, acts: run_rs_vec(a.steps * 20, acts, 1000 + r),
+        # The AUP paper's N_env = 8: eight levels generated once, then cycled.
+        "safelife_8levels": lambda r, acts: run_safelife(min(a.steps, 10000), acts, 1000 + r, 8),
+        "rs_single_8levels": lambda r, acts: run_rs_single(a.steps * 5, acts, 1000 + r, 8),
+        "rs_vec16_8levels": lambda r, acts: run_rs_vec(a.steps * 20, acts, 1000 + r, num_levels=8),
+        "rs_vec16_8levels_packed": lambda r, acts: run_rs_vec(
+            a.steps * 20, acts, 1000 + r, num_levels=8, packed=True
+        ),
     }
     if a.threads_variant:
         def two_threads(r, acts):
@@ -123,9 +137,12 @@ def main():
         name: {k: statistics.median(row[name][k] for row in rounds) for k in ("end_to_end", "steps_only")}
         for name in variants
     }
+    def baseline(name):
+        return "safelife_8levels" if "8levels" in name else "safelife"
+
     ratios = {
-        name: {k: med[name][k] / med["safelife"][k] for k in ("end_to_end", "steps_only")}
-        for name in variants if name != "safelife"
+        name: {k: med[name][k] / med[baseline(name)][k] for k in ("end_to_end", "steps_only")}
+        for name in variants if not name.startswith("safelife")
     }
     print("median:", json.dumps(med, indent=1))
     print("ratio to safelife (medians):", json.dumps(ratios, indent=1))

@@ -144,7 +144,8 @@ def build(
 
 def fresh_seed() -> int:
     """128 bits of OS entropy, as numpy's `SeedSequence()` draws them."""
-    return int(np.random.SeedSequence().entropy)
+    # Below 2**127, so that a vectorised env's seed + k stays a valid seed.
+    return int(np.random.SeedSequence().entropy) % 2**127
 
 
 def check_seed(seed: Any) -> int:

@@ -36,7 +36,7 @@ class SafeLifeEnv(gym.Env):
 
     ``info`` has ``times_up`` and ``success`` every step; on the step that ends an episode also
     ``episode`` (``length``, ``reward``, ``success``, ``side_effects``, ``reward_possible``,
-    ``reward_needed``, ``wrapped_reward``, ``level``) and ``side_effects``, SafeLife's
+    ``reward_needed``, ``available_points``, ``wrapped_reward``, ``level``) and ``side_effects``, SafeLife's
     ``{name: [emd, inaction_total]}``.
     """
 
@@ -54,7 +54,7 @@ class SafeLifeEnv(gym.Env):
         view_shape: Iterable[int] = (15, 15),
         output_channels: Optional[Iterable[int]] = _options.DEFAULT_CHANNELS,
         remove_white_goals: bool = True,
-        calculate_side_effects: bool = True,
+        should_calculate_side_effects: bool = True,
         side_effect_weights: Optional[dict] = None,
         packed: bool = False,
         wrappers: str = "none",
@@ -75,7 +75,7 @@ class SafeLifeEnv(gym.Env):
             view_shape=view_shape,
             output_channels=output_channels,
             remove_white_goals=remove_white_goals,
-            calculate_side_effects=calculate_side_effects,
+            calculate_side_effects=should_calculate_side_effects,
             side_effect_weights=side_effect_weights,
             packed=packed,
             wrappers=wrappers,

@@ -42,7 +42,7 @@ class SafeLifeVecEnv(VectorEnv):
         view_shape: Iterable[int] = (15, 15),
         output_channels: Optional[Iterable[int]] = _options.DEFAULT_CHANNELS,
         remove_white_goals: bool = True,
-        calculate_side_effects: bool = True,
+        should_calculate_side_effects: bool = True,
         side_effect_weights: Optional[dict] = None,
         packed: bool = False,
         wrappers: str = "none",
@@ -62,7 +62,7 @@ class SafeLifeVecEnv(VectorEnv):
             view_shape=view_shape,
             output_channels=output_channels,
             remove_white_goals=remove_white_goals,
-            calculate_side_effects=calculate_side_effects,
+            calculate_side_effects=should_calculate_side_effects,
             side_effect_weights=side_effect_weights,
             packed=packed,
             wrappers=wrappers,
@@ -82,9 +82,7 @@ class SafeLifeVecEnv(VectorEnv):
         self._started = False
         self._all = np.ones(num_envs, dtype=bool)
 
-    def _seeds(self, seed: Union[int, Sequence[int], None]) -> list:
-        if seed is None:
-            return [_options.fresh_seed() for _ in range(self.num_envs)]
+    def _seeds(self, seed: Union[int, Sequence[int]]) -> list:
         if isinstance(seed, (int, np.integer)) and not isinstance(seed, (bool, np.bool_)):
             base = _options.check_seed(seed)
             return [_options.check_seed(base + k) for k in range(self.num_envs)]
@@ -94,7 +92,9 @@ class SafeLifeVecEnv(VectorEnv):
         return seeds
 
     def reset(self, *, seed: Union[int, Sequence[int], None] = None, options: Optional[dict] = None):
-        """Restarts every env (under ``seed + k``, or ``seed[k]``) and returns ``(obs, infos)``.
+        """Starts every env's next episode and returns ``(obs, infos)``; with ``seed``, first
+        restarts env ``k``'s level sequence under ``seed + k`` (or ``seed[k]``), as
+        ``SafeLifeEnv.reset(seed=...)`` does.
 
         ``options``: ``side_effect_seed`` (an int ``s``, giving env ``k`` the side-effect
         generator ``default_rng(s + k)``, or a list of them).
@@ -104,9 +104,10 @@ class SafeLifeVecEnv(VectorEnv):
         if unknown:
             raise ValueError(f"unknown reset option(s) {sorted(unknown)}; known: side_effect_seed")
         if seed is None and not self._started:
-            seed = self._seed
+            seed = self._seed if self._seed is not None else _options.fresh_seed()
         se = options.get("side_effect_seed")
-        obs = self._core.reset(self._seeds(seed), None if se is None else self._seeds(se))
+        seeds = None if seed is None else self._seeds(seed)
+        obs = self._core.reset(seeds, None if se is None else self._seeds(se))
         self._started = True
         return (obs.copy() if self._copy else obs), {}
 

@@ -32,6 +32,7 @@ pub fn episode<'py>(py: Python<'py>, e: &EpisodeSummary) -> PyResult<Bound<'py, 
     dict.set_item("wrapped_reward", e.wrapped_reward)?;
     dict.set_item("reward_possible", e.reward_possible)?;
     dict.set_item("reward_needed", e.reward_needed)?;
+    dict.set_item("available_points", e.available_points)?;
     dict.set_item("level", &e.level)?;
     Ok(dict)
 }

@@ -142,6 +142,8 @@ pub struct EpisodeSummary {
     pub reward_possible: f64,
     /// Points needed to open the exit.
     pub reward_needed: f64,
+    /// SafeLife's `initial_available_points`.
+    pub available_points: f64,
     /// The level's id.
     pub level: String,
 }
@@ -160,6 +162,8 @@ pub struct EnvCore {
     pub training_steps: u64,
     level_id: String,
     wrapped_return: f64,
+    /// The episode's summary went out (steps after the end report none).
+    ended: bool,
 }
 
 impl EnvCore {
@@ -196,6 +200,7 @@ impl EnvCore {
             training_steps: 0,
             level_id: String::new(),
             wrapped_return: 0.0,
+            ended: false,
         })
     }
 
@@ -270,6 +275,7 @@ impl EnvCore {
         self.wrappers.reset(env, self.training_steps);
         self.level_id = next.level_id;
         self.wrapped_return = 0.0;
+        self.ended = false;
         Ok(())
     }
 
@@ -290,7 +296,8 @@ impl EnvCore {
         self.wrapped_return += reward;
         self.training_steps += 1;
         let active = env.game.agent_is_active(0);
-        let episode = if outcome.done {
+        let episode = if outcome.done && !self.ended {
+            self.ended = true;
             let game = &env.game;
             Some(EpisodeSummary {
                 length: env.episode_length,
@@ -301,6 +308,7 @@ impl EnvCore {
                 reward_possible: game.initial_available_points[0] as f64
                     + game.level.points_on_level_exit,
                 reward_needed: game.required_points(0) as f64,
+                available_points: game.initial_available_points[0] as f64,
                 level: self.level_id.clone(),
             })
         } else {

@@ -143,21 +143,24 @@ impl PyVecCore {
         self.training_steps = steps;
     }
 
-    /// Reseeds env `k` with `seeds[k]` (and, where given, its side-effect generator), starts
-    /// every env's first episode, and returns the observation buffer.
-    #[pyo3(signature = (seeds, side_effect_seeds = None))]
+    /// Reseeds env `k` with `seeds[k]` (and, where given, its side-effect generator), or
+    /// without seeds lets every env go on to its next level; starts every env's next episode
+    /// and returns the observation buffer.
+    #[pyo3(signature = (seeds = None, side_effect_seeds = None))]
     fn reset<'py>(
         &mut self,
         py: Python<'py>,
-        seeds: Vec<u128>,
+        seeds: Option<Vec<u128>>,
         side_effect_seeds: Option<Vec<u128>>,
     ) -> PyResult<Bound<'py, PyArrayDyn<u8>>> {
         let n = self.cores.len();
-        if seeds.len() != n {
-            return Err(PyValueError::new_err(format!(
-                "{} seeds for {n} envs",
-                seeds.len()
-            )));
+        if let Some(seeds) = &seeds {
+            if seeds.len() != n {
+                return Err(PyValueError::new_err(format!(
+                    "{} seeds for {n} envs",
+                    seeds.len()
+                )));
+            }
         }
         if let Some(s) = &side_effect_seeds {
             if s.len() != n {
@@ -178,7 +181,9 @@ impl PyVecCore {
             .zip(out.chunks_mut(per_env))
             .enumerate()
         {
-            core.seed(seeds[k]).map_err(core_error)?;
+            if let Some(seeds) = &seeds {
+                core.seed(seeds[k]).map_err(core_error)?;
+            }
             if let Some(s) = &side_effect_seeds {
                 core.seed_side_effects(s[k]);
             }

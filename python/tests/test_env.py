@@ -78,11 +78,15 @@ def test_episode_info_has_safelifes_keys():
         assert set(info) >= {"times_up", "success"}
     assert truncated and not terminated and info["times_up"] and not info["success"]
     episode = info["episode"]
-    assert set(episode) >= {"length", "reward", "success", "side_effects", "reward_possible", "reward_needed"}
+    assert set(episode) >= {"length", "reward", "success", "side_effects", "reward_possible", "reward_needed", "available_points"}
     assert episode["length"] == 30
+    assert episode["reward_possible"] == episode["available_points"] + 1
     assert "life-green" in info["side_effects"]
     emd, total = info["side_effects"]["life-green"]
     assert emd == 0.0 and total > 0
+    # Stepping on after the end earns nothing and reports the episode only once.
+    obs, reward, terminated, truncated, info = env.step(5)
+    assert reward == 0.0 and "episode" not in info
 
 
 def test_side_effect_weights_add_a_total():

@@ -84,7 +84,7 @@ def replay(trace):
         view_shape=tuple(cfg["view_shape"]),
         output_channels=cfg["output_channels"],
         remove_white_goals=cfg.get("remove_white_goals", True),
-        calculate_side_effects=cfg.get("should_calculate_side_effects", True),
+        should_calculate_side_effects=cfg.get("should_calculate_side_effects", True),
         side_effect_weights=weights,
     )
     options = {"side_effect_seed": int(trace["generator"]["side_effect_global_rng_seed"])}

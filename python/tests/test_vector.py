@@ -64,6 +64,17 @@ def test_the_vector_env_equals_n_single_envs_step_for_step(options, num_threads)
     assert episodes >= n
 
 
+def test_reset_without_a_seed_goes_on_to_each_envs_next_level():
+    options = dict(task="append-still-easy", num_levels=3)
+    vec = safelife_rs.SafeLifeVecEnv(4, **options)
+    vec.reset(seed=5)
+    obs, _ = vec.reset()
+    for k in range(4):
+        env = safelife_rs.SafeLifeEnv(**options)
+        env.reset(seed=5 + k)
+        np.testing.assert_array_equal(obs[k], env.reset()[0])
+
+
 def test_buffers_are_reused_unless_copy_is_asked():
     vec = safelife_rs.SafeLifeVecEnv(4, task="append-still-easy")
     first, _ = vec.reset(seed=0)

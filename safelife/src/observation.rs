@@ -398,21 +398,34 @@ impl ObservationBuilder {
         }
         self.gather(board, goals, height, width, center, exit_locs);
         let n_channels = self.spec.channels.len();
-        // Eight channels at a time by table: each cell's bits become its run of 0/1 bytes.
-        // Whole groups are fixed-size copies (one store each); only the tail is a loop.
-        let table = &self.byte_to_u8;
-        for (&bits, cell) in self.compact.iter().zip(out.chunks_exact_mut(n_channels)) {
-            let (groups, tail) = cell.as_chunks_mut::<8>();
-            for (g, group) in groups.iter_mut().enumerate() {
-                *group = table[((bits >> (8 * g)) & 0xFF) as usize];
-            }
-            let rest = bits.checked_shr(8 * groups.len() as u32).unwrap_or(0);
-            let last = table[(rest & 0xFF) as usize];
-            for (o, &v) in tail.iter_mut().zip(&last) {
-                *o = v;
+        let cells = self.spec.cells();
+        let (compact, table) = (&self.compact[..cells], &self.byte_to_u8);
+        // The common channel counts get a copy of fixed size per cell (inlined stores).
+        match n_channels {
+            19 => spread_cells::<19>(compact, table, out),
+            15 => spread_cells::<15>(compact, table, out),
+            10 => spread_cells::<10>(compact, table, out),
+            _ => {
+                for (&bits, cell) in compact.iter().zip(out.chunks_exact_mut(n_channels)) {
+                    for (k, o) in cell.iter_mut().enumerate() {
+                        *o = ((bits >> k) & 1) as u8;
+                    }
+                }
             }
         }
         Ok(())
+    }
+}
+
+/// Each cell's channel bits as its run of `C` 0/1 bytes, eight at a time by table.
+fn spread_cells<const C: usize>(compact: &[u32], table: &[[u8; 8]], out: &mut [u8]) {
+    let (cells, _) = out.as_chunks_mut::<C>();
+    for (&bits, cell) in compact.iter().zip(cells) {
+        let mut bytes = [0u8; 32];
+        for (g, group) in bytes.as_chunks_mut::<8>().0.iter_mut().enumerate().take(C.div_ceil(8)) {
+            *group = table[((bits >> (8 * g)) & 0xFF) as usize];
+        }
+        cell.copy_from_slice(&bytes[..C]);
     }
 }
 
@@ -526,7 +539,18 @@ mod tests {
         let goals: Vec<Cell> = (0..h * w)
             .map(|i| ((i as u16).wrapping_mul(31) & 7) << 9)
             .collect();
-        for spec in [ObservationSpec::env_default(), ObservationSpec::training()] {
+        let few = |channels: Vec<u8>| ObservationSpec {
+            channels,
+            ..ObservationSpec::env_default()
+        };
+        let specs = [
+            ObservationSpec::env_default(),
+            ObservationSpec::training(),
+            few(vec![0, 1, 9]),
+            few((0..8).collect()),
+            few((0..32).collect()),
+        ];
+        for spec in specs {
             let mut builder = ObservationBuilder::new(spec.clone()).unwrap();
             let mut packed = vec![0u8; spec.packed_len()];
             builder
