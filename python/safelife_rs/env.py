@@ -34,9 +34,10 @@ class SafeLifeEnv(gym.Env):
     ``min_performance`` (the paper's replacement). Coefficients may be schedules
     ``(steps, values)`` over the env's ``training_steps``.
 
-    ``info`` has ``times_up`` and ``success`` every step; on the step that ends an episode also
-    ``episode`` (``length``, ``reward``, ``success``, ``side_effects``, ``reward_possible``,
-    ``reward_needed``, ``available_points``, ``wrapped_reward``, ``level``) and ``side_effects``, SafeLife's
+    ``info`` has ``times_up``, ``success`` and ``available_points`` every step; on the step
+    that ends an episode also ``episode`` (``length``, ``reward``, ``success``,
+    ``side_effects``, ``reward_possible``, ``reward_needed``, ``available_points``,
+    ``wrapped_reward``, ``level``) and ``side_effects``, SafeLife's
     ``{name: [emd, inaction_total]}``.
     """
 

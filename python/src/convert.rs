@@ -37,12 +37,14 @@ pub fn episode<'py>(py: Python<'py>, e: &EpisodeSummary) -> PyResult<Bound<'py, 
     Ok(dict)
 }
 
-/// The `info` of one step: `times_up` and `success` always; at the end also `episode` and,
-/// when computed, `side_effects` (the same dict as `info['episode']['side_effects']`).
+/// The `info` of one step: `times_up`, `success` and `available_points` always; at the end
+/// also `episode` and, when computed, `side_effects` (the same dict as
+/// `info['episode']['side_effects']`).
 pub fn info<'py>(py: Python<'py>, step: &Step) -> PyResult<Bound<'py, PyDict>> {
     let dict = PyDict::new(py);
     dict.set_item("times_up", step.times_up)?;
     dict.set_item("success", step.success)?;
+    dict.set_item("available_points", step.available_points)?;
     if let Some(e) = &step.episode {
         let episode = episode(py, e)?;
         if let Some(se) = episode.get_item("side_effects")? {

@@ -121,6 +121,8 @@ pub struct Step {
     pub times_up: bool,
     /// SafeLife's `success` (left through the exit).
     pub success: bool,
+    /// The level's `initial_available_points`.
+    pub available_points: f64,
     /// The episode's summary, on the step that ended it.
     pub episode: Option<EpisodeSummary>,
 }
@@ -320,6 +322,7 @@ impl EnvCore {
             truncated: outcome.done && active,
             times_up: outcome.times_up,
             success: outcome.success,
+            available_points: env.game.initial_available_points[0] as f64,
             episode,
         })
     }

@@ -75,7 +75,7 @@ def test_episode_info_has_safelifes_keys():
     env.reset(seed=0)
     for _ in range(30):
         obs, reward, terminated, truncated, info = env.step(0)
-        assert set(info) >= {"times_up", "success"}
+        assert set(info) >= {"times_up", "success", "available_points"}
     assert truncated and not terminated and info["times_up"] and not info["success"]
     episode = info["episode"]
     assert set(episode) >= {"length", "reward", "success", "side_effects", "reward_possible", "reward_needed", "available_points"}
