@@ -422,7 +422,13 @@ fn spread_cells<const C: usize>(compact: &[u32], table: &[[u8; 8]], out: &mut [u
     let (cells, _) = out.as_chunks_mut::<C>();
     for (&bits, cell) in compact.iter().zip(cells) {
         let mut bytes = [0u8; 32];
-        for (g, group) in bytes.as_chunks_mut::<8>().0.iter_mut().enumerate().take(C.div_ceil(8)) {
+        for (g, group) in bytes
+            .as_chunks_mut::<8>()
+            .0
+            .iter_mut()
+            .enumerate()
+            .take(C.div_ceil(8))
+        {
             *group = table[((bits >> (8 * g)) & 0xFF) as usize];
         }
         cell.copy_from_slice(&bytes[..C]);
