@@ -554,6 +554,7 @@ mod tests {
             ObservationSpec::training(),
             few(vec![0, 1, 9]),
             few((0..8).collect()),
+            few((0..10).collect()),
             few((0..32).collect()),
         ];
         for spec in specs {
