@@ -4,7 +4,7 @@ into the dict the Rust core reads."""
 from __future__ import annotations
 
 import os
-from typing import Any, Iterable, Sequence, Union
+from typing import Any, Iterable
 
 import numpy as np
 
@@ -14,8 +14,6 @@ from . import safelife_rs as _native
 DEFAULT_CHANNELS = tuple(range(16)) + (25, 26, 27)
 #: The 15 channels SafeLife's `training/env_factory.py` trains on (with a 25x25 view).
 TRAINING_CHANNELS = (0, 1, 2, 3, 4, 7, 8, 9, 10, 11, 25, 26, 27, 12, 13)
-
-Schedule = Union[float, "tuple[Sequence[float], Sequence[float]]"]
 
 _WRAPPER_PRESETS = {
     # No wrappers: SafeLifeEnv's raw game reward.
