@@ -30,6 +30,10 @@ pub struct Options {
     pub wrappers: WrapperConfig,
     /// Observations as packed bit planes.
     pub packed: bool,
+    /// The shape of one observation (worked out once: every step needs it).
+    pub observation_shape: Vec<usize>,
+    /// Bytes of one observation.
+    pub observation_len: usize,
 }
 
 impl Options {
@@ -42,21 +46,6 @@ impl Options {
             self.wrappers.clone(),
         )
         .map_err(|e| PyValueError::new_err(e.to_string()))
-    }
-
-    /// The shape of one observation.
-    pub fn observation_shape(&self) -> Vec<usize> {
-        let spec = &self.config.observation;
-        if self.packed {
-            vec![spec.channels.len(), spec.plane_bytes()]
-        } else {
-            vec![spec.view_height, spec.view_width, spec.channels.len()]
-        }
-    }
-
-    /// Bytes of one observation.
-    pub fn observation_len(&self) -> usize {
-        self.observation_shape().iter().product()
     }
 }
 
@@ -220,9 +209,18 @@ pub fn parse(d: &Bound<'_, PyDict>) -> PyResult<Options> {
         }),
         (None, None) => None,
     };
+    let packed = get(d, "packed")?.unwrap_or(false);
+    let spec = &config.observation;
+    let observation_shape = if packed {
+        vec![spec.channels.len(), spec.plane_bytes()]
+    } else {
+        vec![spec.view_height, spec.view_width, spec.channels.len()]
+    };
     Ok(Options {
         plan,
         num_levels,
+        observation_len: observation_shape.iter().product(),
+        observation_shape,
         config,
         wrappers: WrapperConfig {
             movement,
@@ -230,6 +228,6 @@ pub fn parse(d: &Bound<'_, PyDict>) -> PyResult<Options> {
             side_effect_penalty,
             min_performance,
         },
-        packed: get(d, "packed")?.unwrap_or(false),
+        packed,
     })
 }

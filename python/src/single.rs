@@ -29,9 +29,9 @@ pub struct PyEnvCore {
 
 impl PyEnvCore {
     fn observation<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyArrayDyn<u8>>> {
-        let shape = self.options.observation_shape();
         // SAFETY: every element is written below before the array reaches Python.
-        let array = unsafe { PyArrayDyn::<u8>::new(py, shape, false) };
+        let array =
+            unsafe { PyArrayDyn::<u8>::new(py, self.options.observation_shape.as_slice(), false) };
         let out = unsafe { array.as_slice_mut()? };
         if self.options.packed {
             self.core.observe_packed(out).map_err(core_error)?;
@@ -57,7 +57,7 @@ impl PyEnvCore {
     /// The shape of one observation.
     #[getter]
     fn observation_shape(&self) -> Vec<usize> {
-        self.options.observation_shape()
+        self.options.observation_shape.clone()
     }
 
     /// Restarts the level sequence and the env's generators under `seed`.

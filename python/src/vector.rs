@@ -95,7 +95,7 @@ impl PyVecCore {
             .map(|_| options.core())
             .collect::<PyResult<Vec<_>>>()?;
         let mut shape = vec![num_envs];
-        shape.extend(options.observation_shape());
+        shape.extend_from_slice(&options.observation_shape);
         let pool = if num_threads > 1 {
             Some(
                 rayon::ThreadPoolBuilder::new()
@@ -129,7 +129,7 @@ impl PyVecCore {
     /// The shape of one env's observation.
     #[getter]
     fn observation_shape(&self) -> Vec<usize> {
-        self.options.observation_shape()
+        self.options.observation_shape.clone()
     }
 
     /// The global step counter the wrapper schedules read (advanced by `num_envs` a step).
@@ -172,7 +172,7 @@ impl PyVecCore {
         }
         let obs = self.obs.bind(py);
         let packed = self.options.packed;
-        let per_env = self.options.observation_len();
+        let per_env = self.options.observation_len;
         // SAFETY: the buffer is this object's own and nothing else writes it during the call.
         let out = unsafe { obs.as_slice_mut()? };
         for (k, (core, chunk)) in self
@@ -232,7 +232,7 @@ impl PyVecCore {
                 truncations.as_slice_mut()?,
             )
         };
-        let per_env = self.options.observation_len();
+        let per_env = self.options.observation_len;
         let packed = self.options.packed;
         let training_steps = self.training_steps;
         let cores = &mut self.cores;
@@ -268,14 +268,13 @@ impl PyVecCore {
         let mut times_up = Vec::with_capacity(n);
         let mut success = Vec::with_capacity(n);
         let ended = PyList::empty(py);
-        let mut shape = vec![];
-        shape.extend(self.options.observation_shape());
+        let shape = self.options.observation_shape.as_slice();
         for (k, slot) in self.slots.iter().enumerate() {
             let step = slot.step.as_ref().expect("every env stepped");
             times_up.push(step.times_up);
             success.push(step.success);
             if step.episode.is_some() {
-                let final_obs = PyArray1::from_slice(py, &slot.final_obs).reshape(shape.clone())?;
+                let final_obs = PyArray1::from_slice(py, &slot.final_obs).reshape(shape)?;
                 ended.append((k, final_obs, convert::info(py, step)?))?;
             }
         }

@@ -286,14 +286,7 @@ impl ObservationBuilder {
         exit_locs: &[usize],
         out: &mut [u8],
     ) -> Result<(), ObservationError> {
-        let expected = self.spec.packed_len();
-        if out.len() != expected {
-            return Err(ObservationError::BufferSize {
-                what: "packed observation",
-                found: out.len(),
-                expected,
-            });
-        }
+        check_buffer("packed observation", out.len(), self.spec.packed_len())?;
         self.gather(board, goals, height, width, center, exit_locs);
         let plane_bytes = self.spec.plane_bytes();
         let n_channels = self.spec.channels.len();
@@ -311,21 +304,8 @@ impl ObservationBuilder {
         out: &mut [f32],
         layout: Layout,
     ) -> Result<(), ObservationError> {
-        let (expected_in, expected_out) = (self.spec.packed_len(), self.spec.unpacked_len());
-        if packed.len() != expected_in {
-            return Err(ObservationError::BufferSize {
-                what: "packed observation",
-                found: packed.len(),
-                expected: expected_in,
-            });
-        }
-        if out.len() != expected_out {
-            return Err(ObservationError::BufferSize {
-                what: "f32 observation",
-                found: out.len(),
-                expected: expected_out,
-            });
-        }
+        check_buffer("packed observation", packed.len(), self.spec.packed_len())?;
+        check_buffer("f32 observation", out.len(), self.spec.unpacked_len())?;
         let cells = self.spec.cells();
         let n_channels = self.spec.channels.len();
         let plane_bytes = self.spec.plane_bytes();
@@ -388,14 +368,7 @@ impl ObservationBuilder {
         exit_locs: &[usize],
         out: &mut [u8],
     ) -> Result<(), ObservationError> {
-        let expected = self.spec.unpacked_len();
-        if out.len() != expected {
-            return Err(ObservationError::BufferSize {
-                what: "uint8 observation",
-                found: out.len(),
-                expected,
-            });
-        }
+        check_buffer("uint8 observation", out.len(), self.spec.unpacked_len())?;
         self.gather(board, goals, height, width, center, exit_locs);
         let n_channels = self.spec.channels.len();
         let cells = self.spec.cells();
@@ -414,6 +387,19 @@ impl ObservationBuilder {
             }
         }
         Ok(())
+    }
+}
+
+/// `Ok` when a caller's buffer has the length the spec needs.
+fn check_buffer(what: &'static str, found: usize, expected: usize) -> Result<(), ObservationError> {
+    if found == expected {
+        Ok(())
+    } else {
+        Err(ObservationError::BufferSize {
+            what,
+            found,
+            expected,
+        })
     }
 }
 
