@@ -7,8 +7,10 @@
 #   scripts/carry-run.sh pack   /var/tmp/aup-runs/repro-ase-5m/aup-append-still-easy-n8-s1 docs/results/repro-ase-5m/aup-append-still-easy-n8-s1
 #   scripts/carry-run.sh unpack docs/results/repro-ase-5m/aup-append-still-easy-n8-s1 /var/tmp/aup-runs/repro-ase-5m/aup-append-still-easy-n8-s1
 #
-# A run still exploring or fitting its CB-VAE cannot be carried: its 100k frames
-# (checkpoints/frames.u8, 810 MB, needed only until the fit ends) are not committed.
+# A run still exploring or fitting its CB-VAE cannot be carried this way: its 100k frames
+# (checkpoints/frames.u8, 810 MB, needed only until the fit ends) and its fit checkpoint
+# (fit.bin, about 110 MB) are not for git. Copy the whole run directory instead (rsync -a):
+# the learner goes on from the fit's newest checkpoint, on the same frames.
 set -euo pipefail
 usage() { echo "usage: $0 pack RUN_DIR DEST | unpack SRC RUN_DIR" >&2; exit 2; }
 [ $# -eq 3 ] || usage
@@ -21,7 +23,7 @@ pack)
     # A checkpoint of the encoder phase needs the exploration frames (checkpoints/frames.u8),
     # which stay behind; one without a phase is the explore phase's. Either starts over.
     if [ -n "$newest" ] && ! grep -Eq '"phase": *"(aux|aup|policy)"' "$newest/state.json"; then
-        echo "$from is still exploring or fitting its CB-VAE: a new machine could not resume it; its logs only" >&2
+        echo "$from is still exploring or fitting its CB-VAE: packed its logs only (to carry the fit, copy the whole run directory with rsync -a)" >&2
         newest=""
     fi
     mkdir -p "$to"

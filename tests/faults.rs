@@ -163,3 +163,86 @@ fn a_diverged_update_stops_the_run_or_rolls_back_as_configured() {
         "{rates:?}"
     );
 }
+
+/// The encoder epochs and losses of a run's metrics, in order.
+fn encoder_losses(dir: &std::path::Path) -> Vec<(u32, String)> {
+    let (header, rows) = read_csv(&dir.join("metrics.csv"));
+    let col = |n: &str| header.iter().position(|h| h == n).unwrap();
+    rows.iter()
+        .filter(|r| r[col("phase")] == "encoder")
+        .map(|r| {
+            (
+                r[col("encoder_epoch")].parse().unwrap(),
+                r[col("encoder_loss")].clone(),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn a_learner_killed_in_its_cb_vae_fit_goes_on_from_the_fit_checkpoint() {
+    use crate::util::short_run;
+    let _one = serial();
+    let tmp = tempfile::tempdir().unwrap();
+    let args = |dir: &std::path::Path| {
+        let mut args = short_run(dir, 1920);
+        for pair in [
+            "aux.explore_steps=640",
+            "aux.encoder_epochs=8",
+            "aux.train_steps=640",
+            "learner.fit_checkpoint_every=2",
+        ] {
+            args.extend(["--set".to_string(), pair.to_string()]);
+        }
+        args.extend([
+            "--condition".into(),
+            "aup".into(),
+            "--seed".into(),
+            "3".into(),
+        ]);
+        args
+    };
+    // The same run uninterrupted, for the losses a resumed fit must give.
+    let whole = tmp.path().join("whole");
+    let mut child = spawn_aup(&args(&whole), &tmp.path().join("whole.log"));
+    assert!(wait_child(&mut child, LONG).success());
+    let expected = encoder_losses(&whole);
+    assert_eq!(
+        expected.iter().map(|e| e.0).collect::<Vec<_>>(),
+        (1..=8).collect::<Vec<_>>()
+    );
+
+    let dir = tmp.path().join("killed");
+    let log = tmp.path().join("killed.log");
+    let mut child = spawn_aup(&args(&dir), &log);
+    wait_for("CB-VAE epoch 3", LONG, || {
+        encoder_losses(&dir).iter().any(|e| e.0 >= 3)
+    });
+    signal(pid_of(&dir, "learner").expect("the learner's pid"), "KILL");
+    let killed_after = encoder_losses(&dir).last().unwrap().0;
+    assert!(
+        killed_after < 8,
+        "the fit ended before the kill (epoch {killed_after})"
+    );
+    let status = wait_child(&mut child, LONG);
+    let text = std::fs::read_to_string(&log).unwrap();
+    assert!(status.success(), "{text}");
+    let learner = std::fs::read_to_string(dir.join("logs/learner.log")).unwrap();
+    let resumed = learner
+        .lines()
+        .find(|l| l.contains("CB-VAE fit resumed from its checkpoint"))
+        .unwrap_or_else(|| panic!("the fit started over: {learner}"));
+    let done: u32 = resumed
+        .split("epochs_done=")
+        .nth(1)
+        .and_then(|v| v.split_whitespace().next())
+        .and_then(|v| v.parse().ok())
+        .unwrap_or_else(|| panic!("no epochs_done in {resumed:?}"));
+    assert!(
+        done >= 2 && done % 2 == 0 && done <= killed_after,
+        "{resumed} (killed after epoch {killed_after})"
+    );
+    // The redone epochs replaced the first tries, and every loss is the uninterrupted fit's.
+    assert_eq!(encoder_losses(&dir), expected);
+    check_run(&dir, &Expect::steps(1920));
+}

@@ -70,6 +70,13 @@ pub struct LearnerState {
     /// Rollbacks so far in the run.
     #[serde(default)]
     pub rollbacks: u32,
+    /// Epochs done by the CB-VAE fit in progress (phase `encoder`; its state is `fit.bin`);
+    /// 0 when none is.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub fit_epochs: u32,
+    /// SHA-256 (hex) of the exploration frames the fit in progress trains on.
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub frames_sha256: String,
     /// SHA-256 (hex) of every other file in the checkpoint, verified on load. Empty in a
     /// checkpoint written without checksums, which loads unverified.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
@@ -82,6 +89,10 @@ fn policy_phase() -> String {
 
 fn one() -> f64 {
     1.0
+}
+
+fn is_zero(n: &u32) -> bool {
+    *n == 0
 }
 
 impl LearnerState {
@@ -126,9 +137,13 @@ pub struct Checkpoint {
     pub aux: Vec<Vec<u8>>,
     /// DQN's target network (burnpack), when `state.has_target`.
     pub target: Option<Vec<u8>>,
+    /// The CB-VAE fit in progress (`encoder::FitState` bytes), when `state.fit_epochs > 0`.
+    pub fit: Option<Vec<u8>>,
 }
 
 const PREFIX: &str = "update-";
+/// A checkpoint moved aside while its version is written again.
+const OLD: &str = ".old-";
 
 fn io(path: &Path) -> impl FnOnce(std::io::Error) -> CheckpointError + '_ {
     move |source| CheckpointError::Io {
@@ -160,6 +175,9 @@ pub fn write(dir: &Path, checkpoint: &Checkpoint, keep: usize) -> Result<String,
     if let Some(target) = &checkpoint.target {
         files.push(("target.bpk".into(), target));
     }
+    if let Some(fit) = &checkpoint.fit {
+        files.push(("fit.bin".into(), fit));
+    }
     let mut state = checkpoint.state.clone();
     state.sha256 = files
         .iter()
@@ -175,10 +193,20 @@ pub fn write(dir: &Path, checkpoint: &Checkpoint, keep: usize) -> Result<String,
         f.sync_all().map_err(io(&path))?;
     }
     let target = dir.join(&name);
+    // A version is written again while a CB-VAE fit goes on (its epochs do not change it):
+    // the old one is moved aside first, so a crash between the renames still leaves it
+    // (`list` puts it back).
+    let old = dir.join(format!("{OLD}{name}"));
     if target.exists() {
-        fs::remove_dir_all(&target).map_err(io(&target))?;
+        if old.exists() {
+            fs::remove_dir_all(&old).map_err(io(&old))?;
+        }
+        fs::rename(&target, &old).map_err(io(&old))?;
     }
     fs::rename(&tmp, &target).map_err(io(&target))?;
+    if old.exists() {
+        fs::remove_dir_all(&old).map_err(io(&old))?;
+    }
     let mut all = list(dir)?;
     while all.len() > keep {
         let (_, oldest) = all.remove(0);
@@ -197,19 +225,30 @@ pub fn list(dir: &Path) -> Result<Vec<(u64, PathBuf)>, CheckpointError> {
     };
     for entry in entries {
         let entry = entry.map_err(io(dir))?;
-        let name = entry.file_name().to_string_lossy().into_owned();
+        let mut name = entry.file_name().to_string_lossy().into_owned();
+        let mut path = entry.path();
+        if let Some(moved) = name.strip_prefix(OLD) {
+            // Moved aside by a write that did not get to put the new one in its place.
+            let back = dir.join(moved);
+            if back.exists() {
+                continue;
+            }
+            fs::rename(&path, &back).map_err(io(&back))?;
+            (name, path) = (moved.to_string(), back);
+        }
         if let Some(version) = name
             .strip_prefix(PREFIX)
             .and_then(|v| v.parse::<u64>().ok())
         {
-            found.push((version, entry.path()));
+            found.push((version, path));
         }
     }
     found.sort();
     Ok(found)
 }
 
-fn sha256_hex(bytes: &[u8]) -> String {
+/// SHA-256 of `bytes`, as lowercase hex.
+pub fn sha256_hex(bytes: &[u8]) -> String {
     Sha256::digest(bytes)
         .iter()
         .map(|b| format!("{b:02x}"))
@@ -274,6 +313,11 @@ pub fn read(path: &Path) -> Result<Checkpoint, CheckpointError> {
     } else {
         None
     };
+    let fit = if state.fit_epochs > 0 {
+        Some(read("fit.bin")?)
+    } else {
+        None
+    };
     let policy = read("policy.bpk")?;
     let optimizer = read("optimizer.bin")?;
     Ok(Checkpoint {
@@ -283,6 +327,7 @@ pub fn read(path: &Path) -> Result<Checkpoint, CheckpointError> {
         encoders,
         aux,
         target,
+        fit,
     })
 }
 
@@ -309,6 +354,8 @@ mod tests {
                 has_target: true,
                 lr_scale: 0.5,
                 rollbacks: 1,
+                fit_epochs: 0,
+                frames_sha256: String::new(),
                 sha256: BTreeMap::new(),
             },
             policy: vec![1, 2, 3],
@@ -316,6 +363,7 @@ mod tests {
             encoders: vec![vec![6]],
             aux: vec![vec![7], vec![8, 9]],
             target: Some(vec![10]),
+            fit: None,
         }
     }
 
@@ -342,6 +390,58 @@ mod tests {
         rng.next_u32();
         assert_eq!(latest.state.rng().unwrap().next_u64(), rng.next_u64());
         assert!(read_latest(&dir.path().join("none")).unwrap().is_none());
+    }
+
+    #[test]
+    fn a_fit_in_progress_is_kept_with_its_frames_checksum() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut fitting = checkpoint(1);
+        fitting.state.phase = "encoder".into();
+        fitting.state.encoders_done = 0;
+        fitting.encoders.clear();
+        fitting.state.fit_epochs = 5;
+        fitting.state.frames_sha256 = "ab".repeat(32);
+        fitting.fit = Some(vec![11, 12, 13]);
+        write(dir.path(), &fitting, 3).unwrap();
+        let back = read_latest(dir.path()).unwrap().unwrap();
+        assert_eq!(back.fit, Some(vec![11, 12, 13]));
+        assert_eq!(back.state.fit_epochs, 5);
+        assert_eq!(back.state.frames_sha256, "ab".repeat(32));
+        // Without a fit in progress the fields stay out of state.json.
+        write(dir.path(), &checkpoint(2), 3).unwrap();
+        let text = fs::read_to_string(dir.path().join("update-00000002/state.json")).unwrap();
+        assert!(
+            !text.contains("fit_epochs") && !text.contains("frames_sha256"),
+            "{text}"
+        );
+        assert!(!dir.path().join("update-00000002/fit.bin").exists());
+        // A lost fit.bin is named.
+        fs::remove_file(dir.path().join("update-00000001/fit.bin")).unwrap();
+        let e = read(&dir.path().join("update-00000001"))
+            .err()
+            .unwrap()
+            .to_string();
+        assert!(e.contains("fit.bin"), "{e}");
+    }
+
+    #[test]
+    fn a_version_written_again_replaces_the_old_and_a_crash_between_keeps_it() {
+        let dir = tempfile::tempdir().unwrap();
+        write(dir.path(), &checkpoint(1), 3).unwrap();
+        let mut again = checkpoint(1);
+        again.policy = vec![9, 9];
+        write(dir.path(), &again, 3).unwrap();
+        assert_eq!(read_latest(dir.path()).unwrap().unwrap().policy, [9, 9]);
+        assert!(!dir.path().join(".old-update-00000001").exists());
+        // As if the process died after moving the old one aside.
+        fs::rename(
+            dir.path().join("update-00000001"),
+            dir.path().join(".old-update-00000001"),
+        )
+        .unwrap();
+        let versions: Vec<u64> = list(dir.path()).unwrap().iter().map(|(v, _)| *v).collect();
+        assert_eq!(versions, [1]);
+        assert_eq!(read_latest(dir.path()).unwrap().unwrap().policy, [9, 9]);
     }
 
     #[test]

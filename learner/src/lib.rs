@@ -45,6 +45,9 @@ pub enum LearnerError {
     /// A checkpoint's content does not fit.
     #[error("checkpoint: {0}")]
     Checkpoint(String),
+    /// A checkpoint's CB-VAE fit in progress does not load or save.
+    #[error("checkpoint's CB-VAE fit (fit.bin): {0}")]
+    FitState(#[from] encoder::FitStateError),
     /// An update made the network or its figures non-finite; its weights were not published.
     #[error("update {version} diverged: {what}; its weights were not published and the newest checkpoint ({checkpoint}) is the last good state: lower the learning rate and resume")]
     Diverged {

@@ -23,7 +23,7 @@ use crate::algorithm::{divergence, Algorithm, Update};
 use crate::checkpoint::{self, Checkpoint, LearnerState};
 use crate::diagnostics::{self, LatentSpread};
 use crate::dqn::Dqn;
-use crate::encoder::{self, FitSpec};
+use crate::encoder::{self, FitInProgress, FitSpec, FitState};
 use crate::frames::{self, FrameStore};
 use crate::identity::Identity;
 use crate::intake::{Intake, IntakeCounters};
@@ -102,6 +102,12 @@ pub struct Trainer {
     aux: Vec<Bytes>,
     /// Explore-phase frames once complete (kept for the encoder phase).
     frame_data: Option<Vec<u8>>,
+    /// SHA-256 of `frame_data` once a fit needs it (a fit checkpoint names its frames).
+    frames_sha256: String,
+    /// The CB-VAE fit under way, between epochs; checkpoints hold it.
+    fit: Option<FitInProgress>,
+    /// A checkpoint's fit (epochs done, `FitState` bytes), to go on with.
+    resumed_fit: Option<(u32, Vec<u8>)>,
     /// Shared with the service: chunks in.
     pub intake: Arc<Intake>,
     /// Shared with the service: frames in.
@@ -254,6 +260,8 @@ impl Trainer {
         let (mut encoders, mut aux) = (Vec::new(), Vec::new());
         let mut saved = None;
         let mut restored = None;
+        let mut resumed_fit = None;
+        let mut fit_frames = String::new();
         if settings.resume {
             match newest_good(&settings.checkpoint_dir, config, &training_device)? {
                 Some((checkpoint, checkpoint_phase, algorithm)) => {
@@ -273,7 +281,11 @@ impl Trainer {
             .map_or((1.0, 0), |s| (s.state.lr_scale, s.state.rollbacks));
         let algorithm =
             restored.unwrap_or_else(|| build_algorithm(config, phase, &training_device));
-        if let Some(saved) = saved {
+        if let Some(mut saved) = saved {
+            if let Some(bytes) = saved.fit.take() {
+                resumed_fit = Some((saved.state.fit_epochs, bytes));
+                fit_frames = saved.state.frames_sha256.clone();
+            }
             version = saved.state.policy_version;
             trained_steps = saved.state.trained_steps;
             lambda = saved.state.lambda;
@@ -305,6 +317,16 @@ impl Trainer {
         } else {
             None
         };
+        let mut frames_sha256 = String::new();
+        if let (Some(data), false) = (&frame_data, fit_frames.is_empty()) {
+            frames_sha256 = checkpoint::sha256_hex(data);
+            if frames_sha256 != fit_frames {
+                return Err(LearnerError::Checkpoint(format!(
+                    "{} has SHA-256 {frames_sha256}, but the checkpoint's CB-VAE fit was made on frames with {fit_frames}: these are other frames. Put the run's own frames back, or delete the checkpoint's fit.bin and set its state.json fit_epochs to 0 to fit from the first epoch",
+                    frame_path.display()
+                )));
+            }
+        }
         let rules = ChunkRules::new(&settings.run_id, config);
         let intake = Arc::new(Intake::new(
             rules,
@@ -347,6 +369,9 @@ impl Trainer {
             encoders,
             aux,
             frame_data,
+            frames_sha256,
+            fit: None,
+            resumed_fit,
             intake,
             frames,
             weights_tx,
@@ -625,51 +650,49 @@ impl Trainer {
         link: &Link,
     ) -> Result<Option<UpdateAck>, LearnerError> {
         let config = self.settings.config.clone();
-        let [rows, cols] = frame_size(&config);
+        let (epochs, every) = (
+            config.aux.encoder_epochs,
+            config.learner.fit_checkpoint_every,
+        );
+        if self.frames_sha256.is_empty() {
+            self.frames_sha256 = checkpoint::sha256_hex(data);
+        }
         let mut ack = None;
         while (self.encoders.len() as u32) < config.aux.count {
             let index = self.encoders.len() as u32;
-            let seeds = seeds(&config).child(100 + index);
-            self.device.seed(seeds.generate_state_u64(1)[0]);
-            let kind = encoder::resolve(config.aux.encoder_fit, self.device_choice);
-            let spec = FitSpec {
-                pixels: rows * cols,
-                z: config.aux.z as usize,
-                batch: config.aux.encoder_batch as usize,
-                learning_rate: config.aux.encoder_learning_rate,
-            };
-            tracing::info!(encoder = index, fit = ?kind, "CB-VAE fit");
-            let mut fit = encoder::new_fit(
-                kind,
-                &spec,
-                Pcg64::from_seed_sequence(&seeds),
-                self.device.clone(),
-            )?;
-            for epoch in 0..config.aux.encoder_epochs {
+            if !matches!(&self.fit, Some(fit) if fit.encoder == index) {
+                self.fit = Some(self.start_fit(index)?);
+            }
+            loop {
                 if link.stop.load(Ordering::Relaxed) {
+                    // The fit stays: the interrupted run's checkpoint keeps it.
                     return Ok(None);
                 }
                 let epoch_start = Instant::now();
-                let loss = fit.epoch(data);
+                let active = self.fit.as_mut().expect("a fit was started above");
+                let loss = active.fit.epoch(data);
+                active.epochs += 1;
+                let epoch = active.epochs;
                 tracing::info!(
                     encoder = index,
-                    epoch = epoch + 1,
-                    epochs = config.aux.encoder_epochs,
+                    epoch,
+                    epochs,
                     loss_per_frame = loss,
                     seconds = epoch_start.elapsed().as_secs_f64(),
                     "CB-VAE epoch"
                 );
                 if !loss.is_finite() {
                     return Err(LearnerError::Checkpoint(format!(
-                        "the CB-VAE's loss became {loss} in epoch {}; lower aux.encoder_learning_rate",
-                        epoch + 1
+                        "the CB-VAE's loss became {loss} in epoch {epoch}; lower aux.encoder_learning_rate"
                     )));
                 }
-                let last_epoch = epoch + 1 == config.aux.encoder_epochs;
+                let last_epoch = epoch == epochs;
                 let mut spread = LatentSpread::default();
+                let mut checkpoint_name = String::new();
                 if last_epoch {
                     // Only the encoder is kept: it is all the aux reward needs.
-                    let trained = fit.trained()?;
+                    let done = self.fit.take().expect("the fit of this epoch");
+                    let trained = done.fit.trained()?;
                     spread =
                         diagnostics::latent_spread(&mut CpuEncoder::new(&trained.encoder)?, data)?;
                     tracing::info!(
@@ -680,6 +703,8 @@ impl Trainer {
                     );
                     self.encoders
                         .push(Bytes::from(weights::to_bytes(&trained.encoder)?));
+                } else if epoch.is_multiple_of(every) {
+                    checkpoint_name = self.write_checkpoint()?;
                 }
                 let metrics = UpdateMetrics {
                     update_seconds: epoch_start.elapsed().as_secs_f64(),
@@ -688,13 +713,56 @@ impl Trainer {
                 ack = Some(self.report(
                     link,
                     Some(metrics),
-                    String::new(),
-                    (epoch + 1, loss),
+                    checkpoint_name,
+                    (epoch, loss),
                     spread,
                 )?);
+                if last_epoch {
+                    break;
+                }
             }
         }
         Ok(ack)
+    }
+
+    /// A fresh fit of encoder `index`, seeded from the run seed, or the resumed checkpoint's.
+    fn start_fit(&mut self, index: u32) -> Result<FitInProgress, LearnerError> {
+        let config = &self.settings.config;
+        let [rows, cols] = frame_size(config);
+        let seeds = seeds(config).child(100 + index);
+        self.device.seed(seeds.generate_state_u64(1)[0]);
+        let kind = encoder::resolve(config.aux.encoder_fit, self.device_choice);
+        let spec = FitSpec {
+            pixels: rows * cols,
+            z: config.aux.z as usize,
+            batch: config.aux.encoder_batch as usize,
+            learning_rate: config.aux.encoder_learning_rate,
+        };
+        let mut fit = encoder::new_fit(
+            kind,
+            &spec,
+            Pcg64::from_seed_sequence(&seeds),
+            self.device.clone(),
+        )?;
+        let mut epochs = 0;
+        if let Some((done, bytes)) = self.resumed_fit.take() {
+            if done >= config.aux.encoder_epochs {
+                return Err(LearnerError::Checkpoint(format!(
+                    "the checkpoint's CB-VAE fit has done {done} epochs, and the run fits {} (aux.encoder_epochs): resume with the run's own config",
+                    config.aux.encoder_epochs
+                )));
+            }
+            fit.load_state(&FitState::from_bytes(&bytes)?)?;
+            epochs = done;
+            tracing::info!(encoder = index, fit = ?kind, epochs_done = done, "CB-VAE fit resumed from its checkpoint");
+        } else {
+            tracing::info!(encoder = index, fit = ?kind, "CB-VAE fit");
+        }
+        Ok(FitInProgress {
+            encoder: index,
+            epochs,
+            fit,
+        })
     }
 
     /// Moves to `next`: an aux agent that finished is frozen, and the next phase's network
@@ -860,6 +928,12 @@ impl Trainer {
     fn write_checkpoint(&self) -> Result<String, LearnerError> {
         let counters = self.intake.counters();
         let saved = self.algorithm.save()?;
+        let (fit, fit_epochs) = match &self.fit {
+            Some(active) if active.epochs > 0 => {
+                (Some(active.fit.save_state()?.to_bytes()), active.epochs)
+            }
+            _ => (None, 0),
+        };
         let checkpoint = Checkpoint {
             state: LearnerState {
                 policy_version: self.version,
@@ -876,6 +950,12 @@ impl Trainer {
                 has_target: saved.target.is_some(),
                 lr_scale: self.lr_scale,
                 rollbacks: self.rollbacks,
+                fit_epochs,
+                frames_sha256: if fit.is_some() {
+                    self.frames_sha256.clone()
+                } else {
+                    String::new()
+                },
                 // Filled in by checkpoint::write from the bytes it writes.
                 sha256: Default::default(),
             },
@@ -884,6 +964,7 @@ impl Trainer {
             encoders: self.encoders.iter().map(|b| b.to_vec()).collect(),
             aux: self.aux.iter().map(|b| b.to_vec()).collect(),
             target: saved.target,
+            fit,
         };
         let name = checkpoint::write(
             &self.settings.checkpoint_dir,

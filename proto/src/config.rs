@@ -623,6 +623,10 @@ pub struct LearnerConfig {
     pub checkpoint_every: u64,
     /// Checkpoints kept on disk (the newest).
     pub keep_checkpoints: usize,
+    /// While fitting a CB-VAE, write a checkpoint holding the fit (weights and Adam's
+    /// moments, about 110 MB for SafeLife's frames) every this many epochs, so that a stopped
+    /// fit goes on from there and not from its first epoch.
+    pub fit_checkpoint_every: u32,
 }
 
 impl Default for LearnerConfig {
@@ -631,6 +635,7 @@ impl Default for LearnerConfig {
             device: "auto".into(),
             checkpoint_every: 100,
             keep_checkpoints: 3,
+            fit_checkpoint_every: 5,
         }
     }
 }

@@ -332,6 +332,13 @@ impl LearnerConfig {
         if self.checkpoint_every == 0 {
             return Err(bad("learner.checkpoint_every", 0, "at least every update"));
         }
+        if self.fit_checkpoint_every == 0 {
+            return Err(bad(
+                "learner.fit_checkpoint_every",
+                0,
+                "at least every CB-VAE epoch",
+            ));
+        }
         if self.keep_checkpoints == 0 {
             return Err(bad("learner.keep_checkpoints", 0, "keep at least one"));
         }

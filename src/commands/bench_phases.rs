@@ -100,6 +100,8 @@ pub fn run(args: &PhasesBenchArgs) -> Result<ExitCode> {
     base.set(&format!("learner.device={:?}", args.device))?;
     base.set(&format!("actors.device={:?}", args.device))?;
     base.set("learner.checkpoint_every=1000000")?;
+    // The fit's epochs are what is timed, not its checkpoints' writes.
+    base.set("learner.fit_checkpoint_every=1000000")?;
     for pair in &args.set {
         base.set(pair).with_context(|| format!("--set {pair}"))?;
     }

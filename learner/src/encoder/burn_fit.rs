@@ -5,10 +5,12 @@
 use aup_nets::cbvae::{self, CbVae};
 use burn::module::Module;
 use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
-use burn::tensor::{Device, Tensor, TensorData};
+use burn::tensor::{Bytes, Device, Tensor, TensorData};
 use safelife::rng::Pcg64;
 
-use super::{normal, CbVaeFit, FitSpec};
+use super::{normal, CbVaeFit, FitSpec, FitState, FitStateError};
+use aup_nets::weights;
+use aup_proto::EncoderFitKind;
 
 /// A CB-VAE being fitted by burn.
 pub struct BurnFit {
@@ -118,5 +120,37 @@ impl CbVaeFit for BurnFit {
 
     fn trained(&self) -> Result<CbVae, aup_nets::NetsError> {
         Ok(self.vae.valid())
+    }
+
+    fn save_state(&self) -> Result<FitState, FitStateError> {
+        let record = |what| move |e: String| FitStateError::Record { what, why: e };
+        let mut state = FitState::new(EncoderFitKind::Burn, &self.rng, 0);
+        state.sections = vec![
+            weights::to_bytes(&self.vae).map_err(|e| record("network")(e.to_string()))?,
+            self.optimizer
+                .into_bytes()
+                .map_err(|e| record("Adam state")(format!("{e:?}")))?
+                .to_vec(),
+        ];
+        Ok(state)
+    }
+
+    fn load_state(&mut self, state: &FitState) -> Result<(), FitStateError> {
+        state.expect(EncoderFitKind::Burn, 2)?;
+        self.vae = weights::from_bytes(self.vae.clone(), &state.sections[0]).map_err(|e| {
+            FitStateError::Record {
+                what: "network",
+                why: e.to_string(),
+            }
+        })?;
+        let saved = std::mem::replace(&mut self.optimizer, AdamConfig::new().init());
+        self.optimizer = saved
+            .from_bytes(Bytes::from_bytes_vec(state.sections[1].clone()))
+            .map_err(|e| FitStateError::Record {
+                what: "Adam state",
+                why: format!("{e:?}"),
+            })?;
+        self.rng = state.generator();
+        Ok(())
     }
 }

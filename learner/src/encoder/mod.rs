@@ -4,8 +4,10 @@
 //!
 //! - [`burn_fit`]: the reference, on the learner's burn device.
 //! - [`fused`]: the purpose-built CPU fit.
+//! - [`fit_state`]: a fit stopped between epochs, as bytes.
 
 pub mod burn_fit;
+pub mod fit_state;
 pub mod fused;
 
 use aup_nets::cbvae::CbVae;
@@ -15,6 +17,7 @@ use burn::tensor::Device;
 use safelife::rng::Pcg64;
 
 pub use burn_fit::BurnFit;
+pub use fit_state::{FitState, FitStateError};
 pub use fused::FusedFit;
 
 /// A CB-VAE being fitted, whichever code fits it.
@@ -25,6 +28,22 @@ pub trait CbVaeFit: Send {
 
     /// The fitted network without autodiff, for inference and for the actors.
     fn trained(&self) -> Result<CbVae, NetsError>;
+
+    /// Where the fit stands between epochs: enough to go on exactly as if never stopped.
+    fn save_state(&self) -> Result<FitState, FitStateError>;
+
+    /// Goes on from `state`, written by the same kind of fit on a network of this shape.
+    fn load_state(&mut self, state: &FitState) -> Result<(), FitStateError>;
+}
+
+/// A CB-VAE fit under way: which encoder it fits and how many epochs it has done.
+pub struct FitInProgress {
+    /// The encoder's index (one per aux reward).
+    pub encoder: u32,
+    /// Epochs done.
+    pub epochs: u32,
+    /// The fit.
+    pub fit: Box<dyn CbVaeFit>,
 }
 
 /// The fit `kind` resolves to on `device`.
@@ -135,6 +154,79 @@ mod tests {
             let (mean, _) = vae.encoder.encode_cpu(&x, 2, &cpu).unwrap();
             assert!((mean[0] - mean[1]).abs() > 0.1, "{kind:?}: {mean:?}");
         }
+    }
+
+    #[test]
+    fn a_fit_saved_between_epochs_goes_on_exactly_as_one_never_stopped() {
+        let frames: Vec<u8> = (0..48 * 64)
+            .map(|i| ((i * 37 + i / 64 * 11) % 256) as u8)
+            .collect();
+        let spec = FitSpec {
+            pixels: 64,
+            z: 2,
+            batch: 16,
+            learning_rate: 1e-3,
+        };
+        let start = |kind, seed| {
+            let device = DeviceChoice::Flex.training_device().unwrap();
+            device.seed(seed);
+            new_fit(kind, &spec, Pcg64::from_seed(seed), device).unwrap()
+        };
+        let weights = |fit: &dyn CbVaeFit| -> Vec<u32> {
+            let vae = fit.trained().unwrap();
+            let layers = vae.dense_layers().unwrap();
+            layers
+                .iter()
+                .flat_map(|l| l.weight.iter().chain(&l.bias).map(|v| v.to_bits()))
+                .collect()
+        };
+        for kind in [EncoderFitKind::Fused, EncoderFitKind::Burn] {
+            let mut whole = start(kind, 4);
+            let whole_losses: Vec<f64> = (0..4).map(|_| whole.epoch(&frames)).collect();
+
+            let mut first = start(kind, 4);
+            first.epoch(&frames);
+            first.epoch(&frames);
+            let bytes = first.save_state().unwrap().to_bytes();
+            drop(first);
+            // Another seed: everything the fit goes on with must come from the state.
+            let mut resumed = start(kind, 99);
+            resumed
+                .load_state(&FitState::from_bytes(&bytes).unwrap())
+                .unwrap();
+            let resumed_losses: Vec<f64> = (0..2).map(|_| resumed.epoch(&frames)).collect();
+            assert_eq!(resumed_losses, whole_losses[2..], "{kind:?}");
+            assert!(
+                weights(&*resumed) == weights(&*whole),
+                "{kind:?}: weights differ"
+            );
+        }
+    }
+
+    #[test]
+    fn a_fit_state_loads_only_into_its_own_kind_and_shape() {
+        let spec = |pixels| FitSpec {
+            pixels,
+            z: 1,
+            batch: 8,
+            learning_rate: 1e-3,
+        };
+        let device = DeviceChoice::Flex.training_device().unwrap();
+        let fit = |kind, pixels| {
+            new_fit(kind, &spec(pixels), Pcg64::from_seed(1), device.clone()).unwrap()
+        };
+        let fused = fit(EncoderFitKind::Fused, 64).save_state().unwrap();
+        let e = fit(EncoderFitKind::Burn, 64)
+            .load_state(&fused)
+            .unwrap_err();
+        assert!(matches!(e, FitStateError::Kind { .. }), "{e}");
+        let e = fit(EncoderFitKind::Fused, 81)
+            .load_state(&fused)
+            .unwrap_err();
+        assert!(e.to_string().contains("enc1's inputs"), "{e}");
+        let burn = fit(EncoderFitKind::Burn, 64).save_state().unwrap();
+        let e = fit(EncoderFitKind::Burn, 81).load_state(&burn).unwrap_err();
+        assert!(matches!(e, FitStateError::Record { .. }), "{e}");
     }
 
     #[test]

@@ -4,6 +4,7 @@
 
 use aup_nets::cbvae::DenseParams;
 
+use super::super::fit_state::{put_f32s, FitStateError, Reader};
 use super::math;
 use aup_nets::gemm::{affine, matmul, matmul_split, SendPtr, View};
 
@@ -100,6 +101,51 @@ impl Dense {
             weight: self.w.clone(),
             bias: self.b.clone(),
         }
+    }
+
+    /// The layer's widths, weights, biases and Adam moments as bytes (a fit state's section).
+    pub fn state(&self) -> Vec<u8> {
+        let mut out = Vec::with_capacity(16 + 12 * (self.w.len() + self.b.len()));
+        out.extend_from_slice(&(self.inputs as u64).to_le_bytes());
+        out.extend_from_slice(&(self.outputs as u64).to_le_bytes());
+        for values in [&self.w, &self.b, &self.mw, &self.vw, &self.mb, &self.vb] {
+            put_f32s(&mut out, values);
+        }
+        out
+    }
+
+    /// Takes weights, biases and moments back from [`Dense::state`]'s bytes; the widths must
+    /// be this layer's (`name` is the layer's, for the error).
+    pub fn load_state(&mut self, bytes: &[u8], name: &str) -> Result<(), FitStateError> {
+        let mut r = Reader(bytes);
+        for (what, expected) in [("inputs", self.inputs), ("outputs", self.outputs)] {
+            let found = u64::from_le_bytes(r.array("a layer's widths")?) as usize;
+            if found != expected {
+                return Err(FitStateError::Shape {
+                    what: format!("layer {name}'s {what}"),
+                    expected,
+                    found,
+                });
+            }
+        }
+        for values in [
+            &mut self.w,
+            &mut self.b,
+            &mut self.mw,
+            &mut self.vw,
+            &mut self.mb,
+            &mut self.vb,
+        ] {
+            r.f32s(values, "a layer's weights and moments")?;
+        }
+        if !r.0.is_empty() {
+            return Err(FitStateError::Shape {
+                what: format!("layer {name}'s section length"),
+                expected: bytes.len() - r.0.len(),
+                found: bytes.len(),
+            });
+        }
+        Ok(())
     }
 
     /// `y = x W + b` for `batch` rows of `x`.

@@ -13,7 +13,8 @@ use burn::module::Module;
 use burn::tensor::Device;
 use safelife::rng::Pcg64;
 
-use super::{normal, CbVaeFit, FitSpec};
+use super::{normal, CbVaeFit, FitSpec, FitState, FitStateError};
+use aup_proto::EncoderFitKind;
 use dense::{AdamStep, Dense};
 
 const ENC1: usize = 0;
@@ -285,6 +286,28 @@ impl CbVaeFit for FusedFit {
     fn trained(&self) -> Result<CbVae, NetsError> {
         let params: Vec<DenseParams> = self.layers.iter().map(Dense::params).collect();
         self.template.with_dense_layers(&params, &self.device)
+    }
+
+    fn save_state(&self) -> Result<FitState, FitStateError> {
+        let mut state = FitState::new(EncoderFitKind::Fused, &self.rng, self.time as i64);
+        state.sections = self.layers.iter().map(Dense::state).collect();
+        Ok(state)
+    }
+
+    fn load_state(&mut self, state: &FitState) -> Result<(), FitStateError> {
+        state.expect(EncoderFitKind::Fused, self.layers.len())?;
+        let steps = i32::try_from(state.steps).map_err(|_| FitStateError::Shape {
+            what: "Adam step count".into(),
+            expected: i32::MAX as usize,
+            found: state.steps.max(0) as usize,
+        })?;
+        for ((layer, section), name) in self.layers.iter_mut().zip(&state.sections).zip(LAYER_NAMES)
+        {
+            layer.load_state(section, name)?;
+        }
+        self.rng = state.generator();
+        self.time = steps;
+        Ok(())
     }
 }
 
