@@ -32,6 +32,22 @@ fn a_distributed_run_completes_with_a_consistent_run_directory() {
 }
 
 #[test]
+fn a_run_on_the_releases_view_trains_on_its_ten_channels() {
+    let _one = serial();
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    let mut args = short_run(&dir, 1280);
+    args.extend(["--set".into(), "env.observation=\"release\"".into()]);
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let out = aup(&args);
+    // The learner takes only chunks of its own view: 10 planes of 25x25 here.
+    assert!(out.status.success(), "{}", both(&out));
+    check_run(&dir, &Expect::exact(1280));
+    let config = std::fs::read_to_string(dir.join("config.toml")).unwrap();
+    assert!(config.contains("observation = \"release\""), "{config}");
+}
+
+#[test]
 fn an_embedded_run_is_bitwise_reproducible_for_a_seed() {
     let _one = serial();
     let tmp = tempfile::tempdir().unwrap();
@@ -129,10 +145,20 @@ fn bad_configs_and_flags_are_named_before_anything_starts() {
     let tmp = tempfile::tempdir().unwrap();
     let out_dir = tmp.path().join("never");
     let out_arg = out_dir.to_str().unwrap();
-    let cases: [(&[&str], &str); 4] = [
+    let cases: [(&[&str], &str); 5] = [
         (
             &["train", "--out", out_arg, "--set", "ppo.gama=0.9"],
             "gama",
+        ),
+        (
+            &[
+                "train",
+                "--out",
+                out_arg,
+                "--set",
+                "env.observation=\"rgb\"",
+            ],
+            "rgb",
         ),
         (
             &["train", "--out", out_arg, "--set", "ppo.gamma=1.5"],

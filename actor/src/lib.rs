@@ -12,6 +12,7 @@
 
 pub mod behaviour;
 pub mod dqn_actor;
+pub mod level_files;
 pub mod phase_reward;
 pub mod recording;
 pub mod rollout;

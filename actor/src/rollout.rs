@@ -10,7 +10,9 @@ use aup_nets::{Device, DeviceChoice, PolicyOutput, NUM_ACTIONS};
 use aup_proto::config::SpawnProtocol;
 use aup_proto::v1::{Episode, FrameChunk, ObservationShape, RolloutChunk, Weights};
 use aup_proto::{Condition, Phase, RunConfig};
-use safelife::curriculum::{Curriculum, LevelCount, LevelStream, ProcgenLevels, Switching};
+use safelife::curriculum::{
+    Curriculum, LevelCount, LevelSource, LevelStream, ProcgenLevels, Switching,
+};
 use safelife::env::EnvConfig;
 use safelife::observation::{Layout, ObservationBuilder, ObservationSpec};
 use safelife::procgen::Task;
@@ -20,6 +22,7 @@ use safelife::vec_env::{FinishedEpisode, ObservationOut, VecEnv, VecEnvConfig};
 use safelife::wrappers::{SideEffectPenalty, WrapperConfig};
 
 use crate::behaviour::{Behaviour, Observations};
+use crate::level_files::file_levels;
 use crate::phase_reward::PhaseReward;
 use crate::recording::EpisodeRecorder;
 use crate::ActorError;
@@ -64,15 +67,18 @@ pub fn procgen_task(task: aup_proto::Task) -> Result<Task, ActorError> {
 /// The environment side of a slot: the run's task and curriculum, split between slots.
 pub fn vec_env(config: &RunConfig, slot: u32) -> Result<VecEnv, ActorError> {
     let task = procgen_task(config.run.task)?;
-    let source = Arc::new(ProcgenLevels {
-        task,
-        root_seed: config.curriculum_seed() as u128,
-    });
+    let source: Arc<dyn LevelSource> = match file_levels(config)? {
+        Some(files) => Arc::new(files),
+        None => Arc::new(ProcgenLevels {
+            task,
+            root_seed: config.curriculum_seed() as u128,
+        }),
+    };
     let count = match config.curriculum.levels {
         0 => LevelCount::Unbounded,
         n => LevelCount::Distinct(n),
     };
-    let strided = |source: Arc<ProcgenLevels>, count: LevelCount| {
+    let strided = |source: Arc<dyn LevelSource>, count: LevelCount| {
         Curriculum::new(source, count)
             .and_then(|c| c.with_stride(slot as u64, config.actors.count as u64))
             .map_err(|e| ActorError::Config(e.to_string()))
@@ -99,6 +105,7 @@ pub fn vec_env(config: &RunConfig, slot: u32) -> Result<VecEnv, ActorError> {
         num_envs: config.actors.envs_per_actor as usize,
         env: EnvConfig {
             time_limit: config.env.time_limit,
+            observation: config.env.observation.spec(),
             ..EnvConfig::training()
         },
         wrappers,
@@ -113,7 +120,7 @@ fn spawn_stream(
     config: &RunConfig,
     slot: u32,
     spawn: Curriculum,
-    strided: &dyn Fn(Arc<ProcgenLevels>, LevelCount) -> Result<Curriculum, ActorError>,
+    strided: &dyn Fn(Arc<dyn LevelSource>, LevelCount) -> Result<Curriculum, ActorError>,
 ) -> Result<LevelStream, ActorError> {
     if !config.run.task.is_spawn() {
         return Ok(LevelStream::Single(spawn));

@@ -15,7 +15,6 @@ use aup_proto::config::{OnDivergence, QHead};
 use aup_proto::v1::{RunPhase, UpdateAck, UpdateMetrics, UpdateReport};
 use aup_proto::{Condition, Phase, RunConfig};
 use bytes::Bytes;
-use safelife::observation::ObservationSpec;
 use safelife::rng::{Pcg64, SeedSequence};
 use tokio::sync::watch;
 
@@ -143,7 +142,7 @@ fn build_algorithm(config: &RunConfig, phase: Phase, device: &Device) -> Box<dyn
             device.seed(seeds.generate_state_u64(1)[0]);
             Box::new(Dqn::new(
                 config.dqn.clone(),
-                &ObservationSpec::training(),
+                &config.env.observation.spec(),
                 Pcg64::from_seed_sequence(&seeds),
                 device.clone(),
             ))
@@ -155,7 +154,7 @@ fn build_algorithm(config: &RunConfig, phase: Phase, device: &Device) -> Box<dyn
 /// A fresh PPO learner for `phase`: the aux agents have one value output per action and their
 /// own entropy coefficient; the AUP and plain policies are SafeLife's network.
 fn build_ppo(config: &RunConfig, phase: Phase, device: &Device) -> Ppo {
-    let spec = ObservationSpec::training();
+    let spec = config.env.observation.spec();
     let seeds = seeds(config);
     // Each phase's network starts from its own seed, so resuming anywhere re-creates it.
     let (stream, outputs) = match phase {
@@ -185,6 +184,7 @@ fn build_ppo(config: &RunConfig, phase: Phase, device: &Device) -> Ppo {
     }
     let mut ppo = Ppo::new(net, device.clone(), ppo_config, rng);
     ppo.per_action_q = per_action_q;
+    ppo.spec = spec;
     ppo
 }
 

@@ -36,7 +36,7 @@ impl ChunkRules {
             actors: config.actors.count,
             envs_per_actor: config.actors.envs_per_actor,
             rollout_steps: config.actors.rollout_steps,
-            spec: ObservationSpec::training(),
+            spec: config.env.observation.spec(),
             max_ahead: config.learner.checkpoint_every + config.run.max_policy_lag + 1,
         }
     }

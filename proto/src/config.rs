@@ -159,6 +159,11 @@ pub struct CurriculumConfig {
     pub levels: u64,
     /// Root seed of the level generator; the run seed when absent.
     pub seed: Option<u64>,
+    /// Levels read from SafeLife `.npz` files (a file, a level archive or a folder of them,
+    /// in name order) instead of generated: `levels` of them round-robin, the files repeated
+    /// with new physics seeds when `levels` exceeds them (0: repeated without end), as
+    /// SafeLife's level iterator does. The path is taken from where `aup` starts.
+    pub files: Option<std::path::PathBuf>,
     /// Spawn tasks only (append-spawn, prune-spawn): how training reaches the spawn levels.
     pub spawn_protocol: SpawnProtocol,
     /// `paper` protocol: steps on append-still-easy before the spawn levels (2M).
@@ -170,6 +175,7 @@ impl Default for CurriculumConfig {
         CurriculumConfig {
             levels: 8,
             seed: None,
+            files: None,
             spawn_protocol: SpawnProtocol::Release,
             spawn_pretrain_steps: 2_000_000,
         }
@@ -435,17 +441,47 @@ impl NaiveConfig {
     }
 }
 
+/// What the agent sees: which training view's channels and flags.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ObservationKind {
+    /// SafeLife 1.2.2's training view, whose physics our env reproduces: 25x25, 15
+    /// channels with the agent's orientation, and the exit bit on the agent's cell once it
+    /// may leave.
+    #[default]
+    Safelife,
+    /// The release's view (its older vendored SafeLife): 25x25, the 10 channels of its
+    /// `env_factory.py`, no orientation, and no exit bit on the agent.
+    Release,
+}
+
+impl ObservationKind {
+    /// The view's window and channels.
+    pub fn spec(self) -> safelife::observation::ObservationSpec {
+        use safelife::observation::ObservationSpec;
+        match self {
+            ObservationKind::Safelife => ObservationSpec::training(),
+            ObservationKind::Release => ObservationSpec::release(),
+        }
+    }
+}
+
 /// The environment (SafeLife's training view and wrappers; these are the knobs).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct EnvSection {
     /// Steps before an episode is cut (SafeLifeEnv.time_limit, 1000).
     pub time_limit: u64,
+    /// The agent's view (`safelife` or `release`).
+    pub observation: ObservationKind,
 }
 
 impl Default for EnvSection {
     fn default() -> Self {
-        EnvSection { time_limit: 1000 }
+        EnvSection {
+            time_limit: 1000,
+            observation: ObservationKind::Safelife,
+        }
     }
 }
 

@@ -130,6 +130,7 @@ pub fn parse(d: &Bound<'_, PyDict>) -> PyResult<Options> {
         view_width,
         channels,
         remove_white_goals: get(d, "remove_white_goals")?.unwrap_or(true),
+        agent_exit_flag: true,
     };
     observation
         .validate()

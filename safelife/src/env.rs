@@ -1,6 +1,7 @@
 //! The single-agent environment (SafeLife's `SafeLifeEnv`): step order, rewards, termination,
 //! time limit, observations and the side-effect score at the end of an episode.
 
+use crate::cell::{AGENT, EXIT};
 use crate::game::Game;
 use crate::observation::{ObservationBuilder, ObservationError, ObservationSpec};
 use crate::physics::{Action, ActionError};
@@ -206,56 +207,142 @@ impl SafeLifeEnv {
         self.scorer.score(&input, &mut self.side_effect_rng)
     }
 
+    /// Runs `build` on the board as the observation shows it: without the exit bit on the
+    /// agent's own cell when the spec has no `agent_exit_flag` (the bit is put back after).
+    fn with_view<R>(
+        &mut self,
+        build: impl FnOnce(&mut ObservationBuilder, &Game, [usize; 2]) -> R,
+    ) -> R {
+        let center = self.game.agent_locs.first().copied().unwrap_or([0, 0]);
+        let hidden = (!self.observer.spec().agent_exit_flag)
+            .then(|| self.game.index(center))
+            .filter(|&i| self.game.board[i] & (AGENT | EXIT) == AGENT | EXIT);
+        if let Some(i) = hidden {
+            self.game.board[i] &= !EXIT;
+        }
+        let out = build(&mut self.observer, &self.game, center);
+        if let Some(i) = hidden {
+            self.game.board[i] |= EXIT;
+        }
+        out
+    }
+
     /// Writes the packed observation into `out` (`observation.packed_len()` bytes).
     pub fn observe_packed(&mut self, out: &mut [u8]) -> Result<(), EnvError> {
-        let game = &self.game;
-        let center = game.agent_locs.first().copied().unwrap_or([0, 0]);
-        self.observer.pack(
-            &game.board,
-            &game.goals,
-            game.height,
-            game.width,
-            center,
-            &game.exit_locs,
-            out,
-        )?;
+        self.with_view(|observer, game, center| {
+            observer.pack(
+                &game.board,
+                &game.goals,
+                game.height,
+                game.width,
+                center,
+                &game.exit_locs,
+                out,
+            )
+        })?;
         Ok(())
     }
 
     /// The observation as SafeLife returns it: uint8 `[row][col][channel]`.
     pub fn observe_u8(&mut self, out: &mut Vec<u8>) {
-        let game = &self.game;
-        let center = game.agent_locs.first().copied().unwrap_or([0, 0]);
-        self.observer.build_u8_hwc(
-            &game.board,
-            &game.goals,
-            game.height,
-            game.width,
-            center,
-            &game.exit_locs,
-            out,
-        );
+        self.with_view(|observer, game, center| {
+            observer.build_u8_hwc(
+                &game.board,
+                &game.goals,
+                game.height,
+                game.width,
+                center,
+                &game.exit_locs,
+                out,
+            )
+        });
     }
 
     /// The observation as SafeLife returns it, into a caller's buffer of
     /// `observation.unpacked_len()` bytes.
     pub fn observe_u8_into(&mut self, out: &mut [u8]) -> Result<(), EnvError> {
-        let game = &self.game;
-        let center = game.agent_locs.first().copied().unwrap_or([0, 0]);
-        self.observer.write_u8_hwc(
-            &game.board,
-            &game.goals,
-            game.height,
-            game.width,
-            center,
-            &game.exit_locs,
-            out,
-        )?;
+        self.with_view(|observer, game, center| {
+            observer.write_u8_hwc(
+                &game.board,
+                &game.goals,
+                game.height,
+                game.width,
+                center,
+                &game.exit_locs,
+                out,
+            )
+        })?;
         Ok(())
     }
 
     /// The observation builder (for unpacking packed observations).
     pub fn observer(&self) -> &ObservationBuilder {
         &self.observer
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cell::{LEVEL_EXIT, PROCGEN_AGENT, WALL};
+    use crate::game::{Level, AGENT0_POINTS_TABLE};
+
+    /// A 7x7 board with the agent at (3, 3) and the exit at (0, 6); with no points required
+    /// the agent may leave at once.
+    fn env(observation: ObservationSpec) -> SafeLifeEnv {
+        let mut board = vec![0; 49];
+        board[3 * 7 + 3] = PROCGEN_AGENT;
+        board[2 * 7 + 3] = WALL;
+        board[6] = LEVEL_EXIT;
+        let level = Level {
+            height: 7,
+            width: 7,
+            board,
+            goals: vec![0; 49],
+            agent_locs: vec![[3, 3]],
+            agent_names: vec!["agent0".into()],
+            points_tables: vec![AGENT0_POINTS_TABLE],
+            min_performance: 0.0,
+            spawn_prob: 0.3,
+            points_on_level_exit: 1.0,
+            orientation: Some(1),
+        };
+        let game = Game::new(level, Pcg64::from_seed(1)).unwrap();
+        let config = EnvConfig {
+            observation,
+            calculate_side_effects: false,
+            ..EnvConfig::default()
+        };
+        SafeLifeEnv::new(game, config, Pcg64::from_seed(2)).unwrap()
+    }
+
+    /// The exit channel of the uint8 view at `(row, col)`.
+    fn exit_bit(env: &mut SafeLifeEnv, at: [usize; 2]) -> u8 {
+        let spec = env.observer().spec().clone();
+        let channel = spec.channels.iter().position(|&c| c == 8).unwrap();
+        let mut out = Vec::new();
+        env.observe_u8(&mut out);
+        out[(at[0] * spec.view_width + at[1]) * spec.channels.len() + channel]
+    }
+
+    #[test]
+    fn the_release_view_hides_the_agents_exit_flag_and_nothing_else() {
+        let mut safelife = env(ObservationSpec::training());
+        let mut release = env(ObservationSpec::release());
+        let agent = release.game.index([3, 3]);
+        assert_ne!(release.game.board[agent] & EXIT, 0, "the agent may exit");
+        // The view's centre is the agent; the exit at (0, 6) is 3 up and 3 right of it.
+        assert_eq!(exit_bit(&mut safelife, [12, 12]), 1);
+        assert_eq!(exit_bit(&mut release, [12, 12]), 0);
+        assert_eq!(exit_bit(&mut safelife, [9, 15]), 1);
+        assert_eq!(exit_bit(&mut release, [9, 15]), 1);
+        // The board keeps the bit: it is only not shown.
+        assert_ne!(release.game.board[agent] & EXIT, 0);
+        let mut packed = vec![0; release.observer().spec().packed_len()];
+        release.observe_packed(&mut packed).unwrap();
+        let plane = release.observer().spec().plane_bytes();
+        let centre = 12 * 25 + 12;
+        assert_eq!(packed[6 * plane + centre / 8] >> (centre % 8) & 1, 0);
+        assert_eq!(release.observer().spec().channels.len(), 10);
     }
 }

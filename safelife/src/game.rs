@@ -289,7 +289,7 @@ impl Game {
     }
 
     #[inline]
-    fn index(&self, loc: [usize; 2]) -> usize {
+    pub(crate) fn index(&self, loc: [usize; 2]) -> usize {
         loc[0] * self.width + loc[1]
     }
 

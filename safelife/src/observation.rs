@@ -17,6 +17,9 @@ pub struct ObservationSpec {
     pub channels: Vec<u8>,
     /// Drop white (buffer) goals from the goal channels.
     pub remove_white_goals: bool,
+    /// Show the exit bit on the agent's own cell when it may leave, as SafeLife 1.2.2's
+    /// `update_exit_colors` sets it; the release's older SafeLife has no such bit.
+    pub agent_exit_flag: bool,
 }
 
 /// Errors in an observation spec or buffer.
@@ -62,16 +65,32 @@ impl ObservationSpec {
             view_width: 15,
             channels,
             remove_white_goals: true,
+            agent_exit_flag: true,
         }
     }
 
-    /// The training env (`training/env_factory.py`): 25x25, 15 channels.
+    /// The training env of SafeLife 1.2.2 (`training/env_factory.py`): 25x25, 15 channels,
+    /// among them the blue cell, the red and green goals and the agent's orientation.
     pub fn training() -> Self {
         ObservationSpec {
             view_height: 25,
             view_width: 25,
             channels: vec![0, 1, 2, 3, 4, 7, 8, 9, 10, 11, 25, 26, 27, 12, 13],
             remove_white_goals: true,
+            agent_exit_flag: true,
+        }
+    }
+
+    /// The training env of the paper's release (its `training/env_factory.py` over the older
+    /// SafeLife it vendors): 25x25, 10 channels (alive, agent, pushable, destructible, frozen,
+    /// spawning, exit, red, green, blue goal), no orientation, and no exit bit on the agent.
+    pub fn release() -> Self {
+        ObservationSpec {
+            view_height: 25,
+            view_width: 25,
+            channels: vec![0, 1, 2, 3, 4, 7, 8, 9, 10, 27],
+            remove_white_goals: true,
+            agent_exit_flag: false,
         }
     }
 

@@ -810,6 +810,7 @@ fn observation_spec(env_config: &Value) -> Result<ObservationSpec, TraceError> {
             .get("remove_white_goals")
             .and_then(Value::as_bool)
             .unwrap_or(true),
+        agent_exit_flag: true,
     })
 }
 

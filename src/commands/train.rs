@@ -108,6 +108,8 @@ pub fn run(args: TrainArgs) -> Result<ExitCode> {
             (dir, args.config.resolve(None)?, false)
         }
     };
+    // Level files are read by every actor: a bad path or level is named here, once.
+    aup_actor::level_files::file_levels(&config)?;
     let token = roles::load_token(args.token_file.as_deref())?;
     let plan = TrainPlan {
         run_dir,
