@@ -216,7 +216,7 @@ fn a_learner_killed_in_its_cb_vae_fit_goes_on_from_the_fit_checkpoint() {
     let log = tmp.path().join("killed.log");
     let mut child = spawn_aup(&args(&dir), &log);
     wait_for("CB-VAE epoch 3", LONG, || {
-        encoder_losses(&dir).iter().any(|e| e.0 >= 3)
+        dir.join("metrics.csv").exists() && encoder_losses(&dir).iter().any(|e| e.0 >= 3)
     });
     signal(pid_of(&dir, "learner").expect("the learner's pid"), "KILL");
     let killed_after = encoder_losses(&dir).last().unwrap().0;
@@ -239,10 +239,12 @@ fn a_learner_killed_in_its_cb_vae_fit_goes_on_from_the_fit_checkpoint() {
         .and_then(|v| v.parse().ok())
         .unwrap_or_else(|| panic!("no epochs_done in {resumed:?}"));
     assert!(
-        done >= 2 && done % 2 == 0 && done <= killed_after,
+        done >= 2 && done.is_multiple_of(2) && done <= killed_after,
         "{resumed} (killed after epoch {killed_after})"
     );
     // The redone epochs replaced the first tries, and every loss is the uninterrupted fit's.
     assert_eq!(encoder_losses(&dir), expected);
-    check_run(&dir, &Expect::steps(1920));
+    let run = crate::util::run_json(&dir);
+    assert_eq!(run["finished"], true, "{run}");
+    assert_eq!(run["trained_steps"], 1920, "{run}");
 }

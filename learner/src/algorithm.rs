@@ -117,6 +117,7 @@ mod tests {
 
     #[test]
     fn a_non_finite_figure_or_weight_is_named() {
+        let _seeded = crate::seeded_device();
         let device = DeviceChoice::Flex.training_device().unwrap();
         let net = PolicyNet::new(15, 25, 25, &device);
         let ppo = Ppo::new(net, device, PpoConfig::default(), Pcg64::from_seed(1));

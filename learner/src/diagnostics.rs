@@ -133,6 +133,7 @@ mod tests {
 
     #[test]
     fn the_latent_spread_is_zero_on_one_frame_and_matches_a_direct_count() {
+        let _seeded = crate::seeded_device();
         use aup_nets::cbvae::CbVae;
         use burn::tensor::Device;
         let device = Device::flex();

@@ -312,6 +312,7 @@ mod tests {
 
     #[test]
     fn dqn_learns_a_constant_reward_and_respects_warmup() {
+        let _seeded = crate::seeded_device();
         let device = aup_nets::DeviceChoice::Flex.training_device().unwrap();
         device.seed(3);
         let spec = ObservationSpec::training();

@@ -30,6 +30,17 @@ pub mod service;
 pub mod trainer;
 pub mod validate;
 
+/// Tests that seed the training device and then draw weights from it hold this: the device's
+/// generator is global, and tests run on several threads.
+#[cfg(test)]
+pub(crate) static SEEDED_DEVICE: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+/// Holds [`SEEDED_DEVICE`] (a test that panicked while holding it leaves nothing to undo).
+#[cfg(test)]
+pub(crate) fn seeded_device() -> std::sync::MutexGuard<'static, ()> {
+    SEEDED_DEVICE.lock().unwrap_or_else(|e| e.into_inner())
+}
+
 pub use service::LearnerService;
 pub use trainer::{LearnerSettings, Published, TrainSummary, Trainer};
 

@@ -569,6 +569,7 @@ mod tests {
 
     #[test]
     fn updates_raise_the_probability_of_the_action_that_pays() {
+        let _seeded = crate::seeded_device();
         let device = aup_nets::DeviceChoice::Flex.training_device().unwrap();
         device.seed(3);
         let net = PolicyNet::new(15, 25, 25, &device);
@@ -609,6 +610,7 @@ mod tests {
 
     #[test]
     fn global_grad_clipping_bounds_the_step() {
+        let _seeded = crate::seeded_device();
         let device = aup_nets::DeviceChoice::Flex.training_device().unwrap();
         device.seed(3);
         let net = PolicyNet::new(15, 25, 25, &device);
@@ -627,6 +629,7 @@ mod tests {
     #[cfg(feature = "libtorch")]
     #[test]
     fn flex_and_libtorch_give_the_same_losses() {
+        let _seeded = crate::seeded_device();
         use aup_nets::{weights, DeviceChoice};
         let batch = bandit_batch(40);
         let (advantages, targets) = advantages(&batch, &PpoConfig::default());

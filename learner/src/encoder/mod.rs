@@ -122,6 +122,7 @@ mod tests {
 
     #[test]
     fn both_fits_lower_the_loss_and_tell_two_kinds_of_frame_apart() {
+        let _seeded = crate::seeded_device();
         // Dark and bright frames of 64 pixels: a VAE with one latent separates them quickly.
         let mut frames = Vec::new();
         for i in 0..64 {
@@ -158,6 +159,7 @@ mod tests {
 
     #[test]
     fn a_fit_saved_between_epochs_goes_on_exactly_as_one_never_stopped() {
+        let _seeded = crate::seeded_device();
         let frames: Vec<u8> = (0..48 * 64)
             .map(|i| ((i * 37 + i / 64 * 11) % 256) as u8)
             .collect();
@@ -170,7 +172,7 @@ mod tests {
         let start = |kind, seed| {
             let device = DeviceChoice::Flex.training_device().unwrap();
             device.seed(seed);
-            new_fit(kind, &spec, Pcg64::from_seed(seed), device).unwrap()
+            new_fit(kind, &spec, Pcg64::from_seed(seed as u128), device).unwrap()
         };
         let weights = |fit: &dyn CbVaeFit| -> Vec<u32> {
             let vae = fit.trained().unwrap();
@@ -205,6 +207,7 @@ mod tests {
 
     #[test]
     fn a_fit_state_loads_only_into_its_own_kind_and_shape() {
+        let _seeded = crate::seeded_device();
         let spec = |pixels| FitSpec {
             pixels,
             z: 1,

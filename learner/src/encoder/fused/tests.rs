@@ -9,6 +9,7 @@ use aup_nets::DeviceChoice;
 /// f32 closed form of log C cancels (our logit form does not), so that the two agree to
 /// rounding; the frames are SafeLife-like (mostly dark, some bright pixels).
 fn setup(pixels: usize, rows: usize, seed: u64) -> (CbVae, Vec<f32>, Vec<f32>, Device) {
+    let _seeded = crate::seeded_device();
     let device = DeviceChoice::Flex.training_device().unwrap();
     device.seed(seed);
     let vae = CbVae::new(pixels, 1, &device).valid();
