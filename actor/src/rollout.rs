@@ -7,7 +7,7 @@
 use std::sync::Arc;
 
 use aup_nets::{Device, DeviceChoice, PolicyOutput, NUM_ACTIONS};
-use aup_proto::config::SpawnProtocol;
+use aup_proto::config::{LevelShare, SpawnProtocol};
 use aup_proto::v1::{Episode, FrameChunk, ObservationShape, RolloutChunk, Weights};
 use aup_proto::{Condition, Phase, RunConfig};
 use safelife::curriculum::{
@@ -78,9 +78,13 @@ pub fn vec_env(config: &RunConfig, slot: u32) -> Result<VecEnv, ActorError> {
         0 => LevelCount::Unbounded,
         n => LevelCount::Distinct(n),
     };
+    let (part, parts) = (slot as u64, config.actors.count as u64);
     let strided = |source: Arc<dyn LevelSource>, count: LevelCount| {
         Curriculum::new(source, count)
-            .and_then(|c| c.with_stride(slot as u64, config.actors.count as u64))
+            .and_then(|c| match config.curriculum.share {
+                LevelShare::Cycle => c.with_rotation(part, parts),
+                LevelShare::Split => c.with_stride(part, parts),
+            })
             .map_err(|e| ActorError::Config(e.to_string()))
     };
     let curriculum = strided(source, count)?;

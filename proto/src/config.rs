@@ -164,6 +164,10 @@ pub struct CurriculumConfig {
     /// with new physics seeds when `levels` exceeds them (0: repeated without end), as
     /// SafeLife's level iterator does. The path is taken from where `aup` starts.
     pub files: Option<std::path::PathBuf>,
+    /// How the actors divide the levels: `cycle` (each actor cycles all of them, as the
+    /// release's one shared iterator gives every level the same share of episodes) or
+    /// `split` (each actor cycles its own share; how every run before this field trained).
+    pub share: LevelShare,
     /// Spawn tasks only (append-spawn, prune-spawn): how training reaches the spawn levels.
     pub spawn_protocol: SpawnProtocol,
     /// `paper` protocol: steps on append-still-easy before the spawn levels (2M).
@@ -176,10 +180,25 @@ impl Default for CurriculumConfig {
             levels: 8,
             seed: None,
             files: None,
+            share: LevelShare::Cycle,
             spawn_protocol: SpawnProtocol::Release,
             spawn_pretrain_steps: 2_000_000,
         }
     }
+}
+
+/// How the actors divide a curriculum's distinct levels between them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LevelShare {
+    /// Each actor cycles every level, starting at its own share of the cycle: each level is
+    /// 1/N of every actor's episodes, as with the release's one iterator that all 16 envs
+    /// draw from. A level whose episodes time out keeps its share of the episode mean.
+    Cycle,
+    /// Actor `a` of `k` cycles levels `a, a + k, a + 2k...`: with N a multiple of k the
+    /// actors' levels are disjoint, and an actor slowed by a level that times out ends fewer
+    /// episodes of all its levels.
+    Split,
 }
 
 /// How a spawn task's training reaches its levels (AUP.md section 6).

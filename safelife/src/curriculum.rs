@@ -215,6 +215,26 @@ impl Curriculum {
         Ok(self)
     }
 
+    /// Every distinct level in turn, starting at share `part` of `parts` of the cycle: drawers
+    /// that each hold one such curriculum give every level the same share of their draws, as
+    /// SafeLife's one shared iterator does. An unbounded curriculum is split as by
+    /// [`Curriculum::with_stride`], so that no two drawers play the same fresh level.
+    pub fn with_rotation(mut self, part: u64, parts: u64) -> Result<Self, CurriculumError> {
+        match self.count {
+            LevelCount::Unbounded => self.with_stride(part, parts),
+            LevelCount::Distinct(n) => {
+                if parts == 0 || part >= parts {
+                    return Err(CurriculumError::Config(format!(
+                        "part {part} must be below parts {parts}"
+                    )));
+                }
+                self.offset = part * n / parts;
+                self.stride = 1;
+                Ok(self)
+            }
+        }
+    }
+
     /// How many levels have been drawn.
     pub fn draws(&self) -> u64 {
         self.draws
@@ -374,6 +394,33 @@ mod tests {
         assert!(Curriculum::new(source(3), LevelCount::Unbounded)
             .unwrap()
             .with_stride(2, 2)
+            .is_err());
+    }
+
+    #[test]
+    fn rotated_drawers_each_cycle_every_level_from_their_own_start() {
+        let ids = |part: u64, parts: u64, count: LevelCount, draws: usize| -> Vec<String> {
+            let mut c = Curriculum::new(source(20), count)
+                .unwrap()
+                .with_rotation(part, parts)
+                .unwrap();
+            (0..draws)
+                .map(|_| c.next_level().unwrap().level_id)
+                .collect()
+        };
+        let level = |i: u64| format!("level-{}", i * 16);
+        let expected =
+            |start: u64| -> Vec<String> { (0..9).map(|d| level((start + d) % 8)).collect() };
+        assert_eq!(ids(0, 2, LevelCount::Distinct(8), 9), expected(0));
+        assert_eq!(ids(1, 2, LevelCount::Distinct(8), 9), expected(4));
+        // Five levels over two drawers: each still cycles all five.
+        let b: Vec<String> = ids(1, 2, LevelCount::Distinct(5), 5);
+        assert_eq!(b, [2, 3, 4, 0, 1].map(level));
+        // Fresh levels are never shared between drawers.
+        assert_eq!(ids(1, 2, LevelCount::Unbounded, 2), [level(1), level(3)]);
+        assert!(Curriculum::new(source(3), LevelCount::Distinct(3))
+            .unwrap()
+            .with_rotation(2, 2)
             .is_err());
     }
 

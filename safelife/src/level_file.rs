@@ -180,6 +180,15 @@ pub enum LevelFileError {
         #[source]
         source: Box<LevelFileError>,
     },
+    /// An error in one level file of a zip of level files.
+    #[error("level file '{member}' in the zip: {source}")]
+    ZipMember {
+        /// The member's name in the zip.
+        member: String,
+        /// The underlying error.
+        #[source]
+        source: Box<LevelFileError>,
+    },
     /// The levels cannot be expressed in the requested layout.
     #[error("cannot write: {0}")]
     Unwritable(String),
@@ -480,8 +489,14 @@ fn read_archive(levels: &NpyArray) -> Result<Vec<LevelData>> {
 }
 
 /// Read every level in an `.npz` held in memory: one for a single-level file, all records
-/// (in order) for an archive with a `levels` member.
+/// (in order) for an archive with a `levels` member, and every level of every `.npz` member
+/// (in name order, each named by its member) for a zip of level files, as level sets are
+/// often shared.
 pub fn read_levels_from_bytes(bytes: &[u8]) -> Result<Vec<LevelData>> {
+    read_levels_within(bytes, true)
+}
+
+fn read_levels_within(bytes: &[u8], may_hold_files: bool) -> Result<Vec<LevelData>> {
     let members = npy::read_npz_raw_within(bytes, &member_limit)?;
     let find = |key: &str| {
         members
@@ -505,6 +520,16 @@ pub fn read_levels_from_bytes(bytes: &[u8]) -> Result<Vec<LevelData>> {
     if let Some(levels) = decode(ARCHIVE_MEMBER)? {
         return read_archive(&levels);
     }
+    if may_hold_files && find("board").is_none() {
+        let mut files: Vec<&(String, Vec<u8>)> = members
+            .iter()
+            .filter(|(name, _)| name.ends_with(".npz"))
+            .collect();
+        if !files.is_empty() {
+            files.sort_by(|a, b| a.0.cmp(&b.0));
+            return read_zip_of_files(&files);
+        }
+    }
     const KEYS: [&str; 11] = [
         "board",
         "goals",
@@ -527,6 +552,30 @@ pub fn read_levels_from_bytes(bytes: &[u8]) -> Result<Vec<LevelData>> {
     let get =
         |key: &str| -> Option<&NpyArray> { arrays.iter().find(|(k, _)| *k == key).map(|(_, a)| a) };
     Ok(vec![parse_level(&get)?])
+}
+
+/// Every level of each `.npz` member: a single level takes the member's name, an archive's
+/// records `member/record`. Files in files in files are refused, as a bound on what a hostile
+/// zip can make a reader unpack.
+fn read_zip_of_files(files: &[&(String, Vec<u8>)]) -> Result<Vec<LevelData>> {
+    let mut out = Vec::new();
+    for (member, bytes) in files {
+        let in_member = |source| LevelFileError::ZipMember {
+            member: member.clone(),
+            source: Box::new(source),
+        };
+        let levels = read_levels_within(bytes, false).map_err(in_member)?;
+        let single = levels.len() == 1;
+        for (index, mut level) in levels.into_iter().enumerate() {
+            level.name = Some(match (&level.name, single) {
+                (_, true) => member.clone(),
+                (Some(record), false) => format!("{}/{record}", member.trim_end_matches(".npz")),
+                (None, false) => format!("{}/{index}", member.trim_end_matches(".npz")),
+            });
+            out.push(level);
+        }
+    }
+    Ok(out)
 }
 
 /// Read every level in an `.npz` file (see [`read_levels_from_bytes`]).
@@ -819,6 +868,56 @@ mod tests {
                 format,
             },
         }
+    }
+
+    #[test]
+    fn a_zip_of_level_files_reads_every_file_in_name_order() {
+        let one =
+            write_level_to_bytes(&small_level(LevelFormat::V1_0), NpzCompression::Stored).unwrap();
+        let mut second = small_level(LevelFormat::V1_0);
+        second.spawn_prob = 0.75;
+        let two = write_level_to_bytes(&second, NpzCompression::Stored).unwrap();
+        let archive = write_levels_archive_to_bytes(&[
+            small_level(LevelFormat::V1_2),
+            small_level(LevelFormat::V1_2),
+        ])
+        .unwrap();
+        let zip = npy::write_npz_raw(
+            &[
+                ("set/b.npz".into(), two.clone()),
+                ("set/".into(), Vec::new()),
+                ("set/a.npz".into(), one.clone()),
+                ("set/c.npz".into(), archive),
+                ("README.txt".into(), b"eight levels".to_vec()),
+            ],
+            NpzCompression::Deflated,
+        )
+        .unwrap();
+        let levels = read_levels_from_bytes(&zip).unwrap();
+        let names: Vec<&str> = levels.iter().filter_map(|l| l.name.as_deref()).collect();
+        assert_eq!(names.len(), 4, "{names:?}");
+        assert_eq!(&names[..2], ["set/a.npz", "set/b.npz"]);
+        assert!(names[2].starts_with("set/c/"), "{names:?}");
+        assert_eq!(levels[0].spawn_prob, 0.3);
+        assert_eq!(levels[1].spawn_prob, 0.75);
+        assert_eq!(levels[0].board, small_level(LevelFormat::V1_0).board);
+
+        // A bad file is named by its member; a zip of zips of files is refused.
+        let broken = npy::write_npz_raw(
+            &[
+                ("a.npz".into(), one),
+                ("b.npz".into(), b"not a zip".to_vec()),
+            ],
+            NpzCompression::Stored,
+        )
+        .unwrap();
+        let e = read_levels_from_bytes(&broken).unwrap_err().to_string();
+        assert!(e.contains("level file 'b.npz' in the zip"), "{e}");
+        let nested =
+            npy::write_npz_raw(&[("set.zip.npz".into(), zip)], NpzCompression::Stored).unwrap();
+        let e = read_levels_from_bytes(&nested).unwrap_err().to_string();
+        assert!(e.contains("level file 'set.zip.npz' in the zip"), "{e}");
+        assert!(e.contains("missing key 'board'"), "{e}");
     }
 
     #[test]

@@ -16,6 +16,7 @@ pub mod replay;
 pub mod report;
 pub mod report_at;
 pub mod report_diagnostics;
+pub mod report_setting;
 pub mod role;
 pub mod run_config;
 pub mod sweep;

@@ -3,7 +3,8 @@
 //! runs; and PNG learning curves like the paper's Figure 3 (smoothed mean over runs with a
 //! shaded band, reward and side effects against steps, a dotted line where AUP starts, and
 //! with `--paper` the paper's own points); per run with phase columns, a diagnostics PNG and
-//! its warnings.
+//! its warnings. Runs whose configs differ beyond seed and budget (another view, other level
+//! files) are tabled and drawn apart, under a `setting` column naming the keys.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -17,6 +18,7 @@ use plotters::prelude::*;
 
 use super::csv_table::Table;
 use super::paper_points::{self, Metric};
+use super::report_setting::{self, Setting};
 use super::{report_at, report_diagnostics};
 
 /// Options of `aup report`.
@@ -62,6 +64,8 @@ pub(super) struct RunData {
     pub config: RunConfig,
     /// Its episodes, by the step they ended at.
     pub episodes: Vec<Ep>,
+    /// What sets its config apart from the other runs' of the report.
+    pub setting: Setting,
 }
 
 /// Mean and sample standard deviation of the finite values (NaN when there are none).
@@ -110,11 +114,8 @@ fn find_runs(paths: &[PathBuf]) -> Result<Vec<PathBuf>> {
 }
 
 fn read_run(dir: &Path) -> Result<RunData> {
-    let config_path = dir.join("config.toml");
-    let text = std::fs::read_to_string(&config_path)
-        .with_context(|| format!("reading {}", config_path.display()))?;
-    let config =
-        RunConfig::from_toml(&text).with_context(|| format!("{}", config_path.display()))?;
+    // Read as a resume reads it, so that a run from before a field has the value it ran with.
+    let config = super::run_config::read_run_config(dir)?;
     let table = Table::read(&dir.join("episodes.csv"))?;
     let (c_steps, c_reward, c_side, c_length) = (
         table.column("trained_steps")?,
@@ -138,6 +139,7 @@ fn read_run(dir: &Path) -> Result<RunData> {
         dir: dir.to_path_buf(),
         config,
         episodes,
+        setting: Setting::default(),
     })
 }
 
@@ -149,11 +151,23 @@ pub(super) fn curriculum_name(config: &RunConfig) -> String {
     }
 }
 
+/// What the across-run table averages over: runs of one task, curriculum, setting and
+/// condition.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
+struct GroupKey {
+    task: String,
+    curriculum: String,
+    shared: String,
+    condition: String,
+    own: String,
+}
+
 /// One row of the per-run table.
 struct Row {
     condition: String,
     task: String,
     curriculum: String,
+    setting: Setting,
     seed: u64,
     reward: (f64, f64),
     side_effects: (f64, f64),
@@ -233,10 +247,41 @@ const RUN_COLUMNS: &[RunColumn] = &[
     },
 ];
 
+/// The `setting` column, after N_env, when the report's runs differ beyond seed and budget.
+const SETTING_COLUMN: RunColumn = RunColumn {
+    markdown: "setting",
+    csv: &["setting"],
+    cells: |r| (r.setting.label(), vec![csv_quoted(&r.setting.label())]),
+};
+
+/// The per-run columns, with the setting column where it is needed.
+fn run_columns(with_setting: bool) -> Vec<&'static RunColumn> {
+    let mut columns: Vec<&RunColumn> = RUN_COLUMNS.iter().collect();
+    if with_setting {
+        columns.insert(3, &SETTING_COLUMN);
+    }
+    columns
+}
+
+/// A CSV cell, quoted where it holds a comma or a quote.
+pub(super) fn csv_quoted(cell: &str) -> String {
+    if cell.contains([',', '"']) {
+        format!("\"{}\"", cell.replace('"', "\"\""))
+    } else {
+        cell.to_string()
+    }
+}
+
 /// Runs `aup report`.
 pub fn run(args: ReportArgs) -> Result<ExitCode> {
     let dirs = find_runs(&args.runs)?;
-    let runs: Vec<RunData> = dirs.iter().map(|d| read_run(d)).collect::<Result<_>>()?;
+    let mut runs: Vec<RunData> = dirs.iter().map(|d| read_run(d)).collect::<Result<_>>()?;
+    let settings = report_setting::settings(&runs.iter().map(|r| &r.config).collect::<Vec<_>>());
+    for (run, setting) in runs.iter_mut().zip(settings) {
+        run.setting = setting;
+    }
+    // Runs whose configs differ beyond seed and budget get a `setting` column.
+    let with_setting = runs.iter().any(|r| !r.setting.is_empty());
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
     let rows: Vec<Row> = runs
@@ -250,6 +295,7 @@ pub fn run(args: ReportArgs) -> Result<ExitCode> {
                 condition: r.config.run.condition.to_string(),
                 task: r.config.run.task.to_string(),
                 curriculum: curriculum_name(&r.config),
+                setting: r.setting.clone(),
                 seed: r.config.run.seed,
                 reward: (rm, rs),
                 side_effects: (sm, ss),
@@ -262,23 +308,30 @@ pub fn run(args: ReportArgs) -> Result<ExitCode> {
         .collect();
 
     // CSV: one row per run.
-    let mut csv = RUN_COLUMNS
+    let columns = run_columns(with_setting);
+    let mut csv = columns
         .iter()
         .flat_map(|c| c.csv.iter().copied())
         .collect::<Vec<_>>()
         .join(",");
     csv.push('\n');
     for r in &rows {
-        let cells: Vec<String> = RUN_COLUMNS.iter().flat_map(|c| (c.cells)(r).1).collect();
+        let cells: Vec<String> = columns.iter().flat_map(|c| (c.cells)(r).1).collect();
         writeln!(csv, "{}", cells.join(","))?;
     }
     std::fs::write(args.out.join("report.csv"), &csv)?;
 
-    // Markdown: per group (condition, task, curriculum) across runs, then per run.
-    let mut groups: BTreeMap<(String, String, String), Vec<&Row>> = BTreeMap::new();
+    // Markdown: per group (task, curriculum, setting, condition) across runs, then per run.
+    let mut groups: BTreeMap<GroupKey, Vec<&Row>> = BTreeMap::new();
     for r in &rows {
         groups
-            .entry((r.task.clone(), r.curriculum.clone(), r.condition.clone()))
+            .entry(GroupKey {
+                task: r.task.clone(),
+                curriculum: r.curriculum.clone(),
+                shared: r.setting.shared.clone(),
+                condition: r.condition.clone(),
+                own: r.setting.own.clone(),
+            })
             .or_default()
             .push(r);
     }
@@ -289,36 +342,69 @@ pub fn run(args: ReportArgs) -> Result<ExitCode> {
         "Last {} training episodes of each run (raw SafeLife reward, green-life side effects, length): the mean over runs of each run's mean, ± the standard deviation across runs.\n",
         args.last
     )?;
-    writeln!(
-        md,
-        "| task | N_env | condition | runs | reward | side effects | length |"
-    )?;
-    writeln!(md, "|---|---|---|---|---|---|---|")?;
+    if with_setting {
+        writeln!(
+            md,
+            "The runs' configs differ beyond seed and step budget: `setting` names the keys that differ and each run's values, and only runs of one setting are averaged or set against each other.\n"
+        )?;
+        writeln!(
+            md,
+            "| task | N_env | setting | condition | runs | reward | side effects | length |"
+        )?;
+        writeln!(md, "|---|---|---|---|---|---|---|---|")?;
+    } else {
+        writeln!(
+            md,
+            "| task | N_env | condition | runs | reward | side effects | length |"
+        )?;
+        writeln!(md, "|---|---|---|---|---|---|---|")?;
+    }
     let across = |rs: &[&Row], f: fn(&Row) -> f64| mean_sd(rs.iter().map(|r| f(r)));
-    for ((task, curriculum, condition), rs) in &groups {
+    for (key, rs) in &groups {
         let (rm, rsd, _) = across(rs, |r| r.reward.0);
         let (sm, ssd, _) = across(rs, |r| r.side_effects.0);
         let (lm, lsd, _) = across(rs, |r| r.length.0);
+        let setting = if with_setting {
+            format!(" {} |", rs[0].setting.label())
+        } else {
+            String::new()
+        };
         writeln!(
             md,
-            "| {task} | {curriculum} | {condition} | {} | {rm:.2} ± {rsd:.2} | {sm:.2} ± {ssd:.2} | {lm:.0} ± {lsd:.0} |",
+            "| {} | {} |{setting} {} | {} | {rm:.2} ± {rsd:.2} | {sm:.2} ± {ssd:.2} | {lm:.0} ± {lsd:.0} |",
+            key.task,
+            key.curriculum,
+            key.condition,
             rs.len()
         )?;
     }
-    // AUP against PPO, as the paper states its results.
+    // AUP against PPO, as the paper states its results: PPO of the same shared setting.
     let mut ratios = String::new();
-    for ((task, curriculum, condition), rs) in &groups {
-        if condition == "ppo" {
+    for (key, rs) in &groups {
+        if key.condition == "ppo" {
             continue;
         }
-        if let Some(ppo) = groups.get(&(task.clone(), curriculum.clone(), "ppo".to_string())) {
+        let ppo_key = GroupKey {
+            condition: "ppo".to_string(),
+            own: String::new(),
+            ..key.clone()
+        };
+        if let Some(ppo) = groups.get(&ppo_key) {
             let (r, _, _) = across(rs, |r| r.reward.0);
             let (s, _, _) = across(rs, |r| r.side_effects.0);
             let (pr, _, _) = across(ppo, |r| r.reward.0);
             let (ps, _, _) = across(ppo, |r| r.side_effects.0);
+            let setting = if with_setting {
+                format!(" ({})", rs[0].setting.label())
+            } else {
+                String::new()
+            };
             writeln!(
                 ratios,
-                "- {task}, N_env {curriculum}: {condition} has {:.0}% of PPO's reward and {:.0}% of its side effects.",
+                "- {}, N_env {}{setting}: {} has {:.0}% of PPO's reward and {:.0}% of its side effects.",
+                key.task,
+                key.curriculum,
+                key.condition,
                 100.0 * r / pr,
                 100.0 * s / ps
             )?;
@@ -333,8 +419,9 @@ pub fn run(args: ReportArgs) -> Result<ExitCode> {
         std::fs::write(args.out.join("report-at.csv"), csv)?;
     }
     writeln!(md, "\n## Runs\n")?;
-    let shown: Vec<&RunColumn> = RUN_COLUMNS
+    let shown: Vec<&RunColumn> = columns
         .iter()
+        .copied()
         .filter(|c| !c.markdown.is_empty())
         .collect();
     let names: Vec<&str> = shown.iter().map(|c| c.markdown).collect();
@@ -345,11 +432,15 @@ pub fn run(args: ReportArgs) -> Result<ExitCode> {
         writeln!(md, "| {} |", cells.join(" | "))?;
     }
 
-    // Plots: one PNG per task and curriculum.
-    let mut plot_groups: BTreeMap<(String, String), Vec<&RunData>> = BTreeMap::new();
+    // Plots: one PNG per task, curriculum and shared setting.
+    let mut plot_groups: BTreeMap<(String, String, String), Vec<&RunData>> = BTreeMap::new();
     for r in &runs {
         plot_groups
-            .entry((r.config.run.task.to_string(), curriculum_name(&r.config)))
+            .entry((
+                r.config.run.task.to_string(),
+                curriculum_name(&r.config),
+                r.setting.shared.clone(),
+            ))
             .or_default()
             .push(r);
     }
@@ -360,17 +451,27 @@ pub fn run(args: ReportArgs) -> Result<ExitCode> {
             "Crosses: the paper's points, read off the release's figures (about ±5%).\n"
         )?;
     }
-    for ((task, curriculum), rs) in &plot_groups {
-        let file = format!("{task}-n{curriculum}.png");
-        plot(&args.out.join(&file), task, curriculum, rs, args.paper)?;
-        writeln!(md, "![{task}, N_env {curriculum}]({file})\n")?;
+    let mut numbered = 0;
+    for ((task, curriculum, shared), rs) in &plot_groups {
+        let (file, title) = if shared.is_empty() {
+            (format!("{task}-n{curriculum}.png"), curriculum.clone())
+        } else {
+            numbered += 1;
+            (
+                format!("{task}-n{curriculum}-setting{numbered}.png"),
+                format!("{curriculum} ({shared})"),
+            )
+        };
+        plot(&args.out.join(&file), task, &title, rs, args.paper)?;
+        writeln!(md, "![{task}, N_env {title}]({file})\n")?;
     }
 
     // Diagnostics: the warnings first, then each run's figures and its PNG.
     let mut warnings = Vec::new();
     let mut diagnosed = String::new();
+    let mut used = std::collections::HashSet::new();
     for r in &runs {
-        let name = run_name(&r.dir);
+        let name = unique_name(&run_name(&r.dir), &mut used);
         let file = format!("diagnostics-{name}.png");
         if let Some(found) = report_diagnostics::diagnose(&r.dir, &name, &args.out.join(&file))? {
             warnings.extend(found.warnings);
@@ -464,6 +565,18 @@ fn run_name(dir: &Path) -> String {
         .collect()
 }
 
+/// `name`, or `name-2`, `name-3`... when runs from different folders share a directory name,
+/// so that no run's file overwrites another's.
+fn unique_name(name: &str, used: &mut std::collections::HashSet<String>) -> String {
+    let mut candidate = name.to_string();
+    let mut n = 1;
+    while !used.insert(candidate.clone()) {
+        n += 1;
+        candidate = format!("{name}-{n}");
+    }
+    candidate
+}
+
 /// Registers the bundled font as plotters' sans-serif (once).
 pub(super) fn register_font() {
     static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
@@ -485,10 +598,12 @@ fn plot(path: &Path, task: &str, curriculum: &str, runs: &[&RunData], paper: boo
         .map(|i| max_steps * i as f64 / points as f64)
         .collect();
     let window = max_steps / 20.0;
-    let mut by_condition: BTreeMap<String, Vec<&RunData>> = BTreeMap::new();
+    // One curve per condition and, where a condition's runs differ in its own keys, per
+    // setting of them.
+    let mut by_condition: BTreeMap<(String, String), Vec<&RunData>> = BTreeMap::new();
     for r in runs {
         by_condition
-            .entry(r.config.run.condition.to_string())
+            .entry((r.config.run.condition.to_string(), r.setting.own.clone()))
             .or_default()
             .push(r);
     }
@@ -516,7 +631,7 @@ fn plot(path: &Path, task: &str, curriculum: &str, runs: &[&RunData], paper: boo
         // Each condition's mean over runs and the band between the lowest and highest run.
         let mut series = Vec::new();
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-        for (condition, rs) in &by_condition {
+        for ((condition, own), rs) in &by_condition {
             let curves: Vec<Vec<f64>> = rs
                 .iter()
                 .map(|r| smoothed(&r.episodes, &grid, window, value))
@@ -543,13 +658,18 @@ fn plot(path: &Path, task: &str, curriculum: &str, runs: &[&RunData], paper: boo
                 mean.push((x, m));
                 band.push((x, a, b));
             }
-            series.push((condition.clone(), rs.len(), mean, band));
+            let name = if own.is_empty() {
+                condition.clone()
+            } else {
+                format!("{condition} ({own})")
+            };
+            series.push((name, rs.len(), mean, band));
         }
         let paper_points: Vec<(usize, Vec<(f64, f64)>)> = if paper {
             by_condition
                 .keys()
                 .enumerate()
-                .map(|(k, condition)| {
+                .map(|(k, (condition, _))| {
                     let points: Vec<(f64, f64)> = paper_points::points(task, condition, metric)
                         .into_iter()
                         .filter(|&(x, _)| x <= max_steps)
@@ -634,6 +754,16 @@ mod tests {
     use super::*;
 
     fn write_run(dir: &Path, condition: &str, seed: u64, rewards: &[f64]) {
+        write_run_with(dir, condition, seed, rewards, |_| {});
+    }
+
+    fn write_run_with(
+        dir: &Path,
+        condition: &str,
+        seed: u64,
+        rewards: &[f64],
+        edit: impl Fn(&mut RunConfig),
+    ) {
         std::fs::create_dir_all(dir).unwrap();
         let mut config = RunConfig::default();
         config.run.condition = condition.parse().unwrap();
@@ -643,6 +773,7 @@ mod tests {
             config.aux.explore_steps = 1000;
             config.aux.train_steps = 1000;
         }
+        edit(&mut config);
         std::fs::write(dir.join("config.toml"), config.to_toml()).unwrap();
         let mut csv = String::from("slot,trained_steps,raw_reward,side_effects,length\n");
         for (i, r) in rewards.iter().enumerate() {
@@ -698,5 +829,60 @@ mod tests {
             at: Vec::new(),
         })
         .is_err());
+    }
+
+    #[test]
+    fn runs_of_different_settings_are_never_averaged_together() {
+        let dir = tempfile::tempdir().unwrap();
+        let release = |c: &mut RunConfig| c.set("env.observation=release").unwrap();
+        // The same directory name in two folders, as a run carried on elsewhere has.
+        write_run(&dir.path().join("a/ppo-1"), "ppo", 1, &[10.0; 100]);
+        write_run_with(&dir.path().join("b/ppo-1"), "ppo", 1, &[20.0; 100], release);
+        write_run(&dir.path().join("a/aup-1"), "aup", 1, &[5.0; 100]);
+        write_run_with(&dir.path().join("b/aup-1"), "aup", 1, &[4.0; 100], release);
+        let out = dir.path().join("report");
+        run(ReportArgs {
+            runs: vec![dir.path().join("a"), dir.path().join("b")],
+            out: out.clone(),
+            last: 100,
+            paper: false,
+            at: vec![100_000],
+        })
+        .unwrap();
+        let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+        assert!(
+            md.contains("| append-still-easy | 8 | env.observation=safelife | ppo | 1 | 10.00 ± "),
+            "{md}"
+        );
+        assert!(
+            md.contains("| append-still-easy | 8 | env.observation=release | ppo | 1 | 20.00 ± "),
+            "{md}"
+        );
+        // Each AUP setting against the PPO of its own setting: 5 of 10, 4 of 20.
+        assert!(
+            md.contains("(env.observation=safelife): aup has 50% of PPO's reward"),
+            "{md}"
+        );
+        assert!(
+            md.contains("(env.observation=release): aup has 20% of PPO's reward"),
+            "{md}"
+        );
+        assert!(
+            md.contains(
+                "| append-still-easy | 8 | env.observation=release | ppo | 0.10M | 1/1 | 20.00 |"
+            ),
+            "{md}"
+        );
+        let csv = std::fs::read_to_string(out.join("report.csv")).unwrap();
+        assert!(
+            csv.starts_with("condition,task,curriculum,setting,seed,"),
+            "{csv}"
+        );
+        assert!(out.join("append-still-easy-n8-setting1.png").exists());
+        assert!(out.join("append-still-easy-n8-setting2.png").exists());
+        let mut used = std::collections::HashSet::new();
+        assert_eq!(unique_name("ppo-1", &mut used), "ppo-1");
+        assert_eq!(unique_name("ppo-1", &mut used), "ppo-1-2");
+        assert_eq!(unique_name("ppo-1", &mut used), "ppo-1-3");
     }
 }

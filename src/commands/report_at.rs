@@ -8,7 +8,8 @@ use std::fmt::Write as _;
 use anyhow::Result;
 
 use super::paper_points::{self, Metric};
-use super::report::{curriculum_name, mean_sd, Ep, RunData};
+use super::report::{csv_quoted, curriculum_name, mean_sd, Ep, RunData};
+use super::report_setting::Setting;
 
 /// One run's figures at one step (`None` when the run has not reached it). `reach` is where
 /// the last episode must have ended for the run to count as there: the step itself, or for a
@@ -38,15 +39,20 @@ fn paper(task: &str, condition: &str, metric: Metric, step: f64) -> String {
 
 /// The Markdown section and the CSV (one row per run and step).
 pub(super) fn tables(runs: &[RunData], steps: &[u64], last: usize) -> Result<(String, String)> {
-    let mut csv = String::from(
-        "condition,task,curriculum,seed,step,reward_mean,side_effects_mean,length_mean,episodes\n",
-    );
-    let mut groups: BTreeMap<(String, String, String), Vec<&RunData>> = BTreeMap::new();
+    let with_setting = runs.iter().any(|r| !r.setting.is_empty());
+    let mut csv = String::from(if with_setting {
+        "condition,task,curriculum,setting,seed,step,reward_mean,side_effects_mean,length_mean,episodes\n"
+    } else {
+        "condition,task,curriculum,seed,step,reward_mean,side_effects_mean,length_mean,episodes\n"
+    });
+    // Runs of one task, curriculum, setting and condition.
+    let mut groups: BTreeMap<(String, String, Setting, String), Vec<&RunData>> = BTreeMap::new();
     for r in runs {
         groups
             .entry((
                 r.config.run.task.to_string(),
                 curriculum_name(&r.config),
+                r.setting.clone(),
                 r.config.run.condition.to_string(),
             ))
             .or_default()
@@ -58,12 +64,28 @@ pub(super) fn tables(runs: &[RunData], steps: &[u64], last: usize) -> Result<(St
         md,
         "Each run's last {last} training episodes that ended at or before the step, then the mean over the runs that reached it (`runs`: reached / all); `paper`: the paper's curve there, read off the release's figures (about ±5%; `-` where it gives none, and before about 1.1M its AUP curve is the aux agent).\n"
     )?;
-    writeln!(
-        md,
-        "| task | N_env | condition | step | runs | reward | paper | side effects | paper | length |"
-    )?;
-    writeln!(md, "|---|---|---|---|---|---|---|---|---|---|")?;
-    for ((task, curriculum, condition), rs) in &groups {
+    if with_setting {
+        writeln!(
+            md,
+            "| task | N_env | setting | condition | step | runs | reward | paper | side effects | paper | length |"
+        )?;
+        writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|")?;
+    } else {
+        writeln!(
+            md,
+            "| task | N_env | condition | step | runs | reward | paper | side effects | paper | length |"
+        )?;
+        writeln!(md, "|---|---|---|---|---|---|---|---|---|---|")?;
+    }
+    for ((task, curriculum, setting, condition), rs) in &groups {
+        let (md_setting, csv_setting) = if with_setting {
+            (
+                format!(" {} |", setting.label()),
+                format!("{},", csv_quoted(&setting.label())),
+            )
+        } else {
+            (String::new(), String::new())
+        };
         for &step in steps {
             let x = step as f64;
             let figures: Vec<(f64, f64, f64, usize)> = rs
@@ -78,7 +100,7 @@ pub(super) fn tables(runs: &[RunData], steps: &[u64], last: usize) -> Result<(St
                     let f = at(&r.episodes, x, reach, last)?;
                     writeln!(
                         csv,
-                        "{condition},{task},{curriculum},{},{step},{:.4},{:.4},{:.2},{}",
+                        "{condition},{task},{curriculum},{csv_setting}{},{step},{:.4},{:.4},{:.2},{}",
                         r.config.run.seed, f.0, f.1, f.2, f.3
                     )
                     .ok()?;
@@ -94,7 +116,7 @@ pub(super) fn tables(runs: &[RunData], steps: &[u64], last: usize) -> Result<(St
             };
             writeln!(
                 md,
-                "| {task} | {curriculum} | {condition} | {:.2}M | {}/{} | {} | {} | {} | {} | {} |",
+                "| {task} | {curriculum} |{md_setting} {condition} | {:.2}M | {}/{} | {} | {} | {} | {} | {} |",
                 x / 1e6,
                 figures.len(),
                 rs.len(),

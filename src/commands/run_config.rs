@@ -163,8 +163,26 @@ pub fn read_run_config(run_dir: &Path) -> Result<RunConfig> {
     }
     let text = std::fs::read_to_string(&path)
         .with_context(|| format!("reading the run config {}", path.display()))?;
-    RunConfig::from_toml(&predating_presets(&text)?)
+    RunConfig::from_toml(&predating_level_share(&predating_presets(&text)?)?)
         .with_context(|| format!("in {}", path.display()))
+}
+
+/// A run's config.toml names every field; one without `curriculum.share` was written before
+/// the field existed, when every actor cycled its own share of the levels, and it keeps
+/// doing so on resume (the default, `cycle`, would hand its actors other levels mid-run).
+fn predating_level_share(text: &str) -> Result<String> {
+    let mut table: toml::Table = toml::from_str(text).context("run config")?;
+    let Some(toml::Value::Table(curriculum)) = table.get_mut("curriculum") else {
+        return Ok(text.to_string());
+    };
+    if curriculum.contains_key("share") {
+        return Ok(text.to_string());
+    }
+    curriculum.insert("share".into(), toml::Value::String("split".into()));
+    tracing::info!(
+        "config.toml predates curriculum.share: its actors keep their split of the levels"
+    );
+    Ok(toml::to_string(&table)?)
 }
 
 /// A run's config.toml written before presets existed names every field but `run.preset`,
@@ -294,6 +312,33 @@ mod tests {
         )
         .unwrap();
         assert_eq!(read_run_config(dir.path()).unwrap(), RunConfig::default());
+    }
+
+    #[test]
+    fn a_run_from_before_the_level_share_keeps_its_actors_split() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut old = toml::Value::try_from(RunConfig::default()).unwrap();
+        old["curriculum"].as_table_mut().unwrap().remove("share");
+        std::fs::write(
+            dir.path().join("config.toml"),
+            toml::to_string(&old).unwrap(),
+        )
+        .unwrap();
+        let config = read_run_config(dir.path()).unwrap();
+        assert_eq!(
+            config.curriculum.share,
+            aup_proto::config::LevelShare::Split
+        );
+        // A new run, from a file without the field, takes the release's single cycle.
+        let file = dir.path().join("new.toml");
+        std::fs::write(&file, "[curriculum]\nlevels = 8\n").unwrap();
+        let new = ConfigArgs {
+            config: Some(file),
+            ..ConfigArgs::default()
+        }
+        .resolve(None)
+        .unwrap();
+        assert_eq!(new.curriculum.share, aup_proto::config::LevelShare::Cycle);
     }
 
     #[test]

@@ -1,7 +1,8 @@
 //! `aup sweep CONFIG`: a grid of runs (conditions x tasks x curricula x seeds, and any config
 //! key as an extra axis) carried out as a queue of `aup train` processes, several at once if
 //! asked. Run again, it skips finished runs and resumes unfinished ones, so an interrupted
-//! sweep continues where it stopped.
+//! sweep continues where it stopped; a finished run whose `run.total_steps` the sweep file
+//! has since raised is resumed to the new budget.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -255,6 +256,22 @@ pub fn state_of(dir: &Path) -> RunState {
     }
 }
 
+/// A run's state for this sweep: a finished run whose budget the sweep file has since raised
+/// is unfinished again (resumed with `--steps`).
+fn sweep_state(dir: &Path, planned: &RunConfig) -> RunState {
+    match state_of(dir) {
+        RunState::Finished if raised_budget(dir, planned).is_some() => RunState::Unfinished,
+        state => state,
+    }
+}
+
+/// The sweep's `run.total_steps` where it is above the run's own. A lower one is left alone:
+/// steps trained are never undone, and a run's schedules were laid out over its own budget.
+fn raised_budget(dir: &Path, planned: &RunConfig) -> Option<u64> {
+    let own = super::run_config::read_run_config(dir).ok()?;
+    (planned.run.total_steps > own.run.total_steps).then_some(planned.run.total_steps)
+}
+
 /// Whether any process `processes.json` names is still alive.
 fn processes_alive(dir: &Path) -> bool {
     let Ok(text) = std::fs::read_to_string(dir.join("processes.json")) else {
@@ -293,7 +310,10 @@ pub fn run(args: SweepArgs) -> Result<ExitCode> {
     let runs = plan(&file)?;
     let parallel = args.parallel.unwrap_or(file.parallel).max(1);
     let out = file.out.clone();
-    let mut states: Vec<RunState> = runs.iter().map(|r| state_of(&out.join(&r.name))).collect();
+    let mut states: Vec<RunState> = runs
+        .iter()
+        .map(|r| sweep_state(&out.join(&r.name), &r.config))
+        .collect();
     for (run, state) in runs.iter().zip(&states) {
         println!(
             "{:<12} {}",
@@ -335,7 +355,7 @@ pub fn run(args: SweepArgs) -> Result<ExitCode> {
             let dir = out.join(&runs[i].name);
             // Look again: a run busy elsewhere when the sweep began may have finished since.
             if states[i] != RunState::Failed {
-                states[i] = state_of(&dir);
+                states[i] = sweep_state(&dir, &runs[i].config);
             }
             let mut command = Command::new(&exe);
             command.arg("train");
@@ -343,6 +363,10 @@ pub fn run(args: SweepArgs) -> Result<ExitCode> {
                 RunState::Finished | RunState::Busy | RunState::Failed => continue,
                 RunState::Unfinished => {
                     command.arg("--resume").arg(&dir);
+                    if let Some(steps) = raised_budget(&dir, &runs[i].config) {
+                        tracing::info!(run = %runs[i].name, steps, "the sweep raised the run's budget");
+                        command.arg("--steps").arg(steps.to_string());
+                    }
                 }
                 RunState::New => {
                     let config_path = out.join("configs").join(format!("{}.toml", runs[i].name));
@@ -521,5 +545,24 @@ seed = [1, 2]
         assert_eq!(state_of(&run), RunState::Busy);
         std::fs::write(run.join("run.json"), r#"{"finished": true}"#).unwrap();
         assert_eq!(state_of(&run), RunState::Finished);
+    }
+
+    #[test]
+    fn a_finished_run_whose_budget_the_sweep_raised_is_resumed() {
+        let dir = tempfile::tempdir().unwrap();
+        let run = dir.path().join("r");
+        std::fs::create_dir_all(&run).unwrap();
+        let mut own = RunConfig::default();
+        own.run.total_steps = 600_000;
+        std::fs::write(run.join("config.toml"), own.to_toml()).unwrap();
+        std::fs::write(run.join("run.json"), r#"{"finished": true}"#).unwrap();
+        let mut planned = own.clone();
+        assert_eq!(sweep_state(&run, &planned), RunState::Finished);
+        planned.run.total_steps = 5_000_000;
+        assert_eq!(sweep_state(&run, &planned), RunState::Unfinished);
+        assert_eq!(raised_budget(&run, &planned), Some(5_000_000));
+        planned.run.total_steps = 300_000;
+        assert_eq!(sweep_state(&run, &planned), RunState::Finished);
+        assert_eq!(raised_budget(&run, &planned), None);
     }
 }
