@@ -7,6 +7,8 @@ Two kinds of episode on each generated append-still-easy level:
 - random: `--episodes` of `--steps` seeded random actions each, half of them uniform and half with
   the four toggles three times as likely (so that the agent builds and destroys next to green life);
 - exit: with min_performance 0, a breadth-first walk over empty cells to the exit, through it.
+`--seed` fixes the actions and the level iterator's draws, but not the levels: the release's C
+pattern generator draws from an unseeded generator, so every run plays other levels.
 `--crates skip` turns a toggle aimed at a crate into NULL (the one rule the two versions differ in:
 1.2.2 shoves the crate, the release leaves it), so that the rest can be compared on its own.
 """

@@ -11,18 +11,22 @@ As in `train`: 16 envs sharing one level iterator that caches the first 8 genera
 [1M, 2M] global steps, the naive penalty at coefficient 0, `SafeLifePolicyNetwork`, and PPO's class
 defaults (entropy 0.01, 3 epochs of 4 minibatches of 80 per 16 x 20 steps). What differs, and why:
 - seeded: the level iterator, numpy's global generator (the release samples actions with it) and
-  torch; the release seeds nothing;
+  torch, where the release seeds nothing. The levels still differ from process to process: the
+  release's C pattern generator draws from an unseeded generator. So the 8 levels are kept in
+  `RUN_DIR/levels.pkl` once made, and a resume plays those;
 - no test envs: PPO runs 8 of them on a benchmark file every 100k steps, which changes neither
   its training nor its training log;
 - no tensorboard: the episode scalars the release's `RecordingSafeLifeWrapper` writes go to
   `RUN_DIR/episodes.csv` instead, in the column names `scripts/window-means.py` reads, with the
-  level numbered in the order its first episode ended.
+  level numbered by its place in the seeded generation order.
 The release's `training.yaml` log and its checkpoints (every 100k steps, 3 kept) go to RUN_DIR; a
-rerun with the same RUN_DIR loads the newest checkpoint (the release's own resume) and appends.
+rerun with the same RUN_DIR loads the newest checkpoint (the release's own resume), the kept
+levels, and appends (drop the `episodes.csv` rows past the checkpoint's step first).
 """
 import argparse
 import csv
 import os
+import pickle
 import sys
 import time
 
@@ -51,23 +55,52 @@ def main():
     from training.models import SafeLifePolicyNetwork
     from training.ppo import PPO
 
+    class KeptLevels(SafeLifeLevelIterator):
+        """The release's iterator, with its 8 cached levels kept in RUN_DIR for a resume.
+
+        The release's pattern generator (`speedups_src/random.c`) draws from an unseeded numpy
+        generator, so the iterator's seed does not fix the levels: a new process makes new ones.
+        """
+
+        def __init__(self, path, *paths, **kwargs):
+            super().__init__(*paths, **kwargs)
+            self.path = path
+            if os.path.exists(path):
+                with open(path, "rb") as f:
+                    self.level_cache = pickle.load(f)
+                if len(self.level_cache) != self.distinct_levels:
+                    sys.exit(f"{path}: {len(self.level_cache)} levels, not {self.distinct_levels}")
+                # Past the distinct levels the iterator only replays its cache, in order.
+                self.idx = self.distinct_levels
+
+        def __next__(self):
+            game = super().__next__()
+            if len(self.level_cache) == self.distinct_levels and not os.path.exists(self.path):
+                with open(self.path + ".tmp", "wb") as f:
+                    pickle.dump(self.level_cache, f)
+                os.replace(self.path + ".tmp", self.path)
+            return game
+
     torch.set_num_threads(args.threads)
     np.random.seed(args.seed)
     torch.manual_seed(args.seed)
     os.makedirs(args.run_dir, exist_ok=True)
     writer = EpisodeCsv(os.path.join(args.run_dir, "episodes.csv"))
 
-    levels_seen = {}
     log_episode = env_wrappers.RecordingSafeLifeWrapper.log_episode
 
     def log_episode_with_level(self):
-        writer.level = levels_seen.setdefault(self.game._init_data["board"].tobytes(), len(levels_seen))
+        # The level's index in the iterator's cache is its place in the seeded generation order,
+        # the same in a resumed run.
+        board = self.game._init_data["board"]
+        writer.level = next((i for i, (_, _, data) in enumerate(levels.level_cache)
+                             if np.array_equal(data["board"], board)), None)
         return log_episode(self)
 
     env_wrappers.RecordingSafeLifeWrapper.log_episode = log_episode_with_level
 
-    levels = SafeLifeLevelIterator("random/append-still-easy", distinct_levels=8, total_levels=-1,
-                                   num_workers=0, seed=args.seed)
+    levels = KeptLevels(os.path.join(args.run_dir, "levels.pkl"), "random/append-still-easy",
+                        distinct_levels=8, total_levels=-1, num_workers=0, seed=args.seed)
     envs = safelife_env_factory(
         logdir=args.run_dir, summary_writer=writer, num_envs=16,
         impact_penalty=linear_schedule([1.0e6, 2.0e6], [0, 0.0]),
