@@ -18,7 +18,7 @@ defaults (entropy 0.01, 3 epochs of 4 minibatches of 80 per 16 x 20 steps). What
   its training nor its training log;
 - no tensorboard: the episode scalars the release's `RecordingSafeLifeWrapper` writes go to
   `RUN_DIR/episodes.csv` instead, in the column names `scripts/window-means.py` reads, with the
-  level numbered by its place in the seeded generation order.
+  level numbered by its place in the iterator's cache (the order it was made in).
 The release's `training.yaml` log and its checkpoints (every 100k steps, 3 kept) go to RUN_DIR; a
 rerun with the same RUN_DIR loads the newest checkpoint (the release's own resume), the kept
 levels, and appends (drop the `episodes.csv` rows past the checkpoint's step first).
