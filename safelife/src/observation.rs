@@ -6,6 +6,10 @@
 
 use crate::cell::*;
 
+mod hwc;
+
+use hwc::{HwcCells, View};
+
 /// Which window and channels to observe (SafeLifeEnv's `view_shape` and `output_channels`).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ObservationSpec {
@@ -150,8 +154,11 @@ pub struct ObservationBuilder {
     /// Channel bits of every board cell.
     cached_bits: Vec<u32>,
     byte_to_f32: Vec<[f32; 8]>,
-    /// Byte -> its 8 bits as 0/1 bytes, for the uint8 layout.
-    byte_to_u8: Vec<[u8; 8]>,
+    /// Every board cell's uint8 run, kept up to date with `cached_bits` once the uint8
+    /// layout is first asked for.
+    hwc: Option<HwcCells>,
+    /// (exit cell, its view index) of the current uint8 observation.
+    pinned_exits: Vec<(usize, usize)>,
 }
 
 impl ObservationBuilder {
@@ -178,9 +185,6 @@ impl ObservationBuilder {
         let byte_to_f32 = (0..256)
             .map(|b| std::array::from_fn(|i| ((b >> i) & 1) as f32))
             .collect();
-        let byte_to_u8 = (0..256)
-            .map(|b| std::array::from_fn(|i| ((b >> i) & 1) as u8))
-            .collect();
         let cells = spec.cells();
         Ok(ObservationBuilder {
             spec,
@@ -192,7 +196,8 @@ impl ObservationBuilder {
             cached_goals: Vec::new(),
             cached_bits: Vec::new(),
             byte_to_f32,
-            byte_to_u8,
+            hwc: None,
+            pinned_exits: Vec::new(),
         })
     }
 
@@ -219,6 +224,9 @@ impl ObservationBuilder {
                 .zip(goals)
                 .map(|(&b, &g)| self.channel_bits(b, g))
                 .collect();
+            if self.hwc.is_some() {
+                self.hwc = Some(HwcCells::new(self.spec.channels.len(), &self.cached_bits));
+            }
             return;
         }
         // Compare 16 cells at a time: fixed-size arrays compile to vector compares.
@@ -231,17 +239,25 @@ impl ObservationBuilder {
             if b[..] != *cached_b || g[..] != *cached_g {
                 for i in start..start + 16 {
                     if board[i] != self.cached_board[i] || goals[i] != self.cached_goals[i] {
-                        self.cached_bits[i] = self.channel_bits(board[i], goals[i]);
-                        self.cached_board[i] = board[i];
-                        self.cached_goals[i] = goals[i];
+                        self.update_cell(i, board[i], goals[i]);
                     }
                 }
             }
         }
         for i in board_chunks.len() * 16..board.len() {
-            self.cached_bits[i] = self.channel_bits(board[i], goals[i]);
-            self.cached_board[i] = board[i];
-            self.cached_goals[i] = goals[i];
+            self.update_cell(i, board[i], goals[i]);
+        }
+    }
+
+    /// Caches cell `i`'s new board value, goal and channel bits (and its uint8 run).
+    #[inline]
+    fn update_cell(&mut self, i: usize, board: Cell, goal: Cell) {
+        let bits = self.channel_bits(board, goal);
+        self.cached_bits[i] = bits;
+        self.cached_board[i] = board;
+        self.cached_goals[i] = goal;
+        if let Some(hwc) = &mut self.hwc {
+            hwc.set(i, bits);
         }
     }
 
@@ -388,22 +404,29 @@ impl ObservationBuilder {
         out: &mut [u8],
     ) -> Result<(), ObservationError> {
         check_buffer("uint8 observation", out.len(), self.spec.unpacked_len())?;
-        self.gather(board, goals, height, width, center, exit_locs);
+        self.refresh_cache(board, goals);
         let n_channels = self.spec.channels.len();
-        let cells = self.spec.cells();
-        let (compact, table) = (&self.compact[..cells], &self.byte_to_u8);
-        // The common channel counts get a copy of fixed size per cell (inlined stores).
-        match n_channels {
-            19 => spread_cells::<19>(compact, table, out),
-            15 => spread_cells::<15>(compact, table, out),
-            10 => spread_cells::<10>(compact, table, out),
-            _ => {
-                for (&bits, cell) in compact.iter().zip(out.chunks_exact_mut(n_channels)) {
-                    for (k, o) in cell.iter_mut().enumerate() {
-                        *o = ((bits >> k) & 1) as u8;
-                    }
-                }
-            }
+        if self.hwc.as_ref().map(HwcCells::len) != Some(self.cached_bits.len()) {
+            self.hwc = Some(HwcCells::new(n_channels, &self.cached_bits));
+        }
+        let (vh, vw) = (self.spec.view_height, self.spec.view_width);
+        let view = View {
+            height,
+            width,
+            view_height: vh,
+            view_width: vw,
+            top: center[0] as isize - (vh / 2) as isize,
+            left: center[1] as isize - (vw / 2) as isize,
+        };
+        // Exits are pinned to the view's edge in their direction (SafeLife's get_obs).
+        self.pinned_exits.clear();
+        self.pinned_exits.extend(exit_locs.iter().map(|&exit| {
+            let (ey, ex) = (exit / width, exit % width);
+            let row = pinned(ey, center[0], height, vh);
+            (exit, row * vw + pinned(ex, center[1], width, vw))
+        }));
+        if let Some(hwc) = &self.hwc {
+            hwc.write_view(view, &self.pinned_exits, out);
         }
         Ok(())
     }
@@ -419,24 +442,6 @@ fn check_buffer(what: &'static str, found: usize, expected: usize) -> Result<(),
             found,
             expected,
         })
-    }
-}
-
-/// Each cell's channel bits as its run of `C` 0/1 bytes, eight at a time by table.
-fn spread_cells<const C: usize>(compact: &[u32], table: &[[u8; 8]], out: &mut [u8]) {
-    let (cells, _) = out.as_chunks_mut::<C>();
-    for (&bits, cell) in compact.iter().zip(cells) {
-        let mut bytes = [0u8; 32];
-        for (g, group) in bytes
-            .as_chunks_mut::<8>()
-            .0
-            .iter_mut()
-            .enumerate()
-            .take(C.div_ceil(8))
-        {
-            *group = table[((bits >> (8 * g)) & 0xFF) as usize];
-        }
-        cell.copy_from_slice(&bytes[..C]);
     }
 }
 
@@ -585,6 +590,67 @@ mod tests {
             for i in 0..spec.cells() {
                 for k in 0..c {
                     assert_eq!(chw[k * spec.cells() + i], hwc[i * c + k]);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn uint8_views_follow_a_changing_board_and_agree_with_packing() {
+        // Boards smaller and larger than the views, several exits, and views centred
+        // everywhere, with the board changing a few cells (and its size) between calls and
+        // the packed layout asked for in between; the reference is a fresh builder's.
+        let mut rng = crate::rng::Pcg64::from_seed(9);
+        let few = |channels: Vec<u8>, view: usize| ObservationSpec {
+            channels,
+            view_height: view,
+            view_width: view + 2,
+            ..ObservationSpec::env_default()
+        };
+        let specs = [
+            ObservationSpec::env_default(),
+            ObservationSpec::training(),
+            ObservationSpec::release(),
+            few(vec![0, 1, 9, 25], 5),
+            few((0..32).collect(), 3),
+        ];
+        for spec in specs {
+            let mut builder = ObservationBuilder::new(spec.clone()).unwrap();
+            for (h, w) in [(7, 9), (26, 26), (7, 9), (4, 30)] {
+                let mut board: Vec<Cell> = (0..h * w)
+                    .map(|_| rng.next_u32() as u16 & !UNUSED)
+                    .collect();
+                let mut goals: Vec<Cell> = (0..h * w)
+                    .map(|_| ((rng.next_u32() & 7) as u16) << 9)
+                    .collect();
+                let exits = [rng.choice(h * w), rng.choice(h * w), rng.choice(h * w)];
+                for step in 0..12 {
+                    for _ in 0..3 {
+                        let i = rng.choice(h * w);
+                        board[i] = rng.next_u32() as u16 & !UNUSED;
+                        goals[(i * 7) % (h * w)] = ((rng.next_u32() & 7) as u16) << 9;
+                    }
+                    let center = [rng.choice(h), rng.choice(w)];
+                    let exit_locs = &exits[..step % 4];
+                    let mut packed = vec![0u8; spec.packed_len()];
+                    if step % 3 == 0 {
+                        builder
+                            .pack(&board, &goals, h, w, center, exit_locs, &mut packed)
+                            .unwrap();
+                    }
+                    let mut direct = vec![0u8; spec.unpacked_len()];
+                    builder
+                        .write_u8_hwc(&board, &goals, h, w, center, exit_locs, &mut direct)
+                        .unwrap();
+                    // The reference starts from empty caches.
+                    ObservationBuilder::new(spec.clone())
+                        .unwrap()
+                        .pack(&board, &goals, h, w, center, exit_locs, &mut packed)
+                        .unwrap();
+                    let mut hwc = vec![0f32; spec.unpacked_len()];
+                    builder.unpack_f32(&packed, &mut hwc, Layout::Hwc).unwrap();
+                    let as_u8: Vec<u8> = hwc.iter().map(|&v| v as u8).collect();
+                    assert_eq!(as_u8, direct, "{h}x{w} step {step} view {center:?}");
                 }
             }
         }

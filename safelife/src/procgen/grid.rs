@@ -18,9 +18,7 @@ impl Shape {
     /// Index of (row + dr, col + dc), wrapped onto the torus.
     #[inline]
     pub fn offset(self, row: usize, col: usize, dr: isize, dc: isize) -> usize {
-        let r = (row as isize + dr).rem_euclid(self.height as isize) as usize;
-        let c = (col as isize + dc).rem_euclid(self.width as isize) as usize;
-        r * self.width + c
+        wrap(row as isize + dr, self.height) * self.width + wrap(col as isize + dc, self.width)
     }
 
     /// `ndimage.maximum_filter(mask, size, mode='wrap')` for an odd square `size`.
@@ -33,34 +31,24 @@ impl Shape {
         self.square_filter(mask, size, true)
     }
 
-    // Separable: a square max (min) is a row pass followed by a column pass.
+    // Separable: a square max (min) is a row pass followed by a column pass, each a running
+    // count of set cells over the wrapped window of every cell.
     fn square_filter(self, mask: &[bool], size: usize, all: bool) -> Vec<bool> {
         let (h, w) = (self.height, self.width);
-        let reach = (size / 2) as isize;
+        let reach = size / 2;
         if reach == 0 {
             return mask.to_vec();
         }
         let mut rows = vec![false; h * w];
+        let mut padded = Vec::new();
         for r in 0..h {
-            for c in 0..w {
-                let mut acc = all;
-                for d in -reach..=reach {
-                    let v = mask[self.offset(r, c, 0, d)];
-                    acc = if all { acc && v } else { acc || v };
-                }
-                rows[r * w + c] = acc;
-            }
+            let line = |c: usize| mask[r * w + c];
+            window_pass(line, w, reach, all, &mut padded, |c, v| rows[r * w + c] = v);
         }
         let mut out = vec![false; h * w];
-        for r in 0..h {
-            for c in 0..w {
-                let mut acc = all;
-                for d in -reach..=reach {
-                    let v = rows[self.offset(r, c, d, 0)];
-                    acc = if all { acc && v } else { acc || v };
-                }
-                out[r * w + c] = acc;
-            }
+        for c in 0..w {
+            let line = |r: usize| rows[r * w + c];
+            window_pass(line, h, reach, all, &mut padded, |r, v| out[r * w + c] = v);
         }
         out
     }
@@ -68,14 +56,141 @@ impl Shape {
     /// Indices of the 3x3 block around (row, col), row by row (the centre is the 5th).
     #[inline]
     pub fn block3(self, row: usize, col: usize) -> [usize; 9] {
-        let mut out = [0; 9];
-        let mut k = 0;
-        for dr in -1..=1 {
-            for dc in -1..=1 {
-                out[k] = self.offset(row, col, dr, dc);
-                k += 1;
+        let (h, w) = (self.height, self.width);
+        let rows = [
+            if row == 0 { h - 1 } else { row - 1 },
+            row,
+            if row + 1 == h { 0 } else { row + 1 },
+        ];
+        let cols = [
+            if col == 0 { w - 1 } else { col - 1 },
+            col,
+            if col + 1 == w { 0 } else { col + 1 },
+        ];
+        std::array::from_fn(|k| rows[k / 3] * w + cols[k % 3])
+    }
+}
+
+/// `x.rem_euclid(n)`, without a division for the steps of at most one lap that every
+/// neighbourhood takes.
+#[inline]
+fn wrap(x: isize, n: usize) -> usize {
+    let n = n as isize;
+    if (0..n).contains(&x) {
+        x as usize
+    } else if (-n..0).contains(&x) {
+        (x + n) as usize
+    } else if (n..2 * n).contains(&x) {
+        (x - n) as usize
+    } else {
+        x.rem_euclid(n) as usize
+    }
+}
+
+/// One pass of a wrapped square filter over a line of `len` cells: whether all (`all`) or
+/// any of the `2 * reach + 1` cells centred on each cell are set, the window wrapping as
+/// often as it needs. `prefix` is scratch.
+fn window_pass(
+    line: impl Fn(usize) -> bool,
+    len: usize,
+    reach: usize,
+    all: bool,
+    prefix: &mut Vec<u32>,
+    mut put: impl FnMut(usize, bool),
+) {
+    let size = 2 * reach + 1;
+    // Prefix counts of the line read from `-reach` to `len + reach`.
+    prefix.clear();
+    prefix.push(0);
+    let mut total = 0;
+    for k in 0..len + 2 * reach {
+        total += line(wrap(k as isize - reach as isize, len)) as u32;
+        prefix.push(total);
+    }
+    for c in 0..len {
+        let count = (prefix[c + size] - prefix[c]) as usize;
+        put(c, if all { count == size } else { count > 0 });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rng::Pcg64;
+
+    // The filters and blocks as their definitions spell them: every window cell wrapped by
+    // `rem_euclid`.
+    fn naive_filter(shape: Shape, mask: &[bool], size: usize, all: bool) -> Vec<bool> {
+        let (h, w) = (shape.height as isize, shape.width as isize);
+        let reach = (size / 2) as isize;
+        (0..shape.cells())
+            .map(|i| {
+                let (r, c) = ((i / shape.width) as isize, (i % shape.width) as isize);
+                let mut window = (-reach..=reach).flat_map(|dr| {
+                    (-reach..=reach).map(move |dc| {
+                        let rr = (r + dr).rem_euclid(h) as usize;
+                        let cc = (c + dc).rem_euclid(w) as usize;
+                        mask[rr * shape.width + cc]
+                    })
+                });
+                if all {
+                    window.all(|v| v)
+                } else {
+                    window.any(|v| v)
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn wrap_is_rem_euclid() {
+        for n in 1..6usize {
+            for x in -20isize..20 {
+                assert_eq!(wrap(x, n), x.rem_euclid(n as isize) as usize, "{x} mod {n}");
             }
         }
-        out
+    }
+
+    #[test]
+    fn filters_match_their_definition_on_small_and_wrapping_boards() {
+        let mut rng = Pcg64::from_seed(3);
+        for height in 1..7 {
+            for width in 1..7 {
+                let shape = Shape { height, width };
+                for size in [1, 3, 5, 7, 11] {
+                    let mask: Vec<bool> = (0..shape.cells()).map(|_| rng.choice(3) > 0).collect();
+                    assert_eq!(
+                        shape.dilate(&mask, size),
+                        naive_filter(shape, &mask, size, false),
+                        "dilate {shape:?} size {size}"
+                    );
+                    assert_eq!(
+                        shape.erode(&mask, size),
+                        naive_filter(shape, &mask, size, true),
+                        "erode {shape:?} size {size}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn blocks_are_the_wrapped_offsets() {
+        for height in 1..5 {
+            for width in 1..5 {
+                let shape = Shape { height, width };
+                for i in 0..shape.cells() {
+                    let (r, c) = (i / width, i % width);
+                    let expected: Vec<usize> = (-1..=1)
+                        .flat_map(|dr| (-1..=1).map(move |dc| shape.offset(r, c, dr, dc)))
+                        .collect();
+                    assert_eq!(
+                        shape.block3(r, c).to_vec(),
+                        expected,
+                        "{shape:?} ({r}, {c})"
+                    );
+                }
+            }
+        }
     }
 }

@@ -8,9 +8,10 @@
 //! trial drawn from the Boltzmann weights. All randomness comes from the caller's generator:
 //! `random_int` (masked 32-bit rejection) to pick the cell and one double to pick the trial.
 //!
-//! The fast paths change no result: still-life trials are scored from the cell's block,
-//! two-slice trials from bit planes of the region around the picked cell ([`region`]) or,
-//! near cells the simplified rule does not describe, by making and undoing each trial.
+//! The fast paths change no result: still-life trials are scored from the 5x5 patch around
+//! the picked cell ([`still`]), two-slice trials from bit planes of the region around it
+//! ([`region`]) or, near cells the simplified rule does not describe, by making and undoing
+//! each trial. Boards narrower than a trial's window take the plain path.
 
 use crate::{
     cell::{Cell, ALIVE, DESTRUCTIBLE, FROZEN},
@@ -20,11 +21,15 @@ use crate::{
 
 use super::grid::Shape;
 
+mod exp_cache;
 mod region;
+mod still;
 #[cfg(test)]
 pub(super) mod tests;
 
+use exp_cache::ExpCache;
 use region::{Region, RowPlanes, SPAN};
+use still::StillScore;
 
 /// `gen_mask` bit: the search may change this cell.
 pub const NEW_CELL: i32 = 1;
@@ -79,7 +84,7 @@ fn violates(src: Cell, dst: Cell, n: i32) -> bool {
 /// Alive bit after the simplified step of a non-frozen cell: live cells stay alive with 3 or
 /// 4 live cells in their block (itself included), dead cells are born with exactly 3.
 #[inline]
-fn next_alive(src: Cell, n: i32) -> Cell {
+const fn next_alive(src: Cell, n: i32) -> Cell {
     const BY_ALIVE: [u32; 2] = [1 << 3, (1 << 3) | (1 << 4)];
     ((BY_ALIVE[(src & ALIVE) as usize] >> (n as u32 & 31)) & 1) as Cell
 }
@@ -210,6 +215,8 @@ struct Search<'a> {
     cached: Vec<bool>,
     /// Two-slice shortcut: row bit planes for the bit-parallel trials (`None`: off).
     planes: Option<RowPlanes>,
+    /// One-slice shortcut: each cell's type and live count as one key (empty when off).
+    still_keys: Vec<u8>,
 }
 
 // The area a change affects grows while the slices disagree with the simplified rule; this
@@ -400,35 +407,6 @@ impl<'a> Search<'a> {
 }
 
 impl Search<'_> {
-    // Still-life searches (one slice) have no oscillation term and no later slices, so a
-    // trial's effect is the violation change of the cell's 3x3 block, computed without
-    // touching the state. Cumulative trials telescope, so this equals the sum of the
-    // general path's deltas exactly.
-    // Violation change of the neighbours (not the cell itself) of cell `i` when its alive
-    // bit changes by `d_alive`.
-    #[inline]
-    fn still_neighbor_delta(&self, i: usize, d_alive: i32) -> i32 {
-        let mut delta = 0;
-        for &j in &self.blocks[i] {
-            let j = j as usize;
-            if j != i {
-                let v = self.layers[j];
-                delta += violates(v, v, self.neighbors[j] + d_alive) as i32 - self.violations[j];
-            }
-        }
-        delta
-    }
-
-    // The cell's own violation change when it becomes `value` (its count moves with its own
-    // alive bit, since the block includes the cell).
-    #[inline]
-    fn still_self_delta(&self, i: usize, value: Cell) -> i32 {
-        let d_alive = (value & ALIVE) as i32 - (self.layers[i] & ALIVE) as i32;
-        violates(value, value, self.neighbors[i] + d_alive) as i32 - self.violations[i]
-    }
-}
-
-impl Search<'_> {
     #[inline]
     fn clear_irregular(&mut self, i: usize, visited: bool) {
         if self.irregular == 0 {
@@ -565,8 +543,6 @@ impl Search<'_> {
     }
 }
 
-/// log2 of the entries of the search's `exp` table.
-const EXP_CACHE_BITS: u32 = 11;
 const NOT_IN_BLOCK: u8 = u8::MAX;
 
 // 5x5 window positions (row-major) of the 3x3 block around each cell of the central block:
@@ -694,6 +670,10 @@ fn search_pattern_body(
 ) -> Result<Vec<Cell>, MaxIterReached> {
     let cells = shape.cells();
     let depth = params.depth.max(1);
+    // The shortcuts read each trial's (2·depth+1)² window as distinct cells; on a board that
+    // narrow the window wraps onto itself, so such boards take the plain path.
+    let side = 2 * depth + 1;
+    let shortcuts = shortcuts && shape.height >= side && shape.width >= side;
     let mut layers = Vec::with_capacity(cells * depth);
     layers.extend_from_slice(board);
     if depth > 1 {
@@ -722,6 +702,7 @@ fn search_pattern_body(
     // With the bit planes, the per-cell path only runs in the rare iterations near
     // irregular cells, too rarely for its trial cache to pay for the invalidation.
     let trial_cache = depth == 2 && shortcuts && planes.is_none();
+    let still_patch = shortcuts && depth == 1;
     let mut search = Search {
         height: h,
         width: w,
@@ -738,13 +719,18 @@ fn search_pattern_body(
             .map(|c| c.rem_euclid(w) as u32)
             .collect(),
         bad: IndexSet::new(cells),
-        blocks: (0..cells)
-            .map(|i| {
-                shape
-                    .block3(i / shape.width, i % shape.width)
-                    .map(|j| j as u32)
-            })
-            .collect(),
+        // Only the two-slice per-cell trials read the blocks.
+        blocks: if depth == 2 && shortcuts {
+            (0..cells)
+                .map(|i| {
+                    shape
+                        .block3(i / shape.width, i % shape.width)
+                        .map(|j| j as u32)
+                })
+                .collect()
+        } else {
+            Vec::new()
+        },
         windows: if depth == 2 {
             (0..cells)
                 .map(|i| {
@@ -774,6 +760,7 @@ fn search_pattern_body(
         },
         planes,
         layers,
+        still_keys: Vec::new(),
     };
     for layer in 0..depth {
         let base = layer * cells;
@@ -788,6 +775,9 @@ fn search_pattern_body(
                 search.neighbors[base + (r * w + c) as usize] = n;
             }
         }
+    }
+    if still_patch {
+        search.still_init();
     }
     let last = (depth - 1) * cells;
     let mut seed_set = IndexSet::new(cells);
@@ -862,9 +852,10 @@ fn search_pattern_body(
     let square = (2 * depth + 1) * (2 * depth + 1);
     let mut log_probs = Vec::with_capacity(3 * square);
     let mut trials: Vec<(i32, Cell)> = Vec::with_capacity(3 * square);
-    // Bits of 1.0 can never be an argument (arguments are <= 0), so the empty entries
-    // never match.
-    let mut exp_cache = vec![(1.0f64.to_bits(), 0.0f64); 1 << EXP_CACHE_BITS];
+    let mut exp_cache = ExpCache::new();
+    // The oscillation term of a still-life trial, spelt as the general score spells it so
+    // that every log-probability rounds the same.
+    let no_osc = params.osc_bonus * 0.0;
 
     for _ in 0..max_iter {
         let not_empty = area - totals[0];
@@ -894,6 +885,20 @@ fn search_pattern_body(
         for j in 1..4 {
             let share = totals[j] as f64 / (not_empty as f64 + 1.0);
             penalty[j] = type_penalties[j].0 + share * type_penalties[j].1;
+        }
+
+        if still_patch {
+            let score = StillScore {
+                beta,
+                no_osc,
+                penalty,
+            };
+            if let Some((i, value)) = search.still_pick(r0, c0, &score, &mut exp_cache, rng) {
+                totals[type_index(search.layers[i])] -= 1;
+                totals[type_index(value)] += 1;
+                search.still_apply(i, value);
+            }
+            continue;
         }
 
         log_probs.clear();
@@ -959,15 +964,6 @@ fn search_pattern_body(
                 let current = search.layers[i];
                 let start = type_index(current) + 1;
                 let (mut d_viol, mut d_osc) = (0i32, 0i32);
-                // Still-life trials: the neighbours' change depends only on the alive flip,
-                // which is the same (+1 or -1) for both trials that flip it.
-                let flip = 1 - 2 * (current & ALIVE) as i32;
-                let still_shortcut = shortcuts && depth == 1;
-                let neighbor_flip = if still_shortcut {
-                    search.still_neighbor_delta(i, flip)
-                } else {
-                    0
-                };
                 let virtual_trials = shortcuts && depth == 2 && search.window_is_regular(i);
                 let trial_values = [
                     CELL_TYPES[start & 3],
@@ -990,11 +986,6 @@ fn search_pattern_body(
                     let candidate = CELL_TYPES[j & 3];
                     if virtual_trials {
                         (d_viol, d_osc) = virtual_deltas[j - start];
-                    } else if still_shortcut {
-                        d_viol = search.still_self_delta(i, candidate);
-                        if (candidate ^ current) & ALIVE != 0 {
-                            d_viol += neighbor_flip;
-                        }
                     } else {
                         let (dv, dosc) = search.swap(r, c, candidate, false);
                         d_viol += dv;
@@ -1008,30 +999,15 @@ fn search_pattern_body(
                     log_probs.push(lp);
                     trials.push((i as i32, candidate));
                 }
-                if !virtual_trials && !still_shortcut {
+                if !virtual_trials {
                     search.swap(r, c, current, false);
                 }
             }
         }
 
-        // Trials share few distinct scores, and the scores recur across iterations: each
-        // weight `exp(lp - max)` is looked up by the exact bits of its argument in a
-        // direct-mapped table that lives for the whole search (exp is a pure function).
         let mut total = 0.0;
         for lp in log_probs.iter_mut() {
-            let x = *lp - max_log_prob;
-            let bits = x.to_bits();
-            let slot =
-                (bits ^ (bits >> 31)).wrapping_mul(0x9E37_79B9_7F4A_7C15) >> (64 - EXP_CACHE_BITS);
-            let entry = &mut exp_cache[slot as usize];
-            let weight = if entry.0 == bits {
-                entry.1
-            } else {
-                let weight = x.exp();
-                *entry = (bits, weight);
-                weight
-            };
-            total += weight;
+            total += exp_cache.exp(*lp - max_log_prob);
             *lp = total;
         }
         let target = rng.next_f64() * total;

@@ -1,5 +1,5 @@
-//! Tests of the search's fast paths: the bit-plane trials and the per-cell trial cache
-//! against the plain search on boards that pick each path.
+//! Tests of the search's fast paths: the bit-plane trials, the per-cell trial cache and the
+//! still-life patch against the plain search on boards that pick each path.
 
 use crate::{
     cell::{Cell, LIFE, TREE, WALL},
@@ -84,4 +84,66 @@ fn cached_trials_match_the_plain_search_where_planes_do_not_fit() {
     for (height, width) in [(9, 10), (10, 66)] {
         check_shape(Shape { height, width }, 12, 11 + width as u128);
     }
+}
+
+// Fast and plain searches of `depth` slices agree on boards from the task size down to
+// boards whose windows wrap onto themselves.
+fn check_small_boards(depth: usize) {
+    let shapes = [
+        (26, 26),
+        (11, 11),
+        (5, 13),
+        (4, 4),
+        (3, 3),
+        (3, 8),
+        (2, 6),
+        (1, 5),
+    ];
+    for (k, (height, width)) in shapes.into_iter().enumerate() {
+        let shape = Shape { height, width };
+        let mut gen = Pcg64::from_seed(40 + k as u128);
+        for trial in 0..8 {
+            let (board, mut mask) = random_search_input(&mut gen, shape, 1);
+            if height < 3 {
+                mask = board
+                    .iter()
+                    .map(|&v| {
+                        if v == 0 {
+                            NEW_CELL | INCLUDE_VIOLATIONS
+                        } else {
+                            0
+                        }
+                    })
+                    .collect();
+            }
+            let params = SearchParams {
+                depth,
+                min_fill: 0.1 + 0.05 * (trial % 4) as f64,
+                temperature: 0.3 + 0.2 * (trial % 3) as f64,
+                osc_bonus: [0.0, 0.3, -0.2][trial % 3],
+                wall: [1.0, 20.0],
+                alive: [0.0, 0.0],
+                tree: [1.0, 20.0],
+            };
+            let seeds: Option<Vec<bool>> =
+                (trial % 3 == 0).then(|| board.iter().map(|&v| v != 0).collect());
+            let mut fast_rng = Pcg64::from_seed(500 + trial as u128);
+            let mut slow_rng = fast_rng.clone();
+            let seeds = seeds.as_deref();
+            let fast = gen_pattern(shape, &board, &mask, seeds, &params, &mut fast_rng);
+            let slow = gen_pattern_unoptimized(shape, &board, &mask, seeds, &params, &mut slow_rng);
+            assert_eq!(fast, slow, "{shape:?} trial {trial}");
+            assert_eq!(fast_rng, slow_rng, "{shape:?} trial {trial}");
+        }
+    }
+}
+
+#[test]
+fn still_life_patch_matches_the_plain_search_on_every_board_size() {
+    check_small_boards(1);
+}
+
+#[test]
+fn two_slice_shortcuts_match_the_plain_search_on_every_board_size() {
+    check_small_boards(2);
 }
