@@ -35,3 +35,22 @@ impl ExpCache {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::ExpCache;
+
+    #[test]
+    fn hits_and_collisions_return_exp_exactly() {
+        let mut cache = ExpCache::new();
+        // Far more arguments than slots, each asked twice, so slots are shared and replaced.
+        let args: Vec<f64> = (0..5000).map(|k| -(k as f64) * 0.013).collect();
+        for _ in 0..2 {
+            for &x in &args {
+                assert_eq!(cache.exp(x).to_bits(), x.exp().to_bits(), "exp({x})");
+            }
+        }
+        assert_eq!(cache.exp(-0.0), 1.0);
+        assert_eq!(cache.exp(f64::NEG_INFINITY), 0.0);
+    }
+}
