@@ -40,15 +40,15 @@ impl Shape {
             return mask.to_vec();
         }
         let mut rows = vec![false; h * w];
-        let mut padded = Vec::new();
+        let mut prefix = Vec::new();
         for r in 0..h {
             let line = |c: usize| mask[r * w + c];
-            window_pass(line, w, reach, all, &mut padded, |c, v| rows[r * w + c] = v);
+            window_pass(line, w, reach, all, &mut prefix, |c, v| rows[r * w + c] = v);
         }
         let mut out = vec![false; h * w];
         for c in 0..w {
             let line = |r: usize| rows[r * w + c];
-            window_pass(line, h, reach, all, &mut padded, |r, v| out[r * w + c] = v);
+            window_pass(line, h, reach, all, &mut prefix, |r, v| out[r * w + c] = v);
         }
         out
     }
