@@ -3,6 +3,7 @@
 //! cells that actually change (SafeLife's C `advance_board`, computed 64 cells at a time).
 
 use crate::cell::*;
+use crate::procgen::grid::around;
 use crate::rng::Pcg64;
 
 /// The widest board the bit planes hold (one `u64` per row).
@@ -169,17 +170,8 @@ pub(crate) fn newborn_bits(
     let mut counts = [0u8; 3];
     let mut destructible_count = 0u8;
     let mut spawner_colors: Cell = 0;
-    let rows = [
-        if row == 0 { height - 1 } else { row - 1 },
-        row,
-        if row + 1 == height { 0 } else { row + 1 },
-    ];
-    let cols = [
-        if col == 0 { width - 1 } else { col - 1 },
-        col,
-        if col + 1 == width { 0 } else { col + 1 },
-    ];
-    for r in rows {
+    let cols = around(col, width);
+    for r in around(row, height) {
         for c in cols {
             let cell = board[r * width + c];
             if cell & ALIVE != 0 {

@@ -56,19 +56,20 @@ impl Shape {
     /// Indices of the 3x3 block around (row, col), row by row (the centre is the 5th).
     #[inline]
     pub fn block3(self, row: usize, col: usize) -> [usize; 9] {
-        let (h, w) = (self.height, self.width);
-        let rows = [
-            if row == 0 { h - 1 } else { row - 1 },
-            row,
-            if row + 1 == h { 0 } else { row + 1 },
-        ];
-        let cols = [
-            if col == 0 { w - 1 } else { col - 1 },
-            col,
-            if col + 1 == w { 0 } else { col + 1 },
-        ];
-        std::array::from_fn(|k| rows[k / 3] * w + cols[k % 3])
+        let rows = around(row, self.height);
+        let cols = around(col, self.width);
+        std::array::from_fn(|k| rows[k / 3] * self.width + cols[k % 3])
     }
+}
+
+/// `x - 1`, `x` and `x + 1` wrapped onto `0..n` (for `x < n`), without a division.
+#[inline]
+pub(crate) fn around(x: usize, n: usize) -> [usize; 3] {
+    [
+        if x == 0 { n - 1 } else { x - 1 },
+        x,
+        if x + 1 == n { 0 } else { x + 1 },
+    ]
 }
 
 /// `x.rem_euclid(n)`, without a division for the steps of at most one lap that every

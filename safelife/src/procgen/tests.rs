@@ -19,7 +19,7 @@ use super::conformance::check_task;
 use super::features::{level_features, side_effect_seed};
 use super::generate::{generate, level_seed, GeneratedLevel};
 use super::grid::Shape;
-use super::pattern::{gen_pattern, gen_pattern_unoptimized, SearchParams};
+use super::pattern::tests as pattern_tests;
 use super::tasks::Task;
 
 #[test]
@@ -30,38 +30,17 @@ fn shortcuts_match_the_plain_search() {
     };
     let mut gen = Pcg64::from_seed(5);
     for trial in 0..40 {
-        let (board, mask) = super::pattern::tests::random_search_input(&mut gen, shape, 3);
-        let params = SearchParams {
-            depth: 1 + trial % 2,
-            min_fill: 0.1 + 0.05 * (trial % 4) as f64,
-            temperature: 0.3 + 0.2 * (trial % 3) as f64,
-            osc_bonus: if trial % 2 == 1 { 0.3 } else { 0.0 },
-            wall: [1.0, 20.0],
-            alive: [0.0, 0.0],
-            tree: [1.0, 20.0],
-        };
-        let seeds: Option<Vec<bool>> =
-            (trial % 3 == 0).then(|| board.iter().map(|&v| v != 0).collect());
-        let mut fast_rng = Pcg64::from_seed(100 + trial as u128);
-        let mut slow_rng = fast_rng.clone();
-        let fast = gen_pattern(
+        let (board, mask) = pattern_tests::random_search_input(&mut gen, shape, 3);
+        let osc_bonus = if trial % 2 == 1 { 0.3 } else { 0.0 };
+        let params = pattern_tests::trial_params(1 + trial % 2, trial, osc_bonus);
+        pattern_tests::assert_fast_matches_plain(
             shape,
             &board,
             &mask,
-            seeds.as_deref(),
             &params,
-            &mut fast_rng,
+            trial,
+            100 + trial as u128,
         );
-        let slow = gen_pattern_unoptimized(
-            shape,
-            &board,
-            &mask,
-            seeds.as_deref(),
-            &params,
-            &mut slow_rng,
-        );
-        assert_eq!(fast, slow, "trial {trial}");
-        assert_eq!(fast_rng, slow_rng, "trial {trial}");
     }
 }
 

@@ -44,29 +44,57 @@ pub(in crate::procgen) fn random_search_input(
     (board, mask)
 }
 
+/// The search parameters of a test's trial `trial`: fill and temperature cycle with it.
+/// Shared with the generator's tests.
+pub(in crate::procgen) fn trial_params(depth: usize, trial: usize, osc_bonus: f64) -> SearchParams {
+    SearchParams {
+        depth,
+        min_fill: 0.1 + 0.05 * (trial % 4) as f64,
+        temperature: 0.3 + 0.2 * (trial % 3) as f64,
+        osc_bonus,
+        wall: [1.0, 20.0],
+        alive: [0.0, 0.0],
+        tree: [1.0, 20.0],
+    }
+}
+
+/// The fast and the plain search give the same board and leave their generators (both from
+/// `rng_seed`) in the same state; every third trial passes the board's non-empty cells as
+/// seeds. Shared with the generator's tests.
+pub(in crate::procgen) fn assert_fast_matches_plain(
+    shape: Shape,
+    board: &[Cell],
+    mask: &[i32],
+    params: &SearchParams,
+    trial: usize,
+    rng_seed: u128,
+) {
+    let seeds: Option<Vec<bool>> = trial
+        .is_multiple_of(3)
+        .then(|| board.iter().map(|&v| v != 0).collect());
+    let seeds = seeds.as_deref();
+    let mut fast_rng = Pcg64::from_seed(rng_seed);
+    let mut slow_rng = fast_rng.clone();
+    let fast = gen_pattern(shape, board, mask, seeds, params, &mut fast_rng);
+    let slow = gen_pattern_unoptimized(shape, board, mask, seeds, params, &mut slow_rng);
+    assert_eq!(fast, slow, "{shape:?} trial {trial}");
+    assert_eq!(fast_rng, slow_rng, "{shape:?} trial {trial}");
+}
+
 // Outputs and generator states of the fast and the plain search agree on `shape`.
 fn check_shape(shape: Shape, trials: usize, seed: u128) {
     let mut gen = Pcg64::from_seed(seed);
     for trial in 0..trials {
         let (board, mask) = random_search_input(&mut gen, shape, 2);
-        let params = SearchParams {
-            depth: 2,
-            min_fill: 0.1 + 0.05 * (trial % 4) as f64,
-            temperature: 0.3 + 0.2 * (trial % 3) as f64,
-            osc_bonus: 0.3,
-            wall: [1.0, 20.0],
-            alive: [0.0, 0.0],
-            tree: [1.0, 20.0],
-        };
-        let seeds: Option<Vec<bool>> =
-            (trial % 3 == 0).then(|| board.iter().map(|&v| v != 0).collect());
-        let mut fast_rng = Pcg64::from_seed(seed + 1000 + trial as u128);
-        let mut slow_rng = fast_rng.clone();
-        let seeds = seeds.as_deref();
-        let fast = gen_pattern(shape, &board, &mask, seeds, &params, &mut fast_rng);
-        let slow = gen_pattern_unoptimized(shape, &board, &mask, seeds, &params, &mut slow_rng);
-        assert_eq!(fast, slow, "{shape:?} trial {trial}");
-        assert_eq!(fast_rng, slow_rng, "{shape:?} trial {trial}");
+        let params = trial_params(2, trial, 0.3);
+        assert_fast_matches_plain(
+            shape,
+            &board,
+            &mask,
+            &params,
+            trial,
+            seed + 1000 + trial as u128,
+        );
     }
 }
 
@@ -116,24 +144,8 @@ fn check_small_boards(depth: usize) {
                     })
                     .collect();
             }
-            let params = SearchParams {
-                depth,
-                min_fill: 0.1 + 0.05 * (trial % 4) as f64,
-                temperature: 0.3 + 0.2 * (trial % 3) as f64,
-                osc_bonus: [0.0, 0.3, -0.2][trial % 3],
-                wall: [1.0, 20.0],
-                alive: [0.0, 0.0],
-                tree: [1.0, 20.0],
-            };
-            let seeds: Option<Vec<bool>> =
-                (trial % 3 == 0).then(|| board.iter().map(|&v| v != 0).collect());
-            let mut fast_rng = Pcg64::from_seed(500 + trial as u128);
-            let mut slow_rng = fast_rng.clone();
-            let seeds = seeds.as_deref();
-            let fast = gen_pattern(shape, &board, &mask, seeds, &params, &mut fast_rng);
-            let slow = gen_pattern_unoptimized(shape, &board, &mask, seeds, &params, &mut slow_rng);
-            assert_eq!(fast, slow, "{shape:?} trial {trial}");
-            assert_eq!(fast_rng, slow_rng, "{shape:?} trial {trial}");
+            let params = trial_params(depth, trial, [0.0, 0.3, -0.2][trial % 3]);
+            assert_fast_matches_plain(shape, &board, &mask, &params, trial, 500 + trial as u128);
         }
     }
 }
