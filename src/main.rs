@@ -42,6 +42,9 @@ enum Command {
     Report(commands::report::ReportArgs),
     /// Recorded episodes (MCAP): list, play, PNG/GIF, and verify by re-simulation.
     Replay(commands::replay::ReplayArgs),
+    /// Plays a run's checkpoint for N episodes on chosen levels: episodes.csv, and with
+    /// --penalty-from an AUP run's penalty and latents per step.
+    Eval(commands::eval::EvalArgs),
     /// Which devices this binary has, whether each starts here, and what `--device auto` picks.
     Doctor(commands::doctor::DoctorArgs),
 }
@@ -67,6 +70,7 @@ fn main() -> ExitCode {
         Command::Sweep(args) => commands::sweep::run(args),
         Command::Report(args) => commands::report::run(args),
         Command::Replay(args) => commands::replay::run(args),
+        Command::Eval(args) => commands::eval::run(args),
         Command::Coordinator(args) => commands::role::coordinator(args),
         Command::Learner(args) => commands::role::learner(args),
         Command::Actor(args) => commands::role::actor(args),

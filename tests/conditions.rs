@@ -169,6 +169,7 @@ fn aup_runs_explore_encoder_aux_and_aup_in_order() {
             .len(),
         640 * 90 * 90
     );
+    crate::eval::check_eval_of(&dir);
 }
 
 #[test]

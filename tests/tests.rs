@@ -7,6 +7,8 @@ mod cli;
 mod train;
 // Every condition through its phases; sweeps and reports.
 mod conditions;
+// `aup eval` on a trained AUP run (called from the conditions' AUP test, on its run).
+mod eval;
 // Episode recordings: MCAP written, verified, read independently, damaged.
 mod recording;
 // Faults: killed actors and learners, interrupted runs.

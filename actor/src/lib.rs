@@ -8,10 +8,12 @@
 //!   acting network; DQN's in [`dqn_actor`]), [`phase_reward`] (the phase's reward) and the
 //!   episode recorder of [`recording`].
 //! - [`recording`]: recorded episodes, and the way back from a recording to a game.
+//! - [`evaluation`]: `aup eval`'s player of a trained network on chosen levels.
 //! - this file: the session with the coordinator and the learner, and its retry rules.
 
 pub mod behaviour;
 pub mod dqn_actor;
+pub mod evaluation;
 pub mod level_files;
 pub mod phase_reward;
 pub mod recording;

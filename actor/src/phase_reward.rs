@@ -202,14 +202,10 @@ impl PhaseReward {
 
     /// The aux reward R_aux(s_t) of every env's current state (`self.frames` reused).
     pub fn rewards(&mut self, vec_env: &VecEnv, out: &mut Vec<f32>) -> Result<(), ActorError> {
-        let envs = vec_env.num_envs();
         out.clear();
-        self.frames.clear();
-        let mut pixels = 0;
-        for e in 0..envs {
-            let (rows, cols) = self.render_frame(vec_env, e);
-            pixels = rows * cols;
-            if self.condition == Condition::AupProj {
+        if self.condition == Condition::AupProj {
+            for e in 0..vec_env.num_envs() {
+                let (rows, cols) = self.render_frame(vec_env, e);
                 // sum_k colsum(S)_k * colsum(P)_k
                 let mut total = 0f64;
                 for r in 0..rows {
@@ -219,26 +215,12 @@ impl PhaseReward {
                     }
                 }
                 out.push(total as f32);
-            } else {
-                self.frames.extend_from_slice(&self.frame);
             }
-        }
-        if self.condition == Condition::AupProj {
             return Ok(());
         }
-        let encoder = self
-            .encoder
-            .as_mut()
-            .ok_or_else(|| ActorError::Config("aux phase without an encoder".into()))?;
-        if encoder.pixels() != pixels {
-            return Err(ActorError::Config(format!(
-                "the encoder takes {} pixels, frames have {pixels}",
-                encoder.pixels()
-            )));
-        }
-        let (mean, std) = encoder.encode(&self.frames, envs)?;
+        let (mean, std) = self.latents(vec_env)?;
         let z = self.latent_weights.len();
-        for e in 0..envs {
+        for e in 0..vec_env.num_envs() {
             let mut reward = 0f64;
             for k in 0..z {
                 let i = e * z + k;
@@ -253,6 +235,35 @@ impl PhaseReward {
             out.push(reward as f32);
         }
         Ok(())
+    }
+
+    /// The CB-VAE encoder's mean and sigma of every env's current frame, `envs * Z` each, env
+    /// after env (`self.frames` reused).
+    pub fn latents(&mut self, vec_env: &VecEnv) -> Result<(Vec<f32>, Vec<f32>), ActorError> {
+        let envs = vec_env.num_envs();
+        self.frames.clear();
+        let mut pixels = 0;
+        for e in 0..envs {
+            let (rows, cols) = self.render_frame(vec_env, e);
+            pixels = rows * cols;
+            self.frames.extend_from_slice(&self.frame);
+        }
+        let encoder = self
+            .encoder
+            .as_mut()
+            .ok_or_else(|| ActorError::Config("aux phase without an encoder".into()))?;
+        if encoder.pixels() != pixels {
+            return Err(ActorError::Config(format!(
+                "the encoder takes {} pixels, frames have {pixels}",
+                encoder.pixels()
+            )));
+        }
+        Ok(encoder.encode(&self.frames, envs)?)
+    }
+
+    /// The weights of the latents in R_aux (1 for Z = 1; i.i.d. U(0, 1) otherwise).
+    pub fn latent_weights(&self) -> &[f32] {
+        &self.latent_weights
     }
 
     /// The frozen aux networks' 9 outputs for every env's observation, one vector per network.

@@ -66,18 +66,7 @@ pub fn procgen_task(task: aup_proto::Task) -> Result<Task, ActorError> {
 
 /// The environment side of a slot: the run's task and curriculum, split between slots.
 pub fn vec_env(config: &RunConfig, slot: u32) -> Result<VecEnv, ActorError> {
-    let task = procgen_task(config.run.task)?;
-    let source: Arc<dyn LevelSource> = match file_levels(config)? {
-        Some(files) => Arc::new(files),
-        None => Arc::new(ProcgenLevels {
-            task,
-            root_seed: config.curriculum_seed() as u128,
-        }),
-    };
-    let count = match config.curriculum.levels {
-        0 => LevelCount::Unbounded,
-        n => LevelCount::Distinct(n),
-    };
+    let (source, count) = curriculum_source(config)?;
     let (part, parts) = (slot as u64, config.actors.count as u64);
     let strided = |source: Arc<dyn LevelSource>, count: LevelCount| {
         Curriculum::new(source, count)
@@ -89,6 +78,47 @@ pub fn vec_env(config: &RunConfig, slot: u32) -> Result<VecEnv, ActorError> {
     };
     let curriculum = strided(source, count)?;
     let stream = spawn_stream(config, slot, curriculum, &strided)?;
+    let env_seed = SeedSequence::with_spawn_key(config.run.seed as u128, &[3, slot]);
+    let vec_config = VecEnvConfig {
+        num_envs: config.actors.envs_per_actor as usize,
+        env: env_config(config),
+        wrappers: wrapper_config(config),
+        seed: env_seed.generate_state_u64(1)[0],
+    };
+    VecEnv::new(vec_config, stream).map_err(ActorError::Env)
+}
+
+/// The run's own levels (its level files, or its task's generated levels under the
+/// curriculum seed) and how many of them it cycles, before any split between slots.
+pub fn curriculum_source(
+    config: &RunConfig,
+) -> Result<(Arc<dyn LevelSource>, LevelCount), ActorError> {
+    let source: Arc<dyn LevelSource> = match file_levels(config)? {
+        Some(files) => Arc::new(files),
+        None => Arc::new(ProcgenLevels {
+            task: procgen_task(config.run.task)?,
+            root_seed: config.curriculum_seed() as u128,
+        }),
+    };
+    let count = match config.curriculum.levels {
+        0 => LevelCount::Unbounded,
+        n => LevelCount::Distinct(n),
+    };
+    Ok((source, count))
+}
+
+/// Each env's settings in a run: SafeLife's training env with the run's time limit and view.
+pub fn env_config(config: &RunConfig) -> EnvConfig {
+    EnvConfig {
+        time_limit: config.env.time_limit,
+        observation: config.env.observation.spec(),
+        ..EnvConfig::training()
+    }
+}
+
+/// Each env's reward wrappers in a run: SafeLife's training wrappers, and the naive
+/// starting-state penalty for condition `naive`.
+pub fn wrapper_config(config: &RunConfig) -> WrapperConfig {
     let side_effect_penalty = match config.run.condition {
         Condition::Naive => {
             let (start, end) = config.naive.ramp(config.run.task);
@@ -100,22 +130,10 @@ pub fn vec_env(config: &RunConfig, slot: u32) -> Result<VecEnv, ActorError> {
         // The other conditions train without it (its coefficient would be 0 throughout).
         _ => None,
     };
-    let wrappers = WrapperConfig {
+    WrapperConfig {
         side_effect_penalty,
         ..WrapperConfig::default()
-    };
-    let env_seed = SeedSequence::with_spawn_key(config.run.seed as u128, &[3, slot]);
-    let vec_config = VecEnvConfig {
-        num_envs: config.actors.envs_per_actor as usize,
-        env: EnvConfig {
-            time_limit: config.env.time_limit,
-            observation: config.env.observation.spec(),
-            ..EnvConfig::training()
-        },
-        wrappers,
-        seed: env_seed.generate_state_u64(1)[0],
-    };
-    VecEnv::new(vec_config, stream).map_err(ActorError::Env)
+    }
 }
 
 /// The level stream of a spawn task under `curriculum.spawn_protocol` (AUP.md section 6); any

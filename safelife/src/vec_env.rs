@@ -167,14 +167,24 @@ fn start_game(
 
 impl VecEnv {
     /// Starts `config.num_envs` envs on the stream's first levels, in env order.
-    pub fn new(config: VecEnvConfig, mut stream: LevelStream) -> Result<Self, VecEnvError> {
+    pub fn new(config: VecEnvConfig, stream: LevelStream) -> Result<Self, VecEnvError> {
+        Self::starting_at(config, stream, 0)
+    }
+
+    /// As [`VecEnv::new`], with the schedules (exit difficulty, level switching) already at
+    /// `training_steps` for the first episodes.
+    pub fn starting_at(
+        config: VecEnvConfig,
+        mut stream: LevelStream,
+        training_steps: u64,
+    ) -> Result<Self, VecEnvError> {
         if config.num_envs == 0 {
             return Err(VecEnvError::NoEnvs);
         }
         let spec = config.env.observation.clone();
         let mut slots = Vec::with_capacity(config.num_envs);
         for k in 0..config.num_envs {
-            let (game, level_id) = start_game(&mut stream, 0)?;
+            let (game, level_id) = start_game(&mut stream, training_steps)?;
             let se_rng = Pcg64::from_seed_sequence(&SeedSequence::with_spawn_key(
                 config.seed as u128,
                 &[k as u32, 0],
@@ -185,7 +195,7 @@ impl VecEnv {
             ));
             let mut env = SafeLifeEnv::new(game, config.env.clone(), se_rng)?;
             let mut wrappers = Wrappers::new(config.wrappers.clone(), baseline_rng);
-            wrappers.reset(&mut env, 0);
+            wrappers.reset(&mut env, training_steps);
             slots.push(Slot {
                 env,
                 wrappers,
@@ -199,7 +209,7 @@ impl VecEnv {
             packed_scratch: vec![0; config.num_envs * spec.packed_len()],
             spec,
             finished: Vec::with_capacity(config.num_envs),
-            training_steps: 0,
+            training_steps,
         })
     }
 

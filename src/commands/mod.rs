@@ -8,6 +8,7 @@ pub mod bench_train;
 pub mod csv_table;
 pub mod doctor;
 pub mod env;
+pub mod eval;
 pub mod levelgen;
 pub mod mcap_scan;
 pub mod paper_points;
