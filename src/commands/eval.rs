@@ -614,7 +614,7 @@ pub fn run(args: EvalArgs) -> Result<ExitCode> {
             episodes.push(e);
             match &bar {
                 Some(bar) => bar.inc(1),
-                None if episodes.len() as u64 % every == 0 => {
+                None if (episodes.len() as u64).is_multiple_of(every) => {
                     tracing::info!(episodes = episodes.len(), of = args.episodes, "evaluating")
                 }
                 None => {}
