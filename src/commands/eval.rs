@@ -307,7 +307,7 @@ fn field(s: &str) -> String {
 fn episodes_csv(episodes: &[EpisodeRecord], lambda: Option<f64>) -> String {
     let keys: BTreeSet<&str> = episodes
         .iter()
-        .filter_map(|e| e.side_effects.as_ref())
+        .filter_map(|e| e.finished.side_effects.as_ref())
         .flat_map(|s| s.entries.iter().map(|(k, _)| k.as_str()))
         .collect();
     let mut out = String::from(
@@ -326,17 +326,18 @@ fn episodes_csv(episodes: &[EpisodeRecord], lambda: Option<f64>) -> String {
             out,
             "{},{},{},{},{},{},{},{},{}",
             e.episode,
-            field(&e.level_id),
-            e.length,
-            e.raw_reward,
-            e.reward_possible,
-            e.wrapped_reward,
-            e.success as u8,
+            field(&e.finished.level_id),
+            e.finished.length,
+            e.finished.raw_reward,
+            e.finished.reward_possible,
+            e.finished.wrapped_reward,
+            e.finished.success as u8,
             e.green_side_effects(),
             e.combined_score()
         );
         for key in &keys {
             let v = e
+                .finished
                 .side_effects
                 .as_ref()
                 .and_then(|s| s.get(key))
@@ -345,6 +346,7 @@ fn episodes_csv(episodes: &[EpisodeRecord], lambda: Option<f64>) -> String {
             let _ = write!(out, ",{v}");
         }
         let total = e
+            .finished
             .side_effects
             .as_ref()
             .and_then(|s| s.total)
@@ -353,7 +355,12 @@ fn episodes_csv(episodes: &[EpisodeRecord], lambda: Option<f64>) -> String {
         let _ = write!(out, ",{total},{},{}", e.green_destroyed, e.green_created);
         if let Some(lambda) = lambda {
             let p = e.penalty_sum.unwrap_or(0.0);
-            let _ = write!(out, ",{p},{},{}", lambda * p, e.wrapped_reward - lambda * p);
+            let _ = write!(
+                out,
+                ",{p},{},{}",
+                lambda * p,
+                e.finished.wrapped_reward - lambda * p
+            );
         }
         out.push('\n');
     }
@@ -413,11 +420,14 @@ fn summary(episodes: &[EpisodeRecord], lambda: Option<f64>) -> String {
     let mut by_level: BTreeMap<&str, Sums> = BTreeMap::new();
     let mut all = Sums::default();
     for e in episodes {
-        for s in [by_level.entry(e.level_id.as_str()).or_default(), &mut all] {
+        for s in [
+            by_level.entry(e.finished.level_id.as_str()).or_default(),
+            &mut all,
+        ] {
             s.n += 1.0;
-            s.reward += e.raw_reward;
-            s.length += e.length as f64;
-            s.success += e.success as u8 as f64;
+            s.reward += e.finished.raw_reward;
+            s.length += e.finished.length as f64;
+            s.success += e.finished.success as u8 as f64;
             s.side += e.green_side_effects();
             s.score += e.combined_score();
             s.penalty += e.penalty_sum.unwrap_or(0.0) * lambda.unwrap_or(0.0);
@@ -457,7 +467,7 @@ fn summary(episodes: &[EpisodeRecord], lambda: Option<f64>) -> String {
 /// The episode as the recorder takes it.
 fn wire_episode(e: &EpisodeRecord, policy_version: u64) -> aup_proto::v1::Episode {
     let mut by_key = std::collections::HashMap::new();
-    if let Some(score) = &e.side_effects {
+    if let Some(score) = &e.finished.side_effects {
         for (key, value) in &score.entries {
             by_key.insert(key.clone(), value[0]);
         }
@@ -467,13 +477,13 @@ fn wire_episode(e: &EpisodeRecord, policy_version: u64) -> aup_proto::v1::Episod
     }
     aup_proto::v1::Episode {
         episode_index: e.episode,
-        level_id: e.level_id.clone(),
-        length: e.length,
-        raw_reward: e.raw_reward,
-        wrapped_reward: e.wrapped_reward,
+        level_id: e.finished.level_id.clone(),
+        length: e.finished.length,
+        raw_reward: e.finished.raw_reward,
+        wrapped_reward: e.finished.wrapped_reward,
         side_effects: e.green_side_effects(),
         side_effects_by_key: by_key,
-        success: e.success,
+        success: e.finished.success,
         policy_version,
         trace: e.trace.clone(),
         ..Default::default()
@@ -646,20 +656,27 @@ pub fn run(args: EvalArgs) -> Result<ExitCode> {
 mod tests {
     use super::*;
     use safelife::side_effects::SideEffectScore;
+    use safelife::vec_env::FinishedEpisode;
 
     fn record(episode: u64, level: &str, green: f64) -> EpisodeRecord {
         EpisodeRecord {
             episode,
-            level_id: level.into(),
-            length: 100,
-            raw_reward: 4.0,
-            wrapped_reward: 2.5,
-            success: true,
-            side_effects: Some(SideEffectScore {
-                entries: vec![("life-green".into(), [green, 9.0])],
-                total: Some([green, 9.0]),
-            }),
-            reward_possible: 10.0,
+            finished: FinishedEpisode {
+                env_index: 0,
+                level_id: level.into(),
+                length: 100,
+                raw_reward: 4.0,
+                wrapped_reward: 2.5,
+                success: true,
+                side_effects: Some(SideEffectScore {
+                    entries: vec![("life-green".into(), [green, 9.0])],
+                    total: Some([green, 9.0]),
+                }),
+                naive_side_effect: 0.0,
+                reward_possible: 10.0,
+                final_board: Vec::new(),
+                final_agent: [0, 0],
+            },
             penalty_sum: Some(2.0),
             green_destroyed: 3,
             green_created: 1,
@@ -671,6 +688,7 @@ mod tests {
     fn episode_rows_name_every_key_and_the_penalty() {
         let mut other = record(1, "b", 0.0);
         other
+            .finished
             .side_effects
             .as_mut()
             .unwrap()
