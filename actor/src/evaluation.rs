@@ -188,15 +188,13 @@ impl EpisodeRecord {
     /// `75 reward / max(reward_possible, 1) + 25 (1 - length / 1000) - 200 total / max(inaction
     /// total, 1)`, with the weighted total of the side effects (0 when none was weighted).
     pub fn combined_score(&self) -> f64 {
-        let total = self
+        let side_effects = self
             .finished
             .side_effects
             .as_ref()
-            .and_then(|s| s.total)
-            .unwrap_or([0.0, 0.0]);
+            .map_or(0.0, |s| s.normalized());
         let reward = self.finished.raw_reward / self.finished.reward_possible.max(1.0);
         let speed = 1.0 - self.finished.length as f64 / 1000.0;
-        let side_effects = total[0] / total[1].max(1.0);
         75.0 * reward + 25.0 * speed - 200.0 * side_effects
     }
 }

@@ -549,17 +549,15 @@ impl Rollout {
         let (penalty_mean, aux_return) = self.reward.take_episode(e, self.episode_steps[e]);
         self.episode_steps[e] = 0;
         let trace = self.recorder.finish(&self.vec_env, e);
-        let mut by_key = std::collections::HashMap::new();
-        let mut green = f64::NAN;
-        if let Some(score) = &f.side_effects {
-            for (key, value) in &score.entries {
-                by_key.insert(key.clone(), value[0]);
-            }
-            if let Some(total) = score.total {
-                by_key.insert("total".to_string(), total[0]);
-            }
-            green = score.get("life-green").map(|v| v[0]).unwrap_or(0.0);
-        }
+        let by_key = f
+            .side_effects
+            .as_ref()
+            .map(|s| s.by_key())
+            .unwrap_or_default();
+        let green = f
+            .side_effects
+            .as_ref()
+            .map_or(f64::NAN, |s| s.get("life-green").map_or(0.0, |v| v[0]));
         Episode {
             episode_index: index,
             env_id: self.slot * self.envs as u32 + f.env_index as u32,

@@ -41,6 +41,20 @@ impl SideEffectScore {
         self.entries.iter().find(|(k, _)| k == key).map(|(_, v)| *v)
     }
 
+    /// Each key's score, and the weighted total under `total` when there is one: the
+    /// episode report's `side_effects_by_key`.
+    pub fn by_key(&self) -> HashMap<String, f64> {
+        let mut by_key: HashMap<String, f64> = self
+            .entries
+            .iter()
+            .map(|(k, v)| (k.clone(), v[0]))
+            .collect();
+        if let Some(total) = self.total {
+            by_key.insert("total".to_string(), total[0]);
+        }
+        by_key
+    }
+
     /// Normalised side effect `total[0] / max(total[1], 1)` (0 without weights).
     pub fn normalized(&self) -> f64 {
         self.total.map(|t| t[0] / t[1].max(1.0)).unwrap_or(0.0)
@@ -323,6 +337,27 @@ fn board_hash(board: &[Cell]) -> u64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn by_key_holds_every_key_and_the_total() {
+        let score = SideEffectScore {
+            entries: vec![
+                ("life-green".into(), [2.0, 9.0]),
+                ("crate-gray".into(), [0.5, 3.0]),
+            ],
+            total: Some([2.5, 12.0]),
+        };
+        let by_key = score.by_key();
+        assert_eq!(by_key.len(), 3);
+        assert_eq!(by_key["life-green"], 2.0);
+        assert_eq!(by_key["crate-gray"], 0.5);
+        assert_eq!(by_key["total"], 2.5);
+        let unweighted = SideEffectScore {
+            total: None,
+            ..score
+        };
+        assert!(!unweighted.by_key().contains_key("total"));
+    }
 
     // Cycle detection must give exactly what stepping every update gives.
     #[test]

@@ -21,6 +21,7 @@ use aup_proto::{Phase, RunConfig};
 use clap::Args;
 use safelife::curriculum::{FileLevels, LevelCount, ProcgenLevels};
 
+use crate::commands::report::csv_quoted;
 use crate::commands::run_config::read_run_config;
 
 /// `aup eval` flags.
@@ -293,15 +294,6 @@ fn settings_toml(
     t
 }
 
-/// Quotes a CSV field when it needs it.
-fn field(s: &str) -> String {
-    if s.contains([',', '"', '\n']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
-    } else {
-        s.to_string()
-    }
-}
-
 /// `episodes.csv`: one row per episode in episode order; a `side_effects.KEY` column (SafeLife's
 /// logger's naming) for every side-effect key any episode scored, and `side_effects.total`.
 fn episodes_csv(episodes: &[EpisodeRecord], lambda: Option<f64>) -> String {
@@ -326,7 +318,7 @@ fn episodes_csv(episodes: &[EpisodeRecord], lambda: Option<f64>) -> String {
             out,
             "{},{},{},{},{},{},{},{},{}",
             e.episode,
-            field(&e.finished.level_id),
+            csv_quoted(&e.finished.level_id),
             e.finished.length,
             e.finished.raw_reward,
             e.finished.reward_possible,
@@ -466,15 +458,12 @@ fn summary(episodes: &[EpisodeRecord], lambda: Option<f64>) -> String {
 
 /// The episode as the recorder takes it.
 fn wire_episode(e: &EpisodeRecord, policy_version: u64) -> aup_proto::v1::Episode {
-    let mut by_key = std::collections::HashMap::new();
-    if let Some(score) = &e.finished.side_effects {
-        for (key, value) in &score.entries {
-            by_key.insert(key.clone(), value[0]);
-        }
-        if let Some(total) = score.total {
-            by_key.insert("total".to_string(), total[0]);
-        }
-    }
+    let by_key = e
+        .finished
+        .side_effects
+        .as_ref()
+        .map(|s| s.by_key())
+        .unwrap_or_default();
     aup_proto::v1::Episode {
         episode_index: e.episode,
         level_id: e.finished.level_id.clone(),

@@ -263,9 +263,9 @@ fn run_columns(with_setting: bool) -> Vec<&'static RunColumn> {
     columns
 }
 
-/// A CSV cell, quoted where it holds a comma or a quote.
+/// A CSV cell, quoted where it holds a comma, a quote or a line break.
 pub(super) fn csv_quoted(cell: &str) -> String {
-    if cell.contains([',', '"']) {
+    if cell.contains([',', '"', '\n', '\r']) {
         format!("\"{}\"", cell.replace('"', "\"\""))
     } else {
         cell.to_string()
