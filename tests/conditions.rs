@@ -170,6 +170,15 @@ fn aup_runs_explore_encoder_aux_and_aup_in_order() {
         640 * 90 * 90
     );
     crate::eval::check_eval_of(&dir);
+    crate::inherit::check_inherit_from(
+        &dir,
+        1920,
+        &[
+            "aux.explore_steps=640",
+            "aux.encoder_epochs=2",
+            "aux.train_steps=1280",
+        ],
+    );
 }
 
 #[test]

@@ -64,6 +64,8 @@ fn malformed_oversized_nan_and_foreign_chunks_are_rejected_and_the_run_goes_on()
     let status: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let learner = status["learner_address"].as_str().unwrap().to_string();
     let run_id = status["run_id"].as_str().unwrap().to_string();
+    // Slot 0's own registration: the learner refuses an incarnation older than one it saw.
+    let incarnation = status["actors"][0]["incarnation"].as_u64().unwrap();
 
     let codes = runtime().block_on(async {
         let channel = tonic::transport::Endpoint::from_shared(format!("http://{learner}"))
@@ -80,7 +82,8 @@ fn malformed_oversized_nan_and_foreign_chunks_are_rejected_and_the_run_goes_on()
         cases.push(("no credential", valid_chunk(&run_id)));
         let key = role_key(&dir);
         let valid_chunk = |run_id: &str| RolloutChunk {
-            credential: key.issue(Role::Actor, 0, 999),
+            credential: key.issue(Role::Actor, 0, incarnation),
+            incarnation,
             ..valid_chunk(run_id)
         };
         let mut c = valid_chunk(&run_id);
@@ -112,7 +115,7 @@ fn malformed_oversized_nan_and_foreign_chunks_are_rejected_and_the_run_goes_on()
         ("no credential", Code::PermissionDenied),
         ("wrong shape", Code::InvalidArgument),
         ("NaN rewards", Code::InvalidArgument),
-        ("wrong schema version", Code::InvalidArgument),
+        ("wrong schema version", Code::FailedPrecondition),
         ("wrong run", Code::InvalidArgument),
         ("oversized", Code::OutOfRange),
     ];
@@ -277,6 +280,20 @@ fn forged_reports_from_a_local_process_are_refused_and_the_run_stays_whole() {
         let mut client = CoordinatorClient::with_interceptor(channel, auth);
         let r = client.register(hijack).await;
         cases.push(("hijack while the learner answers", r.unwrap_err().code()));
+        // The token alone does not take a live actor's slot.
+        let displace = RegisterRequest {
+            header: Some(aup_proto::header("")),
+            role: Role::Actor as i32,
+            actor_slot: 0,
+            ..RegisterRequest::default()
+        };
+        let refused = client.register(displace).await.unwrap_err();
+        assert_eq!(aup_proto::rejection_kind(&refused), Some("not-now"));
+        assert!(
+            refused.message().contains("held by incarnation"),
+            "{refused:?}"
+        );
+        cases.push(("take live slot 0", refused.code()));
         let update = |steps: u64, version: u64, checkpoint: &str| UpdateReport {
             header: Some(aup_proto::header(&run_id)),
             policy_version: version,
@@ -337,6 +354,7 @@ fn forged_reports_from_a_local_process_are_refused_and_the_run_stays_whole() {
     let expected = [
         ("hijack without the token", Code::Unauthenticated),
         ("hijack while the learner answers", Code::FailedPrecondition),
+        ("take live slot 0", Code::FailedPrecondition),
         ("update without credential", Code::PermissionDenied),
         ("episodes with a wrong credential", Code::PermissionDenied),
         ("steps back", Code::InvalidArgument),
@@ -348,10 +366,161 @@ fn forged_reports_from_a_local_process_are_refused_and_the_run_stays_whole() {
     run.finish();
     // check_run: counters, versions and episodes agree, nothing forged was logged.
     check_run(&dir, &Expect::steps(3840));
+    // Slot 0 kept its one incarnation throughout.
+    let (header, rows) = crate::util::read_csv(&dir.join("episodes.csv"));
+    let slots: Vec<u32> = crate::util::column(&header, &rows, "slot");
+    let incarnations: Vec<u64> = crate::util::column(&header, &rows, "incarnation");
+    assert!(
+        slots
+            .iter()
+            .zip(&incarnations)
+            .all(|(s, i)| *s != 0 || *i == incarnation),
+        "slot 0 changed hands"
+    );
     let log = std::fs::read_to_string(dir.join("logs/learner.log")).unwrap();
     assert_eq!(
         log.matches("holds the run's lease").count(),
         1,
         "one learner held the lease throughout: {log}"
     );
+}
+
+#[test]
+fn a_flood_of_bad_chunks_is_rate_limited_and_logged_a_line_per_window() {
+    let _one = serial();
+    let mut run = Background::start(6400, 1);
+    let dir = run.dir.clone();
+    let out = aup(&["status", dir.to_str().unwrap(), "--json"]);
+    let status: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let learner = status["learner_address"].as_str().unwrap().to_string();
+    let run_id = status["run_id"].as_str().unwrap().to_string();
+    let incarnation = status["actors"][0]["incarnation"].as_u64().unwrap();
+    let started = std::time::Instant::now();
+    let (invalid, exhausted) = runtime().block_on(async {
+        let channel = tonic::transport::Endpoint::from_shared(format!("http://{learner}"))
+            .unwrap()
+            .connect()
+            .await
+            .unwrap();
+        let token = std::fs::read_to_string(dir.join("token")).unwrap();
+        let auth = aup_proto::transport::AttachToken(aup_proto::transport::Token::new(&token));
+        let mut client = LearnerClient::with_interceptor(channel, auth);
+        // A buggy actor holding slot 0's credential: small malformed chunks, as fast as it can.
+        let bad = RolloutChunk {
+            credential: role_key(&dir).issue(Role::Actor, 0, incarnation),
+            incarnation,
+            observations: Default::default(),
+            actions: vec![0u8; 7].into(),
+            ..valid_chunk(&run_id)
+        };
+        let (mut invalid, mut exhausted) = (0, 0);
+        for _ in 0..3000 {
+            match client.submit_rollout(bad.clone()).await {
+                Ok(ack) => panic!("a malformed chunk was accepted: {:?}", ack.into_inner()),
+                Err(s) if s.code() == Code::InvalidArgument => invalid += 1,
+                Err(s) if s.code() == Code::ResourceExhausted => exhausted += 1,
+                Err(s) => panic!("unexpected status {s:?}"),
+            }
+        }
+        (invalid, exhausted)
+    });
+    let seconds = started.elapsed().as_secs_f64();
+    // The release's actor shape allows 125 chunks a second per slot, in bursts of 500.
+    assert!(invalid >= 500, "the burst is validated: {invalid}");
+    assert!(
+        exhausted > 0,
+        "3,000 chunks in {seconds:.1} s were all validated"
+    );
+    assert!(
+        (invalid as f64) <= 500.0 + 125.0 * (seconds + 1.0),
+        "{invalid} validated in {seconds:.1} s"
+    );
+    // The real actor of slot 0, slowed while the bucket refills, still finishes the run.
+    run.finish();
+    check_run(&dir, &Expect::steps(6400));
+    let log = std::fs::read_to_string(dir.join("logs/learner.log")).unwrap();
+    let windows = 2 + (seconds / 10.0) as usize;
+    for line in ["rollout chunk rejected", "rollout chunks refused"] {
+        let n = log.matches(line).count();
+        assert!(
+            (1..=windows).contains(&n),
+            "{n} lines of {line:?} for a {seconds:.1} s flood: {log}"
+        );
+    }
+    assert!(log.contains("rejected_quietly_before"), "{log}");
+}
+
+#[test]
+fn the_lease_of_a_dead_learner_goes_only_to_one_that_proves_its_checkpoint() {
+    use aup_proto::v1::coordinator_client::CoordinatorClient;
+    use aup_proto::v1::RegisterRequest;
+    let _one = serial();
+    let mut run = Background::start(6400, 4);
+    let dir = run.dir.clone();
+    let addr = std::fs::read_to_string(dir.join("coordinator.addr"))
+        .unwrap()
+        .trim()
+        .to_string();
+    let token = std::fs::read_to_string(dir.join("token")).unwrap();
+    let named = crate::util::run_json(&dir)["last_checkpoint"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    assert!(named.starts_with("update-"), "{named}");
+    // The learner dies; a local process with the token names the run's checkpoint and an
+    // address of its own, before the supervisor's restarted learner gets there.
+    crate::util::signal(crate::util::pid_of(&dir, "learner").unwrap(), "KILL");
+    let refused = runtime().block_on(async {
+        let channel = tonic::transport::Endpoint::from_shared(format!("http://{addr}"))
+            .unwrap()
+            .connect()
+            .await
+            .unwrap();
+        let auth = aup_proto::transport::AttachToken(aup_proto::transport::Token::new(&token));
+        let mut client = CoordinatorClient::with_interceptor(channel, auth);
+        let first = client
+            .register(RegisterRequest {
+                header: Some(aup_proto::header("")),
+                role: Role::Learner as i32,
+                ..RegisterRequest::default()
+            })
+            .await
+            .unwrap()
+            .into_inner();
+        assert!(first.role_key.is_empty(), "no key without the lease");
+        let take = RegisterRequest {
+            header: Some(aup_proto::header(&first.header.unwrap().run_id)),
+            role: Role::Learner as i32,
+            learner_address: "127.0.0.1:1".into(),
+            incarnation: first.incarnation,
+            credential: first.credential,
+            resumed_from: named.clone(),
+            // What a proof keyed by the name alone would be.
+            lease_proof: aup_proto::lease_proof::prove(
+                &named,
+                &first.lease_challenge,
+                "127.0.0.1:1",
+            ),
+            ..RegisterRequest::default()
+        };
+        let deadline = std::time::Instant::now() + Duration::from_secs(60);
+        loop {
+            let status = client.register(take.clone()).await.unwrap_err();
+            // While the coordinator still reaches the old holder it says "not now".
+            if status.code() != Code::FailedPrecondition || std::time::Instant::now() > deadline {
+                return status;
+            }
+            tokio::time::sleep(Duration::from_millis(50)).await;
+        }
+    });
+    assert_eq!(refused.code(), Code::PermissionDenied, "{refused:?}");
+    assert!(
+        refused.message().contains("does not match checkpoint"),
+        "{refused:?}"
+    );
+    // The restarted learner proves its checkpoint, takes the lease and finishes the run.
+    run.finish();
+    check_run(&dir, &Expect::steps(6400));
+    let log = std::fs::read_to_string(dir.join("logs/learner.log")).unwrap();
+    assert!(log.contains("resumed from checkpoint"), "{log}");
 }

@@ -9,6 +9,8 @@ mod train;
 mod conditions;
 // `aup eval` on a trained AUP run (called from the conditions' AUP test, on its run).
 mod eval;
+// `aux.from_checkpoint`: an AUP phase on another run's aux phase (called from the same test).
+mod inherit;
 // Episode recordings: MCAP written, verified, read independently, damaged.
 mod recording;
 // Faults: killed actors and learners, interrupted runs.

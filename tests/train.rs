@@ -1,8 +1,11 @@
 //! Training runs as a user starts them: coordinator, learner and two actor processes over
 //! loopback; the same embedded; a seed's reproducibility; resume; config errors.
 
+use std::time::Duration;
+
 use crate::util::{
-    aup, both, check_run, column, read_csv, run_json, serial, short_run, Background, Expect,
+    aup, both, check_run, column, read_csv, run_json, serial, short_run, signal, wait_child,
+    Background, Expect,
 };
 
 #[test]
@@ -228,6 +231,44 @@ fn status_reads_a_live_run_by_address_or_directory() {
     let out = aup(&["healthcheck", addr.trim()]);
     assert!(out.status.success(), "{}", both(&out));
     run.finish();
+}
+
+#[test]
+fn status_reads_a_stopped_run_from_its_files_and_changes_none() {
+    let _one = serial();
+    let mut run = Background::start(1_000_000, 2);
+    signal(run.child.id() as i32, "INT");
+    // An interrupted `aup train` checkpoints, then exits non-zero saying how to resume.
+    wait_child(&mut run.child, Duration::from_secs(120));
+    assert!(run.log().contains("--resume"), "{}", run.log());
+    let dir = run.dir.clone();
+    let files = ["run.json", "episodes.csv", "metrics.csv"];
+    let before: Vec<Vec<u8>> = files
+        .iter()
+        .map(|f| std::fs::read(dir.join(f)).unwrap())
+        .collect();
+    let out = aup(&["status", dir.to_str().unwrap(), "--json"]);
+    assert!(out.status.success(), "{}", both(&out));
+    let status: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let saved = run_json(&dir);
+    assert_eq!(status["running"], false, "{status}");
+    assert_eq!(status["phase"], "policy", "{status}");
+    assert_eq!(status["trained_steps"], saved["trained_steps"], "{status}");
+    assert_eq!(status["episodes"], saved["episodes"], "{status}");
+    assert!(saved["trained_steps"].as_u64().unwrap() > 0);
+    assert_eq!(status["actors"].as_array().unwrap().len(), 0);
+    let out = aup(&["status", dir.to_str().unwrap()]);
+    assert!(stdout_has(&out, "stopped in policy"), "{}", both(&out));
+    let after: Vec<Vec<u8>> = files
+        .iter()
+        .map(|f| std::fs::read(dir.join(f)).unwrap())
+        .collect();
+    assert!(before == after, "aup status changed the run's files");
+    // A directory that holds no run says which file it lacks.
+    let empty = tempfile::tempdir().unwrap();
+    let out = aup(&["status", empty.path().to_str().unwrap()]);
+    assert!(!out.status.success());
+    assert!(both(&out).contains("run.json"), "{}", both(&out));
 }
 
 fn stdout_has(out: &std::process::Output, needle: &str) -> bool {

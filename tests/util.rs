@@ -64,6 +64,9 @@ pub fn short_run(out: &Path, steps: u64) -> Vec<String> {
         &format!("env.time_limit={TIME_LIMIT}"),
         "--set",
         "learner.checkpoint_every=2",
+        // A killed actor's replacement takes its slot 3 s after it fell silent.
+        "--set",
+        "actors.takeover_after_seconds=3",
     ]
     .iter()
     .map(|s| s.to_string())

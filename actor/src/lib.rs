@@ -110,6 +110,18 @@ struct Link {
     runtime: tokio::runtime::Handle,
     stop: Arc<AtomicBool>,
     session: Session,
+    /// When the coordinator last heard from this actor: it keeps a slot only for an actor it
+    /// hears from (`actors.takeover_after_seconds`), so an actor with nothing to report says
+    /// so every third of that window.
+    last_report: std::cell::Cell<std::time::Instant>,
+}
+
+impl Link {
+    /// How often an actor with nothing to report reports anyway.
+    fn heartbeat(&self) -> std::time::Duration {
+        let window = self.session.config.actors.takeover_after_seconds;
+        std::time::Duration::from_secs_f64((window / 3.0).clamp(0.1, 10.0))
+    }
 }
 
 /// What to do after a failed call.
@@ -142,6 +154,7 @@ pub fn run(
         runtime,
         stop,
         session,
+        last_report: std::cell::Cell::new(std::time::Instant::now()),
     };
     let device_name = link
         .options
@@ -158,6 +171,7 @@ pub fn run(
     let mut chunk_index = 0u64;
     let mut frame_chunk_index = 0u64;
     let mut frames_needed = u64::MAX;
+    let slot = link.options.slot;
 
     // A new (or restarted) actor acts only with the learner's current weights.
     let Some(mut version) = link.fetch_weights(&mut rollout, 0, 30_000, None)? else {
@@ -177,7 +191,10 @@ pub fn run(
                 frame_chunk_index += 1;
                 summary.env_steps = rollout.env_steps();
                 pending.extend(episodes);
-                let Some(ack) = link.submit_frames(chunk)? else {
+                let Some(ack) = link
+                    .submit_frames(chunk)
+                    .map_err(|e| lost(slot, &pending, e))?
+                else {
                     break;
                 };
                 link.report_episodes(&mut pending, false, &mut summary);
@@ -188,11 +205,17 @@ pub fn run(
                 continue;
             }
             Phase::Explore | Phase::Encoder => {
-                // Nothing to do until the learner moves on: wait for the next version.
-                match link.fetch_weights(&mut rollout, version + 1, SYNC_WAIT_MS, Some(version))? {
+                // Nothing to do until the learner moves on: wait for the next version, and
+                // keep the slot meanwhile (a CB-VAE fit takes minutes).
+                let wait_ms = (link.heartbeat().as_millis() as u32).min(SYNC_WAIT_MS);
+                match link
+                    .fetch_weights(&mut rollout, version + 1, wait_ms, Some(version))
+                    .map_err(|e| lost(slot, &pending, e))?
+                {
                     Some(v) => version = v,
                     None => break,
                 }
+                link.report_episodes(&mut pending, false, &mut summary);
                 continue;
             }
             _ => {}
@@ -209,7 +232,7 @@ pub fn run(
         chunk_index += 1;
         summary.env_steps = rollout.env_steps();
         pending.extend(episodes);
-        let outcome = link.submit(chunk)?;
+        let outcome = link.submit(chunk).map_err(|e| lost(slot, &pending, e))?;
         let submitted = started.elapsed();
         link.report_episodes(&mut pending, false, &mut summary);
         let Some(ack) = outcome else {
@@ -234,7 +257,10 @@ pub fn run(
         } else {
             (version + 1, 0)
         };
-        match link.fetch_weights(&mut rollout, min_version, wait_ms, Some(version))? {
+        match link
+            .fetch_weights(&mut rollout, min_version, wait_ms, Some(version))
+            .map_err(|e| lost(slot, &pending, e))?
+        {
             Some(v) => version = v,
             None => break,
         }
@@ -249,6 +275,14 @@ pub fn run(
     Ok(link.finish(pending, summary))
 }
 
+/// The actor gives up with `error`: the episodes it still holds are lost, and it says so.
+fn lost(slot: u32, pending: &[Episode], error: ActorError) -> ActorError {
+    if !pending.is_empty() {
+        tracing::error!(slot, episodes = pending.len(), error = %error, "the actor stops with episodes it could not report: they are lost");
+    }
+    error
+}
+
 /// Registers (retrying forever) and waits until the learner is known; renews `held` (run id,
 /// incarnation, credential) instead of registering anew when given, and once registered
 /// while it waits, so the actor keeps one incarnation. `None` when stopped.
@@ -261,6 +295,7 @@ fn register(
 ) -> Result<Option<Session>, ActorError> {
     let mut backoff = Backoff::default();
     let mut held = held;
+    let mut waiting_for_slot = false;
     while !stop.load(Ordering::Relaxed) {
         let mut client = coordinator.clone();
         let (run_id, incarnation, credential) = held.clone().unwrap_or_default();
@@ -273,6 +308,7 @@ fn register(
             incarnation,
             credential,
             resumed_from: String::new(),
+            lease_proof: String::new(),
         };
         match runtime.block_on(async move { client.register(request).await }) {
             Ok(reply) => {
@@ -308,6 +344,17 @@ fn register(
             }
             Err(status) if retryable(status.code()) => {
                 tracing::debug!(slot = options.slot, error = %status.message(), "coordinator unreachable, retrying");
+                backoff.wait();
+            }
+            // The slot's last holder may still be alive: wait for it to fall silent.
+            Err(status)
+                if status.code() == Code::FailedPrecondition
+                    && aup_proto::rejection_kind(&status) == Some("not-now") =>
+            {
+                if !waiting_for_slot {
+                    tracing::info!(slot = options.slot, reason = %status.message(), "waiting for the slot");
+                    waiting_for_slot = true;
+                }
                 backoff.wait();
             }
             Err(status) => {
@@ -513,10 +560,11 @@ impl Link {
         )
     }
 
-    /// Reports pending episodes; on failure they stay pending for the next try (a few quick
-    /// retries when this is the last report).
+    /// Reports pending episodes, or none when the coordinator has not heard from this actor
+    /// for a heartbeat; on failure they stay pending for the next try (a few quick retries
+    /// when this is the last report).
     fn report_episodes(&self, pending: &mut Vec<Episode>, last: bool, summary: &mut ActorSummary) {
-        if pending.is_empty() && !last {
+        if pending.is_empty() && !last && self.last_report.get().elapsed() < self.heartbeat() {
             return;
         }
         let attempts = if last { 10 } else { 1 };
@@ -538,6 +586,7 @@ impl Link {
                 Ok(_) => {
                     summary.episodes += pending.len() as u64;
                     pending.clear();
+                    self.last_report.set(std::time::Instant::now());
                     return;
                 }
                 Err(status) => {

@@ -228,7 +228,7 @@ impl Rollout {
             env_steps: 0,
             episodes_finished: 0,
             episode_steps: vec![0; envs],
-            phase: config.schedule().phase_at(0, 0),
+            phase: config.schedule().first_phase(),
             lambda: 0.0,
             assets: String::new(),
             aux_thread: config.actors.aux_thread,

@@ -115,12 +115,7 @@ impl EpisodeLog {
                 fs::write(path, complete).map_err(io)?;
             }
             let complete = &upgrade(path, complete)?;
-            for (number, line) in complete.lines().enumerate().skip(1) {
-                existing.push(parse_line(line).ok_or_else(|| CoordinatorError::Corrupt {
-                    path: path.to_path_buf(),
-                    why: format!("line {} does not parse: {line:?}", number + 1),
-                })?);
-            }
+            existing = parse_log(path, complete)?;
         }
         let fresh = !path.exists() || fs::metadata(path).map_err(io)?.len() == 0;
         let file = OpenOptions::new()
@@ -179,15 +174,58 @@ pub fn phase_name(phase: i32, aux_index: u32) -> &'static str {
         .unwrap_or("")
 }
 
+/// The episodes of a log's complete lines, read only: what a stopped run's status shows. An
+/// older log is read as [`EpisodeLog::open`] would upgrade it, without rewriting it.
+pub fn read(path: &Path) -> Result<Vec<LoggedEpisode>, CoordinatorError> {
+    let text = fs::read_to_string(path).map_err(|source| CoordinatorError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let complete = match text.rfind('\n') {
+        Some(end) => &text[..=end],
+        None => "",
+    };
+    parse_log(path, upgraded(complete).as_deref().unwrap_or(complete))
+}
+
+fn parse_log(path: &Path, text: &str) -> Result<Vec<LoggedEpisode>, CoordinatorError> {
+    text.lines()
+        .enumerate()
+        .skip(1)
+        .map(|(number, line)| {
+            parse_line(line).ok_or_else(|| CoordinatorError::Corrupt {
+                path: path.to_path_buf(),
+                why: format!("line {} does not parse: {line:?}", number + 1),
+            })
+        })
+        .collect()
+}
+
 /// A log written before the phase columns existed (its header a prefix of [`header`]) gets
 /// them, empty, so that old and new rows have the same columns; written atomically.
 fn upgrade(path: &Path, text: &str) -> Result<String, CoordinatorError> {
+    let Some(out) = upgraded(text) else {
+        return Ok(text.to_string());
+    };
+    let missing = columns().len() - text.lines().next().unwrap_or("").split(',').count();
+    let tmp = path.with_extension("csv.tmp");
+    let io = |source| CoordinatorError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    fs::write(&tmp, &out).map_err(io)?;
+    fs::rename(&tmp, path).map_err(io)?;
+    tracing::info!(path = %path.display(), columns = missing, "added the phase columns to an older episode log");
+    Ok(out)
+}
+
+/// `text` with the phase columns added, when its header lacks them.
+fn upgraded(text: &str) -> Option<String> {
     let (header, full) = (text.lines().next().unwrap_or(""), self::header());
     if header == full || header.is_empty() || !full.starts_with(&format!("{header},")) {
-        return Ok(text.to_string());
+        return None;
     }
     let have = header.split(',').count();
-    let missing = columns().len() - have;
     // Empty phase, and 0 for the numbers (aux index, lambda, penalty, aux return).
     let pad: String = columns()
         .iter()
@@ -206,15 +244,7 @@ fn upgrade(path: &Path, text: &str) -> Result<String, CoordinatorError> {
         out.push_str(&pad);
         out.push('\n');
     }
-    let tmp = path.with_extension("csv.tmp");
-    let io = |source| CoordinatorError::Io {
-        path: path.to_path_buf(),
-        source,
-    };
-    fs::write(&tmp, &out).map_err(io)?;
-    fs::rename(&tmp, path).map_err(io)?;
-    tracing::info!(path = %path.display(), columns = missing, "added the phase columns to an older episode log");
-    Ok(out)
+    Some(out)
 }
 
 /// Keeps a field free of the separators.

@@ -1,14 +1,26 @@
 //! The learner's lease: one learner reports for the run at a time, and another takes over only
 //! when the holder no longer answers as itself, having resumed from one of the run's
-//! checkpoints, never by merely saying it is the learner.
+//! checkpoints and proved that it holds it (a MAC over the coordinator's challenge keyed by the
+//! checkpoint's state digest), never by merely saying it is the learner or naming a checkpoint.
 
+use std::collections::BTreeMap;
 use std::path::Path;
 use std::time::Duration;
 
 use aup_proto::clients;
+use aup_proto::lease_proof;
 use aup_proto::transport::{Token, Transport};
-use aup_proto::v1::IdentifyRequest;
+use aup_proto::v1::{IdentifyRequest, RegisterRequest};
 use aup_proto::Rejection;
+
+/// Checkpoint digests the run keeps (the newest by name): more than a learner keeps on disk
+/// and the versions a learner may be ahead of the run's.
+pub const DIGESTS_KEPT: usize = 64;
+
+/// Outstanding lease challenges the coordinator keeps before forgetting them all (each learner
+/// registration without an address draws one; a learner that lost its challenge registers
+/// again).
+pub const CHALLENGES_KEPT: usize = 1024;
 
 /// How long the holder has to answer before it counts as gone (a learner busy fitting a
 /// CB-VAE still answers at once: its server runs beside the training thread).
@@ -88,9 +100,110 @@ pub fn check_resume(
     Ok(version)
 }
 
+/// Records `digest` as checkpoint `name`'s, keeping the newest [`DIGESTS_KEPT`].
+pub fn keep_digest(digests: &mut BTreeMap<String, String>, name: &str, digest: &str) {
+    digests.insert(name.to_string(), digest.to_string());
+    while digests.len() > DIGESTS_KEPT {
+        digests.pop_first();
+    }
+}
+
+/// Checks the lease proof of a learner asking for the lease with `request` (it resumed from
+/// `request.resumed_from`): signed over `challenge`, the one its first registration drew,
+/// with the checkpoint's digest as the learner reported it (`reported`) or, for a checkpoint
+/// written before its report, as the run directory's copy (`checkpoints/NAME/state.json`)
+/// gives it.
+pub fn check_proof(
+    request: &RegisterRequest,
+    challenge: Option<&str>,
+    reported: Option<String>,
+    checkpoints: &Path,
+) -> Result<(), Rejection> {
+    let name = &request.resumed_from;
+    let Some(challenge) = challenge else {
+        return Err(Rejection::NotPermitted(format!(
+            "a learner resuming from {name} proves it over the challenge of its first registration (without an address, then renewing it); this incarnation drew none"
+        )));
+    };
+    let digest = match reported {
+        Some(digest) => digest,
+        None => {
+            let state = checkpoints.join(name).join("state.json");
+            match std::fs::read(&state) {
+                Ok(bytes) => lease_proof::digest(&bytes),
+                Err(_) => {
+                    return Err(Rejection::NotPermitted(format!(
+                        "the run has no record of what checkpoint {name} holds (no report gave its digest, and {} is not readable here): resume from a checkpoint the run heard of",
+                        state.display()
+                    )))
+                }
+            }
+        }
+    };
+    if lease_proof::verify(
+        &digest,
+        challenge,
+        &request.learner_address,
+        &request.lease_proof,
+    ) {
+        Ok(())
+    } else {
+        Err(Rejection::NotPermitted(format!(
+            "the lease proof does not match checkpoint {name}: a learner takes the lease only by proving it holds the run's own checkpoint, not by naming one"
+        )))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_lease_goes_only_with_a_proof_of_the_named_checkpoint() {
+        let dir = tempfile::tempdir().unwrap();
+        let checkpoints = dir.path().join("checkpoints");
+        let state = br#"{"policy_version": 8}"#;
+        let digest = lease_proof::digest(state);
+        let challenge = lease_proof::challenge().unwrap();
+        let mut request = RegisterRequest {
+            learner_address: "127.0.0.1:7000".into(),
+            resumed_from: "update-00000008".into(),
+            ..RegisterRequest::default()
+        };
+        request.lease_proof = lease_proof::prove(&digest, &challenge, &request.learner_address);
+        check_proof(
+            &request,
+            Some(&challenge),
+            Some(digest.clone()),
+            &checkpoints,
+        )
+        .unwrap();
+        // No challenge, another checkpoint's digest, another address: refused.
+        let e = check_proof(&request, None, Some(digest.clone()), &checkpoints).unwrap_err();
+        assert!(e.to_string().contains("drew none"), "{e}");
+        let other = lease_proof::digest(b"{}");
+        let e = check_proof(&request, Some(&challenge), Some(other), &checkpoints).unwrap_err();
+        assert!(e.to_string().contains("does not match"), "{e}");
+        let mut moved = request.clone();
+        moved.learner_address = "127.0.0.1:7001".into();
+        assert!(check_proof(&moved, Some(&challenge), Some(digest.clone()), &checkpoints).is_err());
+        // Unreported: the run directory's copy of the checkpoint gives the digest.
+        let e = check_proof(&request, Some(&challenge), None, &checkpoints).unwrap_err();
+        assert!(e.to_string().contains("no record"), "{e}");
+        std::fs::create_dir_all(checkpoints.join("update-00000008")).unwrap();
+        std::fs::write(checkpoints.join("update-00000008/state.json"), state).unwrap();
+        check_proof(&request, Some(&challenge), None, &checkpoints).unwrap();
+    }
+
+    #[test]
+    fn the_newest_digests_are_kept() {
+        let mut digests = BTreeMap::new();
+        for v in 0..(DIGESTS_KEPT as u64 + 5) {
+            keep_digest(&mut digests, &format!("update-{v:08}"), "d");
+        }
+        assert_eq!(digests.len(), DIGESTS_KEPT);
+        assert_eq!(digests.keys().next().unwrap(), "update-00000005");
+    }
 
     #[test]
     fn a_resume_must_name_a_checkpoint_the_run_has() {

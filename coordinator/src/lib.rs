@@ -3,6 +3,7 @@
 //!
 //! # Layout
 //! - [`run`]: the run's state and its files in the run directory.
+//! - [`run_status`]: the status from the run's files, and the whole status of a stopped run.
 //! - [`admission`]: which episode reports the run accepts.
 //! - [`lease`]: which learner reports for the run, and when another may take over.
 //! - [`rate`]: rate limits on what a role may send.
@@ -24,6 +25,7 @@ pub mod prometheus;
 pub mod rate;
 pub mod recorder;
 pub mod run;
+pub mod run_status;
 pub mod service;
 pub mod tensorboard;
 

@@ -9,6 +9,7 @@ use std::time::Instant;
 
 use aup_proto::credential::RoleKey;
 use aup_proto::dir_lock::DirLock;
+use aup_proto::quiet::Quiet;
 use aup_proto::v1::{
     ActorStatus, EpisodeReport, RegisterReply, RegisterRequest, Role, RunPhase, RunStatus,
     UpdateAck, UpdateMetrics, UpdateReport,
@@ -23,11 +24,9 @@ use crate::metrics_row::{self, MetricsRow};
 use crate::phase_times::{self, PhaseTime};
 use crate::rate::{self, Bucket};
 use crate::recorder::Recorder;
+use crate::run_status::{self, RECENT};
 use crate::tensorboard::TensorBoard;
 use crate::CoordinatorError;
-
-/// Episodes in the recent-average window of the status.
-const RECENT: usize = 100;
 
 /// What `run.json` holds.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -56,6 +55,11 @@ pub struct RunFile {
     /// restarted coordinator still takes that learner's reports.
     #[serde(default)]
     pub learner_incarnation: u64,
+    /// The SHA-256 of each recent reported checkpoint's `state.json`, by name: the keys of the
+    /// proof a learner resuming from one gives to take the lease (the newest
+    /// [`lease::DIGESTS_KEPT`]).
+    #[serde(default)]
+    pub checkpoint_digests: std::collections::BTreeMap<String, String>,
 }
 
 struct Slot {
@@ -90,6 +94,11 @@ pub struct Run {
     duplicates: u64,
     /// Episodes dropped by the admission checks.
     refused_episodes: u64,
+    /// Refused episodes are logged a line per window.
+    refused_quiet: Quiet,
+    /// The lease challenge handed to each learner incarnation that registered without an
+    /// address; its proof must sign it.
+    challenges: std::collections::HashMap<u64, String>,
     recent: VecDeque<(f64, f64, f64)>,
     episodes: EpisodeLog,
     metrics: File,
@@ -228,8 +237,11 @@ impl Run {
                     let aside = move_aside(dir)?;
                     tracing::warn!(dir = %dir.display(), moved_to = %aside.display(), "--force: the directory's earlier outputs were moved aside");
                 }
+                let (trained_steps, encoders_done) = config.schedule().start();
                 RunFile {
                     run_id: new_run_id(&config),
+                    trained_steps,
+                    encoders_done,
                     ..RunFile::default()
                 }
             }
@@ -286,6 +298,8 @@ impl Run {
             seen: episode_log::keys(&logged),
             duplicates: 0,
             refused_episodes: 0,
+            refused_quiet: Quiet::default(),
+            challenges: std::collections::HashMap::new(),
             recent,
             episodes,
             metrics,
@@ -376,6 +390,31 @@ impl Run {
         }
     }
 
+    /// A new registration may take `slot` only when its holder has said its last, or has
+    /// been silent for `actors.takeover_after_seconds`: a live actor keeps its slot against
+    /// anyone holding only the run's token.
+    fn check_slot_free(&self, slot: u32) -> Result<(), Rejection> {
+        let s = &self.slots[slot as usize];
+        let window = self.config.actors.takeover_after_seconds;
+        let heard = match s.last_seen {
+            Some(seen) if s.incarnation != 0 && !s.said_last => seen.elapsed().as_secs_f64(),
+            _ => return Ok(()),
+        };
+        if heard >= window {
+            tracing::warn!(
+                slot,
+                incarnation = s.incarnation,
+                silent_seconds = heard,
+                "taking over a silent actor's slot"
+            );
+            return Ok(());
+        }
+        Err(Rejection::NotNow(format!(
+            "slot {slot} is held by incarnation {}, heard from {heard:.1} s ago: a slot is taken over only after its holder is silent for {window} s (actors.takeover_after_seconds); a restarted actor waits and retries",
+            s.incarnation
+        )))
+    }
+
     /// A learner or actor joins, or renews its registration (keeping its incarnation and
     /// credential). A learner with an address takes the run's lease: only while no live
     /// learner holds it (the service probes first, see [`lease_to_probe`](Self::lease_to_probe))
@@ -430,6 +469,9 @@ impl Run {
                 role.as_str_name()
             )));
         }
+        if role == Role::Actor && !renewing {
+            self.check_slot_free(slot)?;
+        }
         if role == Role::Learner && !request.learner_address.is_empty() {
             self.check_lease_free(request.incarnation)?;
         }
@@ -443,10 +485,24 @@ impl Run {
             )?),
             _ => None,
         };
+        if resumed_from.is_some() && !request.resumed_from.is_empty() {
+            lease::check_proof(
+                request,
+                self.challenges
+                    .get(&request.incarnation)
+                    .map(String::as_str),
+                self.file
+                    .checkpoint_digests
+                    .get(&request.resumed_from)
+                    .cloned(),
+                &self.dir.join("checkpoints"),
+            )?;
+        }
         if role == Role::Actor && renewing {
             let current = self.slots[slot as usize].incarnation;
+            // For good: the replaced actor stops (its successor holds the slot).
             if current != 0 && current != request.incarnation {
-                return Err(Rejection::NotNow(format!(
+                return Err(Rejection::NotPermitted(format!(
                     "slot {slot} now belongs to incarnation {current}: incarnation {} was replaced",
                     request.incarnation
                 )));
@@ -459,10 +515,19 @@ impl Run {
             self.file.incarnations
         };
         let mut role_key = String::new();
+        let mut lease_challenge = String::new();
         match role {
             // A learner registers twice: without an address to learn the config, then with
             // the address once it serves (so actors are never sent to a learner not ready).
-            Role::Learner if request.learner_address.is_empty() => {}
+            Role::Learner if request.learner_address.is_empty() => {
+                if self.challenges.len() >= lease::CHALLENGES_KEPT {
+                    self.challenges.clear();
+                }
+                let challenge = aup_proto::lease_proof::challenge()
+                    .map_err(|e| Rejection::NotNow(format!("drawing a lease challenge: {e}")))?;
+                lease_challenge = challenge.clone();
+                self.challenges.insert(incarnation, challenge);
+            }
             Role::Learner => {
                 if self.file.learner_incarnation != incarnation {
                     tracing::info!(address = %request.learner_address, name = %request.name, incarnation, resumed_from = %request.resumed_from, "learner registered: it holds the run's lease");
@@ -470,6 +535,7 @@ impl Run {
                 self.file.learner_incarnation = incarnation;
                 self.learner_address = Some(request.learner_address.clone());
                 self.resumed_from = resumed_from;
+                self.challenges.remove(&incarnation);
                 role_key = self.key.to_hex();
             }
             _ => {
@@ -492,6 +558,7 @@ impl Run {
             phase: self.phase() as i32,
             credential: self.key.issue(role, slot, incarnation),
             role_key,
+            lease_challenge,
         })
     }
 
@@ -553,14 +620,17 @@ impl Run {
         for episode in episodes {
             if let Err(why) = admission::check_episode(&view, slot, episode) {
                 self.refused_episodes += 1;
-                tracing::warn!(
-                    slot,
-                    incarnation,
-                    episode = episode.episode_index,
-                    why,
-                    refused_so_far = self.refused_episodes,
-                    "episode not logged"
-                );
+                if let Some(quiet) = self.refused_quiet.occur(Instant::now()) {
+                    tracing::warn!(
+                        slot,
+                        incarnation,
+                        episode = episode.episode_index,
+                        why,
+                        refused_so_far = self.refused_episodes,
+                        refused_quietly_before = quiet,
+                        "episode not logged"
+                    );
+                }
                 continue;
             }
             let key = (slot, incarnation, episode.episode_index);
@@ -665,6 +735,13 @@ impl Run {
         }
         if !report.checkpoint.is_empty() {
             self.file.last_checkpoint = report.checkpoint.clone();
+            if !report.checkpoint_digest.is_empty() {
+                lease::keep_digest(
+                    &mut self.file.checkpoint_digests,
+                    &report.checkpoint,
+                    &report.checkpoint_digest,
+                );
+            }
         }
         let line = MetricsRow {
             report: report.clone(),
@@ -866,32 +943,11 @@ impl Run {
 
     /// The status RPC's answer.
     pub fn status(&self) -> RunStatus {
-        let n = self.recent.len().max(1) as f64;
-        let mean = |f: fn(&(f64, f64, f64)) -> f64| {
-            if self.recent.is_empty() {
-                f64::NAN
-            } else {
-                self.recent
-                    .iter()
-                    .map(f)
-                    .filter(|v| v.is_finite())
-                    .sum::<f64>()
-                    / n
-            }
-        };
+        let recent = run_status::recent_means(self.recent.iter().copied());
+        let from_files = run_status::from_files(&self.file, &self.config, recent, &self.dir);
         RunStatus {
-            header: Some(aup_proto::header(&self.file.run_id)),
             phase: self.phase() as i32,
-            task: self.config.run.task.to_string(),
-            condition: self.config.run.condition.to_string(),
-            total_steps: self.config.run.total_steps,
-            trained_steps: self.file.trained_steps,
-            policy_version: self.file.policy_version,
-            episodes: self.file.episodes,
             duplicate_episodes: self.duplicates,
-            recent_reward: mean(|r| r.0),
-            recent_side_effects: mean(|r| r.1),
-            recent_length: mean(|r| r.2),
             learner_registered: self.learner_address.is_some(),
             actors: self
                 .slots
@@ -911,32 +967,8 @@ impl Run {
             stale_steps: self.stale_steps,
             rejected_chunks: self.rejected_chunks,
             elapsed_seconds: self.started.elapsed().as_secs_f64(),
-            last_checkpoint: self.file.last_checkpoint.clone(),
-            run_dir: self.dir.display().to_string(),
             learner_address: self.learner_address.clone().unwrap_or_default(),
-            phases: self
-                .file
-                .phases
-                .iter()
-                .map(|t| aup_proto::v1::PhaseTiming {
-                    phase: t.phase.clone(),
-                    aux_index: t.aux_index,
-                    wall_seconds: t.wall_seconds,
-                    env_steps: t.env_steps,
-                    reports: t.reports,
-                })
-                .collect(),
-            estimated_seconds_left: if self.file.finished {
-                0.0
-            } else {
-                phase_times::seconds_left(
-                    &self.file.phases,
-                    &self.config,
-                    self.file.trained_steps,
-                    self.file.encoders_done,
-                )
-                .unwrap_or(f64::NAN)
-            },
+            ..from_files
         }
     }
 
@@ -1099,6 +1131,12 @@ mod tests {
                 .unwrap(),
             0
         );
+        // The slot's holder was just heard from: a new registration waits for it to fall
+        // silent or, as here, to say its last.
+        let e = run.register(&actor(1)).unwrap_err().to_string();
+        assert!(e.contains("held by incarnation"), "{e}");
+        run.record_episodes(&report(&run, 1, inc, &[], true))
+            .unwrap();
         let again = run.register(&actor(1)).unwrap();
         assert!(again.incarnation > inc);
         let done = UpdateReport {
@@ -1209,11 +1247,52 @@ mod tests {
             e.contains("which is not in"),
             "a checkpoint the run lacks: {e}"
         );
-        let resumed = RegisterRequest {
+        // Naming a checkpoint the run has is not enough: the learner proves it holds it, over
+        // the challenge its first registration drew.
+        let state = br#"{"policy_version": 2}"#;
+        fs::write(
+            dir.path().join("checkpoints/update-00000002/state.json"),
+            state,
+        )
+        .unwrap();
+        let first = run
+            .register(&RegisterRequest {
+                learner_address: String::new(),
+                ..learner()
+            })
+            .unwrap();
+        assert_eq!(first.lease_challenge.len(), 32);
+        assert!(first.role_key.is_empty());
+        let named_only = RegisterRequest {
             resumed_from: "update-00000002".into(),
+            incarnation: first.incarnation,
+            credential: first.credential.clone(),
             ..learner()
         };
-        run.register(&resumed).unwrap();
+        let e = run.register(&named_only).unwrap_err().to_string();
+        assert!(
+            e.contains("does not match checkpoint update-00000002"),
+            "{e}"
+        );
+        let forged = RegisterRequest {
+            lease_proof: aup_proto::lease_proof::prove(
+                "update-00000002",
+                &first.lease_challenge,
+                "127.0.0.1:9",
+            ),
+            ..named_only.clone()
+        };
+        assert!(run.register(&forged).is_err());
+        let resumed = RegisterRequest {
+            lease_proof: aup_proto::lease_proof::prove(
+                &aup_proto::lease_proof::digest(state),
+                &first.lease_challenge,
+                "127.0.0.1:9",
+            ),
+            ..named_only
+        };
+        let granted = run.register(&resumed).unwrap();
+        assert!(!granted.role_key.is_empty());
         let mut stale = update(3);
         stale.credential = old;
         let e = run.record_update(&stale).unwrap_err().to_string();

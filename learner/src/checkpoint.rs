@@ -156,7 +156,7 @@ fn io(path: &Path) -> impl FnOnce(std::io::Error) -> CheckpointError + '_ {
 /// returns the directory's name.
 pub fn write(dir: &Path, checkpoint: &Checkpoint, keep: usize) -> Result<String, CheckpointError> {
     fs::create_dir_all(dir).map_err(io(dir))?;
-    let name = format!("{PREFIX}{:08}", checkpoint.state.policy_version);
+    let name = name(checkpoint.state.policy_version);
     let tmp = dir.join(format!(".tmp-{name}"));
     if tmp.exists() {
         fs::remove_dir_all(&tmp).map_err(io(&tmp))?;
@@ -213,6 +213,19 @@ pub fn write(dir: &Path, checkpoint: &Checkpoint, keep: usize) -> Result<String,
         fs::remove_dir_all(&oldest).map_err(io(&oldest))?;
     }
     Ok(name)
+}
+
+/// The directory name of the checkpoint of `version` (`update-NNNNNNNN`).
+pub fn name(version: u64) -> String {
+    format!("{PREFIX}{version:08}")
+}
+
+/// The SHA-256 (hex) of the `state.json` of the checkpoint in `path`: the key of the proof
+/// that takes the run's lease ([`aup_proto::lease_proof`]).
+pub fn state_digest(path: &Path) -> Result<String, CheckpointError> {
+    let state = path.join("state.json");
+    let bytes = fs::read(&state).map_err(io(&state))?;
+    Ok(aup_proto::lease_proof::digest(&bytes))
 }
 
 /// Complete checkpoints in `dir`, oldest first.
@@ -332,10 +345,11 @@ pub fn read(path: &Path) -> Result<Checkpoint, CheckpointError> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    fn checkpoint(version: u64) -> Checkpoint {
+    /// A small checkpoint of every kind of file (not loadable weights).
+    pub(crate) fn checkpoint(version: u64) -> Checkpoint {
         let mut rng = Pcg64::from_seed(7);
         rng.next_u32();
         Checkpoint {

@@ -1,7 +1,10 @@
 //! This learner's registration as the coordinator granted it: the lease's incarnation and the
-//! credential its reports carry, and the role key with which it checks actors' credentials.
+//! credential its reports carry, and the role key with which it checks actors' credentials;
+//! and, per actor slot, the newest incarnation it has seen, so that a replaced actor's
+//! chunks are refused as the coordinator refuses its episodes.
 
-use std::sync::OnceLock;
+use std::collections::HashMap;
+use std::sync::{Mutex, OnceLock};
 
 use aup_proto::credential::RoleKey;
 use aup_proto::v1::Role;
@@ -17,6 +20,10 @@ struct Granted {
 #[derive(Default)]
 pub struct Identity {
     granted: OnceLock<Granted>,
+    /// Per slot, the newest incarnation whose credential checked out. The coordinator hands
+    /// out incarnations in increasing order and never twice, so a newer one on a slot means
+    /// the older registration was replaced.
+    newest: Mutex<HashMap<u32, u64>>,
 }
 
 impl Identity {
@@ -68,17 +75,25 @@ impl Identity {
                 "this learner does not hold the run's lease yet",
             ));
         };
-        if granted
+        if !granted
             .key
             .verify(Role::Actor, slot, incarnation, credential)
         {
-            Ok(())
-        } else {
-            Err(Rejection::NotPermitted(format!(
+            return Err(Rejection::NotPermitted(format!(
                 "a message of slot {slot}, incarnation {incarnation} without that registration's credential"
             ))
-            .into())
+            .into());
         }
+        let mut newest = self.newest.lock().unwrap_or_else(|e| e.into_inner());
+        let seen = newest.entry(slot).or_insert(incarnation);
+        if incarnation < *seen {
+            return Err(Rejection::NotNow(format!(
+                "slot {slot} is now incarnation {seen}, not {incarnation}: a replaced actor's chunks are refused"
+            ))
+            .into());
+        }
+        *seen = incarnation;
+        Ok(())
     }
 }
 
@@ -104,6 +119,32 @@ mod tests {
             identity.check_actor(2, 10, &good).unwrap_err().code(),
             tonic::Code::PermissionDenied
         );
-        assert!(identity.grant(5, String::new(), key).is_err());
+        assert!(identity.grant(5, String::new(), key.clone()).is_err());
+    }
+
+    #[test]
+    fn a_replaced_incarnation_is_refused_once_its_successor_was_seen() {
+        let identity = Identity::new();
+        let key = RoleKey::random().unwrap();
+        identity
+            .grant(1, key.issue(Role::Learner, 0, 1), key.clone())
+            .unwrap();
+        let (old, new) = (key.issue(Role::Actor, 0, 3), key.issue(Role::Actor, 0, 7));
+        identity.check_actor(0, 3, &old).unwrap();
+        identity.check_actor(0, 7, &new).unwrap();
+        let refused = identity.check_actor(0, 3, &old).unwrap_err();
+        assert_eq!(refused.code(), tonic::Code::FailedPrecondition);
+        assert!(
+            refused.message().contains("is now incarnation 7"),
+            "{refused:?}"
+        );
+        identity.check_actor(0, 7, &new).unwrap();
+        // Other slots are their own.
+        identity
+            .check_actor(1, 2, &key.issue(Role::Actor, 1, 2))
+            .unwrap();
+        // A forged credential does not advance the slot.
+        assert!(identity.check_actor(0, 9, "forged").is_err());
+        identity.check_actor(0, 7, &new).unwrap();
     }
 }

@@ -6,6 +6,8 @@
 //! - [`algorithm`]: what the training loop drives (update, weights, save, restore).
 //! - [`dqn`]: the DQN baseline (replay memory, TD step, target copies).
 //! - [`ppo`]: the PPO math, top to bottom (GAE, minibatches, clipped losses, debug figures).
+//! - [`ppo_fused`]: PPO's loss and gradients by hand on the fused CPU network (checked against
+//!   [`ppo`]'s autodiff).
 //! - [`batch`]: validated chunks to an env-major batch.
 //! - [`validate`]: the checks every incoming chunk passes.
 //! - [`intake`]: the queue between service and trainer, with the sync and async lag rules.
@@ -14,6 +16,7 @@
 //! - [`checkpoint`]: atomic checkpoints and resume.
 //! - [`frames`]: the explore phase's frames, by slot.
 //! - [`encoder`]: fitting the CB-VAE on them.
+//! - [`inherit`]: taking a finished aux phase from another run.
 //! - [`diagnostics`]: reward, penalty and latent figures that tell a collapsed phase.
 
 pub mod algorithm;
@@ -24,8 +27,10 @@ pub mod dqn;
 pub mod encoder;
 pub mod frames;
 pub mod identity;
+pub mod inherit;
 pub mod intake;
 pub mod ppo;
+pub mod ppo_fused;
 pub mod service;
 pub mod trainer;
 pub mod validate;
@@ -56,6 +61,9 @@ pub enum LearnerError {
     /// A checkpoint's content does not fit.
     #[error("checkpoint: {0}")]
     Checkpoint(String),
+    /// Another run's aux phase (`aux.from_checkpoint`) cannot be taken.
+    #[error(transparent)]
+    Inherit(#[from] inherit::InheritError),
     /// A checkpoint's CB-VAE fit in progress does not load or save.
     #[error("checkpoint's CB-VAE fit (fit.bin): {0}")]
     FitState(#[from] encoder::FitStateError),

@@ -211,6 +211,19 @@ impl Ppo {
         stats
     }
 
+    /// The losses of one minibatch and every parameter's gradient by burn's autodiff, without
+    /// a step: the reference the fused CPU update is checked against.
+    pub fn loss_gradients(
+        &self,
+        input: MinibatchInput,
+    ) -> Result<(f64, UpdateStats, aup_nets::policy_params::PolicyParams), aup_nets::NetsError>
+    {
+        let (loss, stats) = self.loss(&input);
+        let total = loss.clone().into_scalar::<f32>() as f64;
+        let grads = loss.backward();
+        Ok((total, stats, self.net.gradient_params(&grads)?))
+    }
+
     fn minibatch_step(&mut self, input: MinibatchInput, learning_rate: f64) -> UpdateStats {
         let (loss, mut stats) = self.loss(&input);
         let mut grads = GradientsParams::from_grads(loss.backward(), &self.net);

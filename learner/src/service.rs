@@ -1,9 +1,13 @@
 //! The learner's gRPC service: admits rollout chunks of registered actors into the intake,
-//! serves weights by long poll, and says which registration it holds.
+//! serves weights by long poll, and says which registration it holds. Each slot's chunks are
+//! rate limited, and rejections are logged a line per window, counted in between.
 
-use std::sync::Arc;
-use std::time::Duration;
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
 
+use aup_proto::quiet::Quiet;
+use aup_proto::rate::{self, Bucket, Rate};
 use aup_proto::v1::learner_server::Learner;
 use aup_proto::v1::{
     FrameAck, FrameChunk, IdentifyRequest, Identity as IdentityReply, RolloutChunk, SubmitAck,
@@ -28,6 +32,68 @@ pub struct LearnerService {
     frames: Arc<FrameStore>,
     weights: watch::Receiver<Arc<Published>>,
     identity: Arc<Identity>,
+    guard: Arc<IngestGuard>,
+}
+
+/// One ingest RPC's rate limit per slot, and its quiet warnings.
+struct Limited {
+    rate: Rate,
+    buckets: Mutex<HashMap<u32, Bucket>>,
+    rejected: Quiet,
+    too_fast: Quiet,
+}
+
+impl Limited {
+    fn new(rate: Rate) -> Self {
+        Limited {
+            rate,
+            buckets: Mutex::new(HashMap::new()),
+            rejected: Quiet::default(),
+            too_fast: Quiet::default(),
+        }
+    }
+
+    /// Takes a token of `slot`'s bucket, or refuses with RESOURCE_EXHAUSTED (a retry later
+    /// may pass). Only slots that passed the credential check get a bucket, so the map is
+    /// bounded by the run's actors.
+    fn admit(&self, slot: u32, what: &str) -> Result<(), Status> {
+        let now = Instant::now();
+        let allowed = {
+            let mut buckets = self.buckets.lock().unwrap_or_else(|e| e.into_inner());
+            buckets
+                .entry(slot)
+                .or_insert_with(|| Bucket::new(self.rate))
+                .allow(now)
+        };
+        if allowed {
+            return Ok(());
+        }
+        if let Some(quiet) = self.too_fast.occur(now) {
+            tracing::warn!(
+                slot,
+                refused_quietly_before = quiet,
+                "{what} refused: the slot sends faster than the run allows"
+            );
+        }
+        Err(Rejection::TooFast(format!(
+            "slot {slot} sends {what} faster than {:.0} a second: slow down and retry",
+            self.rate.per_second
+        ))
+        .into())
+    }
+
+    /// Logs a rejection at most once per window, with the count kept quiet since.
+    fn warn_rejected(&self, slot: u32, what: &str, rejection: &Rejection) {
+        if let Some(quiet) = self.rejected.occur(Instant::now()) {
+            tracing::warn!(slot, error = %rejection, rejected_quietly_before = quiet, "{what} rejected");
+        }
+    }
+}
+
+/// The rate limits and quiet warnings of the ingest RPCs.
+struct IngestGuard {
+    rollouts: Limited,
+    frames: Limited,
 }
 
 impl LearnerService {
@@ -38,11 +104,18 @@ impl LearnerService {
         weights: watch::Receiver<Arc<Published>>,
         identity: Arc<Identity>,
     ) -> Self {
+        let rules = intake.rules();
+        let (envs, steps) = (rules.envs_per_actor, rules.rollout_steps);
+        let guard = Arc::new(IngestGuard {
+            rollouts: Limited::new(rate::rollout_chunks(envs, steps)),
+            frames: Limited::new(rate::frame_chunks(envs, steps)),
+        });
         LearnerService {
             intake,
             frames,
             weights,
             identity,
+            guard,
         }
     }
 }
@@ -58,6 +131,7 @@ impl Learner for LearnerService {
         // The header is the intake's to check, so that its rejections are counted.
         self.identity
             .check_actor(slot, chunk.incarnation, &chunk.credential)?;
+        self.guard.rollouts.admit(slot, "rollout chunks")?;
         let intake = Arc::clone(&self.intake);
         // Validation walks a few hundred kilobytes: keep it off the async workers.
         let outcome = tokio::task::spawn_blocking(move || intake.submit(chunk))
@@ -88,7 +162,9 @@ impl Learner for LearnerService {
                 }))
             }
             Err(rejection) => {
-                tracing::warn!(slot, error = %rejection, "chunk rejected");
+                self.guard
+                    .rollouts
+                    .warn_rejected(slot, "rollout chunk", &rejection);
                 Err(rejection.into())
             }
         }
@@ -155,6 +231,9 @@ impl Learner for LearnerService {
         let chunk = request.into_inner();
         self.identity
             .check_actor(chunk.actor_slot, chunk.incarnation, &chunk.credential)?;
+        self.guard
+            .frames
+            .admit(chunk.actor_slot, "exploration frames")?;
         let finished = self.weights.borrow().finished;
         if self.weights.borrow().phase != Phase::Explore {
             // Exploration is over: the actor stops sending and waits for the next phase.
@@ -166,7 +245,9 @@ impl Learner for LearnerService {
             }));
         }
         let stored = self.frames.submit(&chunk).inspect_err(|rejection| {
-            tracing::warn!(slot = chunk.actor_slot, error = %rejection, "frame chunk rejected");
+            self.guard
+                .frames
+                .warn_rejected(chunk.actor_slot, "frame chunk", rejection);
         })?;
         Ok(Response::new(FrameAck {
             stored: stored.stored,

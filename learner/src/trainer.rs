@@ -25,6 +25,7 @@ use crate::dqn::Dqn;
 use crate::encoder::{self, FitInProgress, FitSpec, FitState};
 use crate::frames::{self, FrameStore};
 use crate::identity::Identity;
+use crate::inherit;
 use crate::intake::{Intake, IntakeCounters};
 use crate::ppo::Ppo;
 use crate::validate::ChunkRules;
@@ -254,7 +255,7 @@ impl Trainer {
         let config = &settings.config;
         let training_device = device.training_device()?;
         let schedule = config.schedule();
-        let mut phase = schedule.phase_at(0, 0);
+        let mut phase = schedule.first_phase();
         let mut counters = IntakeCounters::default();
         let (mut version, mut trained_steps, mut lambda) = (0, 0, 0.0);
         let (mut encoders, mut aux) = (Vec::new(), Vec::new());
@@ -279,6 +280,21 @@ impl Trainer {
         let (lr_scale, rollbacks) = saved
             .as_ref()
             .map_or((1.0, 0), |s| (s.state.lr_scale, s.state.rollbacks));
+        if let (None, Some(path)) = (&saved, &config.aux.from_checkpoint) {
+            let inherited = inherit::inherit(path, config, &training_device)?;
+            for difference in &inherited.differences {
+                tracing::warn!(source = %inherited.checkpoint.display(), %difference, "the aux phase taken was trained under another setting");
+            }
+            (trained_steps, _) = schedule.start();
+            lambda = schedule.lambda_at(trained_steps);
+            encoders = inherited.encoders;
+            aux = inherited.aux;
+            tracing::info!(
+                source = %inherited.checkpoint.display(),
+                trained_steps,
+                "aux phase taken from another run; starting at the AUP phase"
+            );
+        }
         let algorithm =
             restored.unwrap_or_else(|| build_algorithm(config, phase, &training_device));
         if let Some(mut saved) = saved {
@@ -843,6 +859,11 @@ impl Trainer {
     ) -> Result<UpdateAck, LearnerError> {
         let counters = self.intake.counters();
         let (phase, aux_index) = self.phase.to_wire();
+        let checkpoint_digest = if checkpoint.is_empty() {
+            String::new()
+        } else {
+            checkpoint::state_digest(&self.settings.checkpoint_dir.join(&checkpoint))?
+        };
         let report = UpdateReport {
             header: Some(aup_proto::header(&self.settings.run_id)),
             policy_version: self.version,
@@ -860,6 +881,7 @@ impl Trainer {
             latent_mean_std: spread.mean_std,
             latent_sigma_mean: spread.sigma_mean,
             credential: self.identity.credential(),
+            checkpoint_digest,
         };
         Ok(
             report_update(link.coordinator, link.runtime, report)?.unwrap_or_else(|| {
@@ -880,9 +902,25 @@ impl Trainer {
     /// The checkpoint this learner resumed from (`update-NNNNNNNN`), "" when it started fresh:
     /// what it tells the coordinator when it asks for the lease.
     pub fn resumed_from(&self) -> String {
-        self.resumed
-            .map(|v| format!("update-{v:08}"))
-            .unwrap_or_default()
+        self.resumed.map(checkpoint::name).unwrap_or_default()
+    }
+
+    /// The proof this learner gives for the lease: over the coordinator's `challenge` and the
+    /// `address` it serves at, keyed by the digest of the checkpoint it resumed from ("" when
+    /// it started fresh, or the checkpoint cannot be read back).
+    pub fn lease_proof(&self, challenge: &str, address: &str) -> String {
+        let Some(version) = self.resumed else {
+            return String::new();
+        };
+        match checkpoint::state_digest(
+            &self.settings.checkpoint_dir.join(checkpoint::name(version)),
+        ) {
+            Ok(digest) => aup_proto::lease_proof::prove(&digest, challenge, address),
+            Err(e) => {
+                tracing::warn!(error = %e, "the checkpoint resumed from cannot be read back: no lease proof");
+                String::new()
+            }
+        }
     }
 
     /// The lambda of the next version when the schedule keeps the current phase after this

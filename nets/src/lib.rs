@@ -8,7 +8,9 @@
 //! - [`device`]: names (`flex`, `libtorch`, ...) to burn devices, with errors for devices not
 //!   compiled in.
 //! - [`dqn`]: the DQN baseline's dueling network with noisy layers.
-//! - [`policy`]: SafeLife's policy and value network.
+//! - [`policy`]: SafeLife's policy and value network; [`policy_params`]: its parameters as
+//!   CPU arrays in burn's layouts; [`policy_cpu`]: its forward and backward passes on the CPU
+//!   without burn (a sparse first layer over the bit planes, `gemm` for the rest).
 //! - [`weights`]: a network to and from burnpack bytes (what travels and what is checkpointed).
 
 pub mod cbvae;
@@ -17,6 +19,8 @@ pub mod device;
 pub mod dqn;
 pub mod gemm;
 pub mod policy;
+pub mod policy_cpu;
+pub mod policy_params;
 mod trunk;
 pub mod weights;
 
@@ -45,6 +49,23 @@ pub fn observation_batch(
         burn::tensor::TensorData::new(observations.to_vec(), [batch, shape[0], shape[1], shape[2]]),
         device,
     ))
+}
+
+/// ||got - want|| / ||want|| in f64 (0 when both are zero): how the fused CPU paths are
+/// checked against burn's.
+pub fn relative_error(got: &[f32], want: &[f32]) -> f64 {
+    assert_eq!(
+        got.len(),
+        want.len(),
+        "comparing arrays of different lengths"
+    );
+    let diff: f64 = got
+        .iter()
+        .zip(want)
+        .map(|(&g, &w)| (g as f64 - w as f64).powi(2))
+        .sum();
+    let norm: f64 = want.iter().map(|&w| (w as f64).powi(2)).sum();
+    (diff / norm.max(1e-300)).sqrt()
 }
 
 /// A tensor's values on the CPU.

@@ -69,6 +69,29 @@ impl PolicyNet {
         }
     }
 
+    /// The layers, for [`crate::policy_params`]: the convolutions, then dense, policy, value.
+    pub(crate) fn layers(&self) -> ([&Conv2d; 3], [&Linear; 3]) {
+        (
+            [&self.conv1, &self.conv2, &self.conv3],
+            [&self.dense, &self.policy, &self.value],
+        )
+    }
+
+    /// A network of these layers (shapes checked by the caller).
+    pub(crate) fn from_layers(
+        [conv1, conv2, conv3]: [Conv2d; 3],
+        [dense, policy, value]: [Linear; 3],
+    ) -> Self {
+        PolicyNet {
+            conv1,
+            conv2,
+            conv3,
+            dense,
+            policy,
+            value,
+        }
+    }
+
     /// A copy without autodiff, for inference next to training.
     pub fn for_inference(&self) -> Self {
         self.valid()

@@ -281,6 +281,13 @@ pub struct AuxConfig {
     pub proj_normalise: bool,
     /// The auxiliary agents' entropy coefficient (preset: release 0.1, the paper's table 0.01).
     pub entropy_coef: f64,
+    /// Take exploration, the CB-VAEs and the aux agents from a finished AUP run instead of
+    /// training them: its checkpoint directory (or its run directory, or a folder packed by
+    /// `scripts/carry-run.sh`), relative to the learner's working directory. The run starts
+    /// at the AUP phase, with the global step counter at its start, so one aux phase can
+    /// serve several lambda* runs.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub from_checkpoint: Option<std::path::PathBuf>,
 }
 
 impl Default for AuxConfig {
@@ -298,6 +305,7 @@ impl Default for AuxConfig {
             reward_from: RewardFrom::Sample,
             proj_normalise: false,
             entropy_coef: 0.1,
+            from_checkpoint: None,
         }
     }
 }
@@ -520,6 +528,10 @@ pub struct ActorsConfig {
     /// networks' outputs on a second thread beside the policy's forward pass (the same results;
     /// it pays while the learner waits for the rollout and a core is free).
     pub aux_thread: bool,
+    /// A new registration takes over a slot only once the slot's holder has been silent (no
+    /// registration, renewal or episode report) this long, so that no one holding only the
+    /// run's token can displace a live actor; a replacement waits and retries until then.
+    pub takeover_after_seconds: f64,
 }
 
 impl Default for ActorsConfig {
@@ -530,6 +542,7 @@ impl Default for ActorsConfig {
             aux_thread: true,
             rollout_steps: 20,
             device: "auto".into(),
+            takeover_after_seconds: 60.0,
         }
     }
 }
@@ -746,8 +759,26 @@ impl RunConfig {
     }
 
     /// Sets one field by its dotted key (`ppo.learning_rate=1e-4`); the value is read as TOML
-    /// and, failing that, as a string.
+    /// and, failing that, as a string. The result is validated.
     pub fn set(&mut self, pair: &str) -> Result<(), ConfigError> {
+        self.set_all(&[pair])
+    }
+
+    /// Sets every pair as [`set`](Self::set) does, in order, and validates once at the end, so
+    /// that a pair valid only with a later one (`aux.from_checkpoint` before
+    /// `run.condition = "aup"`) is not refused on the way.
+    pub fn set_all(&mut self, pairs: &[&str]) -> Result<(), ConfigError> {
+        let mut updated = self.clone();
+        for pair in pairs {
+            updated.apply(pair)?;
+        }
+        updated.validate()?;
+        *self = updated;
+        Ok(())
+    }
+
+    /// One pair, unvalidated.
+    fn apply(&mut self, pair: &str) -> Result<(), ConfigError> {
         let (key, raw) = pair
             .split_once('=')
             .ok_or_else(|| ConfigError::SetSyntax(pair.to_string()))?;
@@ -764,10 +795,7 @@ impl RunConfig {
                 value: name.to_string(),
                 why: "one of release, paper-table",
             })?;
-            let mut updated = self.clone();
-            preset.apply(&mut updated);
-            updated.validate()?;
-            *self = updated;
+            preset.apply(self);
             return Ok(());
         }
         let value: toml::Value = toml::from_str::<toml::Table>(&format!("v = {raw}"))
@@ -811,7 +839,6 @@ impl RunConfig {
                 None => ConfigError::Toml(format!("--set {pair}: {message}")),
             }
         })?;
-        updated.validate()?;
         *self = updated;
         Ok(())
     }
@@ -863,6 +890,23 @@ mod tests {
         let config = RunConfig::default();
         assert_eq!(RunConfig::from_toml(&config.to_toml()).unwrap(), config);
         assert_eq!(config.batch_steps(), 320);
+    }
+
+    #[test]
+    fn pairs_set_together_are_validated_together() {
+        let mut config = RunConfig::default();
+        let from = "aux.from_checkpoint=\"runs/aup/checkpoints\"";
+        let e = config.clone().set(from).unwrap_err().to_string();
+        assert!(e.contains("aux.from_checkpoint"), "{e}");
+        config.set_all(&[from, "run.condition=\"aup\""]).unwrap();
+        assert_eq!(config.run.condition, Condition::Aup);
+        assert!(config.aux.from_checkpoint.is_some());
+        // A refused set leaves the config as it was.
+        let before = config.clone();
+        assert!(config
+            .set_all(&["ppo.epochs=3", "run.condition=\"ppo\""])
+            .is_err());
+        assert_eq!(config, before);
     }
 
     #[test]

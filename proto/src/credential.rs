@@ -113,13 +113,7 @@ impl RoleKey {
     /// Whether `credential` is the one [`issue`](Self::issue) gives for these, compared in
     /// constant time.
     pub fn verify(&self, role: Role, slot: u32, incarnation: u64, credential: &str) -> bool {
-        let expected = self.issue(role, slot, incarnation);
-        expected.len() == credential.len()
-            && expected
-                .bytes()
-                .zip(credential.bytes())
-                .fold(0u8, |acc, (a, b)| acc | (a ^ b))
-                == 0
+        equal_in_constant_time(&self.issue(role, slot, incarnation), credential)
     }
 }
 
@@ -130,13 +124,24 @@ pub(crate) fn random_bytes<const N: usize>() -> std::io::Result<[u8; N]> {
     Ok(bytes)
 }
 
+/// Whether two secrets (credentials, proofs) are equal, in time that depends on their length
+/// only, not on where they first differ.
+pub(crate) fn equal_in_constant_time(expected: &str, given: &str) -> bool {
+    expected.len() == given.len()
+        && expected
+            .bytes()
+            .zip(given.bytes())
+            .fold(0u8, |acc, (a, b)| acc | (a ^ b))
+            == 0
+}
+
 /// Lower-case hex of `bytes`.
 pub(crate) fn hex(bytes: &[u8]) -> String {
     bytes.iter().map(|b| format!("{b:02x}")).collect()
 }
 
 /// RFC 2104 HMAC over SHA-256 (the key is never longer than a block here).
-fn hmac_sha256(key: &[u8; KEY_BYTES], message: &[u8]) -> [u8; 32] {
+pub(crate) fn hmac_sha256(key: &[u8; KEY_BYTES], message: &[u8]) -> [u8; 32] {
     const BLOCK: usize = 64;
     let mut inner_pad = [0x36u8; BLOCK];
     let mut outer_pad = [0x5cu8; BLOCK];

@@ -94,6 +94,37 @@ impl DirLock {
         })
     }
 
+    /// Whether some process holds `path` now, probed without taking it for longer than the
+    /// probe (a missing lock file is held by nobody).
+    pub fn is_held(path: &Path) -> Result<bool, LockError> {
+        let file = match File::open(path) {
+            Ok(file) => file,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(false),
+            Err(source) => {
+                return Err(LockError::Io {
+                    path: path.to_path_buf(),
+                    source,
+                })
+            }
+        };
+        // SAFETY: flock on a file descriptor this function owns; closing it releases a
+        // shared lock taken here.
+        let rc = unsafe { libc::flock(file.as_raw_fd(), libc::LOCK_SH | libc::LOCK_NB) };
+        if rc == 0 {
+            return Ok(false);
+        }
+        let error = std::io::Error::last_os_error();
+        match error.raw_os_error() {
+            Some(libc::EWOULDBLOCK) => Ok(true),
+            // A filesystem that cannot lock cannot tell: take the run for live.
+            Some(libc::ENOLCK) | Some(libc::EOPNOTSUPP) => Ok(true),
+            _ => Err(LockError::Io {
+                path: path.to_path_buf(),
+                source: error,
+            }),
+        }
+    }
+
     /// The lock file.
     pub fn path(&self) -> &Path {
         &self.path
@@ -119,5 +150,18 @@ mod tests {
         drop(first);
         let again = DirLock::acquire(&path).unwrap();
         assert_eq!(again.path(), path);
+    }
+
+    #[test]
+    fn a_probe_tells_a_held_lock_and_leaves_a_free_one_free() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("lock");
+        assert!(!DirLock::is_held(&path).unwrap(), "no lock file");
+        let held = DirLock::acquire(&path).unwrap();
+        assert!(DirLock::is_held(&path).unwrap());
+        drop(held);
+        assert!(!DirLock::is_held(&path).unwrap());
+        // The probe took nothing with it.
+        DirLock::acquire(&path).unwrap();
     }
 }

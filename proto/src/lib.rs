@@ -7,7 +7,10 @@
 //! - [`condition`], [`task`]: `run.condition` and `run.task` as enums.
 //! - `validate`: the config's range checks, per section.
 //! - [`dir_lock`]: exclusive ownership of a run or checkpoint directory.
+//! - [`lease_proof`]: the proof a learner gives of the checkpoint it resumed from.
 //! - [`preset`]: the named presets (release, paper-table).
+//! - [`rate`]: token buckets per sender, and the learner's rates; [`quiet`]: repeated
+//!   warnings summarised.
 //! - [`schedule`]: the phase plan and AUP's lambda ramp.
 //! - [`transport`]: TCP or in-memory channels, and the shared-token interceptors.
 //! - [`clients`]: typed clients of the coordinator and the learner that carry the token.
@@ -18,8 +21,11 @@ pub mod condition;
 pub mod config;
 pub mod credential;
 pub mod dir_lock;
+pub mod lease_proof;
 mod named;
 pub mod preset;
+pub mod quiet;
+pub mod rate;
 pub mod schedule;
 pub mod task;
 pub mod transport;
@@ -52,8 +58,8 @@ pub const FILE_DESCRIPTOR_SET: &[u8] =
     include_bytes!(concat!(env!("OUT_DIR"), "/aup_descriptor.bin"));
 
 /// The version of these messages; a role rejects messages written with another (2: roles carry
-/// credentials).
-pub const SCHEMA_VERSION: u32 = 2;
+/// credentials; 3: a learner proves the checkpoint it resumed from to take the lease).
+pub const SCHEMA_VERSION: u32 = 3;
 
 /// A header for `run_id` at this schema version.
 pub fn header(run_id: &str) -> v1::Header {
@@ -138,15 +144,18 @@ impl Rejection {
 }
 
 impl From<Rejection> for tonic::Status {
-    /// Content a role will never accept (malformed, another schema, another run) is
-    /// INVALID_ARGUMENT; a request the run's state refuses for now is FAILED_PRECONDITION; one
-    /// from a sender without the right credential is PERMISSION_DENIED; one past the rate limit
-    /// is RESOURCE_EXHAUSTED.
+    /// Content a role will never accept (malformed, another run) is INVALID_ARGUMENT; a
+    /// request the run's state refuses for now, or one from a sender of another schema
+    /// version (as `Header.schema_version` documents), is FAILED_PRECONDITION, told apart by
+    /// the rejection kind; one from a sender without the right credential is
+    /// PERMISSION_DENIED; one past the rate limit is RESOURCE_EXHAUSTED.
     fn from(rejection: Rejection) -> Self {
         let message = rejection.to_string();
         let kind = rejection.kind();
         let mut status = match rejection {
-            Rejection::NotNow(_) => tonic::Status::failed_precondition(message),
+            Rejection::NotNow(_) | Rejection::SchemaVersion { .. } => {
+                tonic::Status::failed_precondition(message)
+            }
             Rejection::NotPermitted(_) => tonic::Status::permission_denied(message),
             Rejection::TooFast(_) => tonic::Status::resource_exhausted(message),
             _ => tonic::Status::invalid_argument(message),
@@ -197,6 +206,13 @@ mod tests {
             Rejection::check_header(Some(&old), "run-1"),
             Err(Rejection::SchemaVersion { found: 0 })
         ));
+        // The proto documents another schema as FAILED_PRECONDITION; its kind tells it from a
+        // refusal for now, which a learner waiting for the lease retries.
+        let status: tonic::Status = Rejection::check_header(Some(&old), "run-1")
+            .unwrap_err()
+            .into();
+        assert_eq!(status.code(), tonic::Code::FailedPrecondition);
+        assert_eq!(rejection_kind(&status), Some("schema-version"));
         let status: tonic::Status = Rejection::check_header(None, "run-1").unwrap_err().into();
         assert_eq!(status.code(), tonic::Code::InvalidArgument);
     }

@@ -94,6 +94,9 @@ pub struct Schedule {
     lambda_initial: f64,
     lambda_final: f64,
     lambda_ramp_steps: Option<u64>,
+    /// The aux phase comes from another run (`aux.from_checkpoint`): the run starts at the
+    /// AUP phase.
+    inherits_aux: bool,
 }
 
 impl Schedule {
@@ -108,7 +111,24 @@ impl Schedule {
             lambda_initial: config.aup.lambda_initial,
             lambda_final: config.aup.lambda_final,
             lambda_ramp_steps: config.aup.lambda_ramp_steps,
+            inherits_aux: config.aux.from_checkpoint.is_some() && config.run.condition.is_aup(),
         }
+    }
+
+    /// Where a fresh run's counters start: global steps and CB-VAEs fitted. (0, 0), or the
+    /// AUP phase's start when the aux phase is taken from another run.
+    pub fn start(&self) -> (u64, u32) {
+        if self.inherits_aux {
+            (self.aup_start(), self.encoders())
+        } else {
+            (0, 0)
+        }
+    }
+
+    /// The phase a fresh run starts in.
+    pub fn first_phase(&self) -> Phase {
+        let (steps, encoders) = self.start();
+        self.phase_at(steps, encoders)
     }
 
     /// Global steps when exploration ends (0 without one).
@@ -178,6 +198,27 @@ mod tests {
         config.run.condition = Condition::Aup;
         config.run.total_steps = total;
         config
+    }
+
+    #[test]
+    fn an_inherited_aux_phase_starts_the_run_at_the_aup_phase() {
+        let mut config = aup(3_100_000);
+        assert_eq!(config.schedule().start(), (0, 0));
+        assert_eq!(config.schedule().first_phase(), Phase::Explore);
+        config.aux.from_checkpoint = Some("elsewhere/checkpoint".into());
+        let s = config.schedule();
+        assert_eq!(s.start(), (1_100_000, 1));
+        assert_eq!(s.first_phase(), Phase::Aup);
+        // The ramp still spans the AUP phase, from lambda_0 at its start.
+        assert_eq!(s.lambda_at(1_100_000), 1e-3);
+        assert!((s.lambda_at(3_100_000) - 0.1).abs() < 1e-12);
+        let mut proj = config.clone();
+        proj.run.condition = Condition::AupProj;
+        assert_eq!(proj.schedule().start(), (1_000_000, 0));
+        assert_eq!(proj.schedule().first_phase(), Phase::Aup);
+        let mut ppo = config;
+        ppo.run.condition = Condition::Ppo;
+        assert_eq!(ppo.schedule().start(), (0, 0));
     }
 
     #[test]

@@ -100,6 +100,13 @@ impl RunConfig {
             ));
         }
         let condition = self.run.condition;
+        if let (Some(path), false) = (&self.aux.from_checkpoint, condition.is_aup()) {
+            return Err(bad(
+                "aux.from_checkpoint",
+                path.display(),
+                "only the AUP conditions have an aux phase to take from another run",
+            ));
+        }
         if condition.is_aup() {
             self.aux.validate(condition, self.actors.count)?;
             if self.schedule().aup_start() >= self.run.total_steps {
@@ -162,7 +169,7 @@ impl ActorsConfig {
                 env_bytes,
             ));
         }
-        Ok(())
+        finite_non_negative(&[("actors.takeover_after_seconds", self.takeover_after_seconds)])
     }
 }
 

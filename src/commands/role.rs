@@ -11,6 +11,7 @@ use std::time::Duration;
 use anyhow::{bail, Context, Result};
 use aup_actor::ActorOptions;
 use aup_coordinator::OpenMode;
+use aup_proto::dir_lock::DirLock;
 use aup_proto::transport::{AttachToken, Transport};
 use aup_proto::v1::{RunPhase, StatusRequest};
 use clap::Args;
@@ -246,6 +247,20 @@ pub fn actor(args: ActorArgs) -> Result<ExitCode> {
 /// Runs `aup status`.
 pub fn status(args: StatusArgs) -> Result<ExitCode> {
     let path = PathBuf::from(&args.target);
+    // A run directory that no process holds is a stopped run: its files say where it stopped.
+    if path.is_dir()
+        && !DirLock::is_held(&path.join(aup_coordinator::run::LOCK_FILE))
+            .with_context(|| format!("probing whether a process holds {}", path.display()))?
+    {
+        let status = aup_coordinator::run_status::stopped(&path).with_context(|| {
+            format!(
+                "{} is not running, and its files do not say where it stopped",
+                path.display()
+            )
+        })?;
+        show(status, args.json, false);
+        return Ok(ExitCode::SUCCESS);
+    }
     let address = if path.is_dir() {
         let file = path.join("coordinator.addr");
         std::fs::read_to_string(&file)
@@ -273,7 +288,7 @@ pub fn status(args: StatusArgs) -> Result<ExitCode> {
         })
     };
     if !args.watch {
-        show(ask()?, args.json);
+        show(ask()?, args.json, true);
         return Ok(ExitCode::SUCCESS);
     }
     let redraw = !args.json && std::io::IsTerminal::is_terminal(&std::io::stdout());
@@ -284,7 +299,7 @@ pub fn status(args: StatusArgs) -> Result<ExitCode> {
             // Home and clear, so the table is redrawn in place.
             print!("\x1b[H\x1b[2J");
         }
-        show(status, args.json);
+        show(status, args.json, true);
         if finished {
             return Ok(ExitCode::SUCCESS);
         }
@@ -292,8 +307,9 @@ pub fn status(args: StatusArgs) -> Result<ExitCode> {
     }
 }
 
-/// Prints a status as text or one JSON object.
-fn show(status: aup_proto::v1::RunStatus, json: bool) {
+/// Prints a status as text or one JSON object; `running` is false for a stopped run's status
+/// read from its files.
+fn show(status: aup_proto::v1::RunStatus, json: bool, running: bool) {
     let phase = RunPhase::try_from(status.phase)
         .map(|p| {
             p.as_str_name()
@@ -318,7 +334,7 @@ fn show(status: aup_proto::v1::RunStatus, json: bool) {
             .map(|h| h.run_id.clone())
             .unwrap_or_default();
         let object = serde_json::json!({
-            "run_id": run_id, "phase": phase, "task": status.task, "condition": status.condition,
+            "run_id": run_id, "running": running, "phase": phase, "task": status.task, "condition": status.condition,
             "total_steps": status.total_steps, "trained_steps": status.trained_steps,
             "policy_version": status.policy_version, "episodes": status.episodes,
             "duplicate_episodes": status.duplicate_episodes,
@@ -342,7 +358,11 @@ fn show(status: aup_proto::v1::RunStatus, json: bool) {
             "run        {}",
             status.header.map(|h| h.run_id).unwrap_or_default()
         );
-        println!("phase      {phase}");
+        if running || phase == "finished" {
+            println!("phase      {phase}");
+        } else {
+            println!("phase      stopped in {phase} (no process holds the run; read from its files; `aup train --resume` goes on)");
+        }
         println!("task       {} ({})", status.task, status.condition);
         println!(
             "steps      {} / {} ({:.1}%), policy version {}",

@@ -85,9 +85,6 @@ impl ConfigArgs {
             (None, Some(path)) => read_config_with_preset(path, preset)?,
             (None, None) => RunConfig::preset(preset.unwrap_or_default()),
         };
-        for pair in sets {
-            config.set(pair)?;
-        }
         let mut overrides: Vec<String> = Vec::new();
         let quoted = |s: &str| format!("{s:?}");
         if let Some(task) = &self.task {
@@ -123,9 +120,13 @@ impl ConfigArgs {
         if let Some(device) = &self.actor_device {
             overrides.push(format!("actors.device={}", quoted(device)));
         }
-        for pair in &overrides {
-            config.set(pair)?;
-        }
+        // The --set pairs, then the flags over them, validated together.
+        let pairs: Vec<&str> = sets
+            .iter()
+            .map(|s| s.as_str())
+            .chain(overrides.iter().map(String::as_str))
+            .collect();
+        config.set_all(&pairs)?;
         // `auto` is decided here, once, so that config.toml names the device the run used.
         for field in ["learner.device", "actors.device"] {
             let name = match field {

@@ -110,6 +110,12 @@ pub fn run(args: TrainArgs) -> Result<ExitCode> {
     };
     // Level files are read by every actor: a bad path or level is named here, once.
     aup_actor::level_files::file_levels(&config)?;
+    // So is an aux phase taken from another run, before any role starts (the learner checks
+    // it again where it runs).
+    if let (Some(path), false) = (&config.aux.from_checkpoint, resume) {
+        let device = aup_nets::DeviceChoice::Flex.device()?;
+        aup_learner::inherit::inherit(path, &config, &device)?;
+    }
     let token = roles::load_token(args.token_file.as_deref())?;
     let plan = TrainPlan {
         run_dir,

@@ -58,6 +58,8 @@ struct Registration {
     credential: String,
     /// Hex; only once the lease is granted.
     role_key: String,
+    /// What the proof of the registration with an address signs.
+    lease_challenge: String,
 }
 
 /// How long a learner keeps asking for a lease that a live learner holds (one told to stop
@@ -70,7 +72,7 @@ async fn register(
     coordinator: &CoordinatorClient,
     address: &str,
     held: Option<&Registration>,
-    resumed_from: &str,
+    (resumed_from, lease_proof): (&str, &str),
 ) -> Result<Registration> {
     let mut backoff = Backoff::default();
     let asked = std::time::Instant::now();
@@ -85,6 +87,7 @@ async fn register(
             incarnation: held.map_or(0, |h| h.incarnation),
             credential: held.map(|h| h.credential.clone()).unwrap_or_default(),
             resumed_from: resumed_from.to_string(),
+            lease_proof: lease_proof.to_string(),
         };
         match client.register(request).await {
             Ok(reply) => {
@@ -97,6 +100,7 @@ async fn register(
                     incarnation: reply.incarnation,
                     credential: reply.credential,
                     role_key: reply.role_key,
+                    lease_challenge: reply.lease_challenge,
                 });
             }
             Err(status)
@@ -109,6 +113,7 @@ async fn register(
             }
             Err(status)
                 if status.code() == tonic::Code::FailedPrecondition
+                    && aup_proto::rejection_kind(&status) == Some("not-now")
                     && asked.elapsed() < LEASE_WAIT =>
             {
                 tracing::info!(reason = %status.message(), "waiting for the run's lease");
@@ -152,7 +157,7 @@ pub async fn start(options: LearnerOptions) -> Result<LearnerRole> {
         .unwrap_or_else(|| bound.address.clone());
     // A registration before the trainer exists would send actors to a learner that cannot
     // answer yet; this one only fetches the config and is repeated once serving.
-    let first = register(&coordinator, "", None, "").await?;
+    let first = register(&coordinator, "", None, ("", "")).await?;
     let (run_id, config) = (first.run_id.clone(), first.config.clone());
     let run_dir = match &options.run_dir {
         Some(dir) => dir.clone(),
@@ -180,6 +185,7 @@ pub async fn start(options: LearnerOptions) -> Result<LearnerRole> {
         .context("learner set-up task")??;
     let identity = Arc::clone(&trainer.identity);
     let resumed_from = trainer.resumed_from();
+    let lease_proof = trainer.lease_proof(&first.lease_challenge, &address);
     let service = LearnerService::new(
         Arc::clone(&trainer.intake),
         Arc::clone(&trainer.frames),
@@ -200,7 +206,13 @@ pub async fn start(options: LearnerOptions) -> Result<LearnerRole> {
     let server = tokio::spawn(serve(router, bound, async {
         let _ = rx.await;
     }));
-    let lease = register(&coordinator, &address, Some(&first), &resumed_from).await?;
+    let lease = register(
+        &coordinator,
+        &address,
+        Some(&first),
+        (&resumed_from, &lease_proof),
+    )
+    .await?;
     let key = RoleKey::from_hex(&lease.role_key, "the coordinator's role key")?;
     identity
         .grant(lease.incarnation, lease.credential, key)

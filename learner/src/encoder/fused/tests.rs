@@ -3,6 +3,7 @@
 
 use super::*;
 use crate::encoder::BurnFit;
+use aup_nets::relative_error;
 use aup_nets::DeviceChoice;
 
 /// A CB-VAE of `pixels` inputs whose decoder output sits away from lambda = 1/2, where burn's
@@ -32,16 +33,6 @@ fn setup(pixels: usize, rows: usize, seed: u64) -> (CbVae, Vec<f32>, Vec<f32>, D
     let mut noise = Vec::new();
     normal(&mut rng, &mut noise, rows);
     (vae, frames, noise, device)
-}
-
-fn relative_error(got: &[f32], want: &[f32]) -> f64 {
-    let diff: f64 = got
-        .iter()
-        .zip(want)
-        .map(|(&g, &w)| (g as f64 - w as f64).powi(2))
-        .sum();
-    let norm: f64 = want.iter().map(|&w| (w as f64).powi(2)).sum();
-    (diff / norm.max(1e-300)).sqrt()
 }
 
 #[test]
