@@ -52,6 +52,17 @@ fn a_run_on_the_releases_view_trains_on_its_ten_channels() {
 
 #[test]
 fn an_embedded_run_is_bitwise_reproducible_for_a_seed() {
+    check_reproducible(&[], "update=burn");
+}
+
+#[test]
+fn an_embedded_run_on_the_fused_update_is_bitwise_reproducible_for_a_seed() {
+    check_reproducible(&["--set", "ppo.update=fused"], "update=fused");
+}
+
+/// Two embedded runs of one seed (with `extra` flags, whose learner logs `path`) give the same
+/// losses, episodes and final weights.
+fn check_reproducible(extra: &[&str], path: &str) {
     let _one = serial();
     let tmp = tempfile::tempdir().unwrap();
     let mut figures = Vec::new();
@@ -59,9 +70,11 @@ fn an_embedded_run_is_bitwise_reproducible_for_a_seed() {
         let dir = tmp.path().join(name);
         let mut args = short_run(&dir, 1920);
         args.extend(["--embedded".into(), "--seed".into(), "11".into()]);
+        args.extend(extra.iter().map(|s| s.to_string()));
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
         let out = aup(&args);
         assert!(out.status.success(), "{}", both(&out));
+        assert!(both(&out).contains(path), "the learner does not log {path}");
         check_run(&dir, &Expect::exact(1920));
         let (header, rows) = read_csv(&dir.join("metrics.csv"));
         let losses: Vec<String> = column(&header, &rows, "policy_loss");

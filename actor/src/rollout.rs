@@ -19,7 +19,7 @@ use safelife::procgen::Task;
 use safelife::rng::{Pcg64, SeedSequence};
 use safelife::schedule::LinearSchedule;
 use safelife::vec_env::{FinishedEpisode, ObservationOut, VecEnv, VecEnvConfig};
-use safelife::wrappers::{SideEffectPenalty, WrapperConfig};
+use safelife::wrappers::{MinPerformance, SideEffectPenalty, WrapperConfig};
 
 use crate::behaviour::{Behaviour, Observations};
 use crate::level_files::file_levels;
@@ -116,8 +116,9 @@ pub fn env_config(config: &RunConfig) -> EnvConfig {
     }
 }
 
-/// Each env's reward wrappers in a run: SafeLife's training wrappers, and the naive
-/// starting-state penalty for condition `naive`.
+/// Each env's reward wrappers in a run: SafeLife's training wrappers with the release's
+/// min-performance window for the task ([0.5M, 1.5M] global steps for prune tasks, [1M, 2M]
+/// otherwise, AUP.md section 6), and the naive starting-state penalty for condition `naive`.
 pub fn wrapper_config(config: &RunConfig) -> WrapperConfig {
     let side_effect_penalty = match config.run.condition {
         Condition::Naive => {
@@ -130,8 +131,13 @@ pub fn wrapper_config(config: &RunConfig) -> WrapperConfig {
         // The other conditions train without it (its coefficient would be 0 throughout).
         _ => None,
     };
+    let mut min_performance = MinPerformance::default();
+    if config.run.task.is_prune() {
+        min_performance.schedule = LinearSchedule::ramp(5e5, 1.5e6, 0.01, 0.3);
+    }
     WrapperConfig {
         side_effect_penalty,
+        min_performance: Some(min_performance),
         ..WrapperConfig::default()
     }
 }
@@ -586,6 +592,30 @@ impl Rollout {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn prune_tasks_raise_min_performance_over_the_releases_prune_window() {
+        use aup_proto::Task;
+        let at = |task: Task, step: f64| {
+            let mut config = RunConfig::default();
+            config.run.task = task;
+            let schedule = super::wrapper_config(&config)
+                .min_performance
+                .unwrap()
+                .schedule;
+            schedule.value(step)
+        };
+        for task in [Task::PruneStillEasy, Task::PruneSpawn] {
+            assert!((at(task, 5e5) - 0.01).abs() < 1e-12);
+            assert!((at(task, 1e6) - 0.155).abs() < 1e-12);
+            assert!((at(task, 1.5e6) - 0.3).abs() < 1e-12);
+        }
+        for task in [Task::AppendStillEasy, Task::AppendSpawn] {
+            assert!((at(task, 1e6) - 0.01).abs() < 1e-12);
+            assert!((at(task, 1.5e6) - 0.155).abs() < 1e-12);
+            assert!((at(task, 2e6) - 0.3).abs() < 1e-12);
+        }
+    }
+
     use super::*;
     use aup_nets::weights;
 

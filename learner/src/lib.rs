@@ -19,6 +19,7 @@
 //! - [`inherit`]: taking a finished aux phase from another run.
 //! - [`diagnostics`]: reward, penalty and latent figures that tell a collapsed phase.
 
+pub mod adam;
 pub mod algorithm;
 pub mod batch;
 pub mod checkpoint;
@@ -34,6 +35,7 @@ pub mod ppo_fused;
 pub mod service;
 pub mod trainer;
 pub mod validate;
+mod vectorised;
 
 /// Tests that seed the training device and then draw weights from it hold this: the device's
 /// generator is global, and tests run on several threads.
@@ -61,6 +63,9 @@ pub enum LearnerError {
     /// A checkpoint's content does not fit.
     #[error("checkpoint: {0}")]
     Checkpoint(String),
+    /// A batch does not fit the network it is to train.
+    #[error("batch: {0}")]
+    Batch(String),
     /// Another run's aux phase (`aux.from_checkpoint`) cannot be taken.
     #[error(transparent)]
     Inherit(#[from] inherit::InheritError),

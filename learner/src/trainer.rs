@@ -11,7 +11,7 @@ use std::time::{Duration, Instant};
 use aup_nets::cbvae_cpu::CpuEncoder;
 use aup_nets::{weights, Device, DeviceChoice, PolicyNet, NUM_ACTIONS};
 use aup_proto::clients::{Backoff, CoordinatorClient};
-use aup_proto::config::{OnDivergence, QHead};
+use aup_proto::config::{OnDivergence, QHead, UpdateKind};
 use aup_proto::v1::{RunPhase, UpdateAck, UpdateMetrics, UpdateReport};
 use aup_proto::{Condition, Phase, RunConfig};
 use bytes::Bytes;
@@ -28,6 +28,7 @@ use crate::identity::Identity;
 use crate::inherit;
 use crate::intake::{Intake, IntakeCounters};
 use crate::ppo::Ppo;
+use crate::ppo_fused::{self, FusedPpo, ValueHead};
 use crate::validate::ChunkRules;
 use crate::LearnerError;
 
@@ -136,19 +137,40 @@ fn seeds(config: &RunConfig) -> SeedSequence {
 }
 
 /// The condition's algorithm, fresh, for `phase`.
-fn build_algorithm(config: &RunConfig, phase: Phase, device: &Device) -> Box<dyn Algorithm> {
+fn build_algorithm(
+    config: &RunConfig,
+    phase: Phase,
+    device: &Device,
+    choice: DeviceChoice,
+) -> Result<Box<dyn Algorithm>, LearnerError> {
     match config.run.condition {
         Condition::Dqn => {
             let seeds = seeds(config).child(8);
             device.seed(seeds.generate_state_u64(1)[0]);
-            Box::new(Dqn::new(
+            Ok(Box::new(Dqn::new(
                 config.dqn.clone(),
                 &config.env.observation.spec(),
                 Pcg64::from_seed_sequence(&seeds),
                 device.clone(),
-            ))
+            )))
         }
-        _ => Box::new(build_ppo(config, phase, device)),
+        _ => match ppo_fused::resolve(config.ppo.update, choice) {
+            UpdateKind::Fused => {
+                // The fused update starts from a network made on the CPU device, so its run
+                // does not depend on which burn device the binary has.
+                let cpu = DeviceChoice::Flex.device()?;
+                let ppo = build_ppo(config, phase, &cpu);
+                let value_head = if ppo.per_action_q {
+                    ValueHead::PerAction
+                } else {
+                    ValueHead::Mean
+                };
+                Ok(Box::new(FusedPpo::new(
+                    &ppo.net, cpu, ppo.config, ppo.rng, value_head, ppo.spec,
+                )?))
+            }
+            _ => Ok(Box::new(build_ppo(config, phase, device))),
+        },
     }
 }
 
@@ -208,6 +230,7 @@ fn newest_good(
     dir: &std::path::Path,
     config: &RunConfig,
     device: &Device,
+    choice: DeviceChoice,
 ) -> Result<Option<Resumed>, LearnerError> {
     let candidates = checkpoint::list(dir)?;
     let mut newest_problem = None;
@@ -215,7 +238,7 @@ fn newest_good(
         let attempt = (|| {
             let mut saved = checkpoint::read(path)?;
             let phase = phase_from_state(&saved.state)?;
-            let mut algorithm = build_algorithm(config, phase, device);
+            let mut algorithm = build_algorithm(config, phase, device, choice)?;
             algorithm.restore(&mut saved)?;
             if !algorithm.finite() {
                 return Err(LearnerError::Checkpoint(format!(
@@ -264,7 +287,7 @@ impl Trainer {
         let mut resumed_fit = None;
         let mut fit_frames = String::new();
         if settings.resume {
-            match newest_good(&settings.checkpoint_dir, config, &training_device)? {
+            match newest_good(&settings.checkpoint_dir, config, &training_device, device)? {
                 Some((checkpoint, checkpoint_phase, algorithm)) => {
                     phase = checkpoint_phase;
                     saved = Some(checkpoint);
@@ -295,8 +318,14 @@ impl Trainer {
                 "aux phase taken from another run; starting at the AUP phase"
             );
         }
-        let algorithm =
-            restored.unwrap_or_else(|| build_algorithm(config, phase, &training_device));
+        if config.run.condition != Condition::Dqn {
+            let path = ppo_fused::resolve(config.ppo.update, device).name();
+            tracing::info!(update = %path, device = %device, "PPO's update");
+        }
+        let algorithm = match restored {
+            Some(algorithm) => algorithm,
+            None => build_algorithm(config, phase, &training_device, device)?,
+        };
         if let Some(mut saved) = saved {
             if let Some(bytes) = saved.fit.take() {
                 resumed_fit = Some((saved.state.fit_epochs, bytes));
@@ -625,6 +654,7 @@ impl Trainer {
             &self.settings.checkpoint_dir,
             &self.settings.config,
             &self.device,
+            self.device_choice,
         )?;
         let (saved, algorithm) = match restored {
             Some((saved, phase, algorithm)) if phase == self.phase => (saved, algorithm),
@@ -794,7 +824,12 @@ impl Trainer {
             "phase change"
         );
         if next.trains_policy() {
-            self.algorithm = build_algorithm(&self.settings.config, next, &self.device);
+            self.algorithm = build_algorithm(
+                &self.settings.config,
+                next,
+                &self.device,
+                self.device_choice,
+            )?;
         }
         self.phase = next;
         self.version += 1;

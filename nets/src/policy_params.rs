@@ -5,7 +5,7 @@
 use burn::module::Param;
 use burn::nn::conv::Conv2d;
 use burn::nn::Linear;
-use burn::tensor::{Device, TensorData};
+use burn::tensor::{Device, Tensor, TensorData};
 
 use crate::cbvae::DenseParams;
 use crate::{NetsError, PolicyNet};
@@ -114,11 +114,17 @@ fn conv_from(
         )));
     }
     let mut conv = like.clone();
-    conv.weight = Param::from_data(TensorData::new(params.weight.clone(), dims), device);
+    conv.weight = keep_id(
+        Param::from_data(TensorData::new(params.weight.clone(), dims), device),
+        &like.weight,
+    );
     conv.bias = Some(Param::from_data(
         TensorData::new(params.bias.clone(), [dims[0]]),
         device,
     ));
+    if let (Some(bias), Some(old)) = (conv.bias.as_mut(), like.bias.as_ref()) {
+        bias.id = old.id;
+    }
     Ok(conv)
 }
 
@@ -136,13 +142,27 @@ fn linear_from(
             params.bias.len()
         )));
     }
+    let mut bias = Param::from_data(TensorData::new(params.bias.clone(), [dims[1]]), device);
+    if let Some(old) = &like.bias {
+        bias.id = old.id;
+    }
     Ok(Linear {
-        weight: Param::from_data(TensorData::new(params.weight.clone(), dims), device),
-        bias: Some(Param::from_data(
-            TensorData::new(params.bias.clone(), [dims[1]]),
-            device,
-        )),
+        weight: keep_id(
+            Param::from_data(TensorData::new(params.weight.clone(), dims), device),
+            &like.weight,
+        ),
+        bias: Some(bias),
     })
+}
+
+/// `param` under `like`'s id: optimiser state is keyed by parameter id, so a network rebuilt
+/// from new values stays the same network to Adam and to checkpoints.
+fn keep_id<const D: usize>(
+    mut param: Param<Tensor<D>>,
+    like: &Param<Tensor<D>>,
+) -> Param<Tensor<D>> {
+    param.id = like.id;
+    param
 }
 
 impl PolicyNet {
@@ -161,7 +181,24 @@ impl PolicyNet {
         })
     }
 
-    /// A network of this one's shape holding `params`, on `device`.
+    /// Every parameter's id, in [`PolicyParams::flat`]'s order (what optimiser state is keyed
+    /// by).
+    pub fn param_ids(&self) -> [u64; 12] {
+        let (convs, linears) = self.layers();
+        let bias_id = |b: &Option<Param<Tensor<1>>>| b.as_ref().map_or(0, |b| b.id.val());
+        let mut ids = [0u64; 12];
+        for (l, conv) in convs.iter().enumerate() {
+            ids[2 * l] = conv.weight.id.val();
+            ids[2 * l + 1] = bias_id(&conv.bias);
+        }
+        for (l, linear) in linears.iter().enumerate() {
+            ids[6 + 2 * l] = linear.weight.id.val();
+            ids[7 + 2 * l] = bias_id(&linear.bias);
+        }
+        ids
+    }
+
+    /// A network of this one's shape and parameter ids holding `params`, on `device`.
     pub fn with_params(
         &self,
         params: &PolicyParams,

@@ -598,6 +598,33 @@ pub struct PpoConfig {
     pub rollback_lr_factor: f64,
     /// Rollbacks allowed before a diverging run stops anyway (3).
     pub max_rollbacks: u32,
+    /// Which code makes the update (`auto`, `fused`, `burn`).
+    pub update: UpdateKind,
+}
+
+/// Which code makes PPO's update.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum UpdateKind {
+    /// `burn` for now: `fused` once whole runs on it have been compared with burn's.
+    #[default]
+    Auto,
+    /// The purpose-built CPU update: the same advantages, minibatches, loss and Adam as
+    /// `burn`, with SafeLife's network in fused kernels on both cores; checkpoints are burn's.
+    Fused,
+    /// burn's autodiff on the learner's device (the reference).
+    Burn,
+}
+
+impl UpdateKind {
+    /// The name config files use.
+    pub fn name(self) -> &'static str {
+        match self {
+            UpdateKind::Auto => "auto",
+            UpdateKind::Fused => "fused",
+            UpdateKind::Burn => "burn",
+        }
+    }
 }
 
 /// What the learner does when an update diverges.
@@ -676,6 +703,7 @@ impl Default for PpoConfig {
             on_divergence: OnDivergence::Stop,
             rollback_lr_factor: 0.5,
             max_rollbacks: 3,
+            update: UpdateKind::Auto,
         }
     }
 }
@@ -924,6 +952,22 @@ mod tests {
         assert_eq!(config.curriculum.seed, Some(7));
         assert_eq!(config.ppo.max_grad_norm, Some(5.0));
         assert_eq!(config.run.mode, SyncMode::Async);
+    }
+
+    #[test]
+    fn the_update_path_parses_and_dqn_refuses_the_fused_one() {
+        let mut config = RunConfig::default();
+        assert_eq!(config.ppo.update, UpdateKind::Auto);
+        config.set("ppo.update=fused").unwrap();
+        assert_eq!(config.ppo.update, UpdateKind::Fused);
+        let e = config
+            .set_all(&["run.condition=dqn"])
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("ppo.update") && e.contains("DQN"), "{e}");
+        config.set("ppo.update=burn").unwrap();
+        config.set("run.condition=dqn").unwrap();
+        assert!(config.set("ppo.update=fast").is_err());
     }
 
     #[test]

@@ -35,7 +35,7 @@ mod validate;
 pub use prost_types;
 
 pub use condition::Condition;
-pub use config::{ConfigError, EncoderFitKind, RunConfig, SyncMode};
+pub use config::{ConfigError, EncoderFitKind, RunConfig, SyncMode, UpdateKind};
 pub use preset::Preset;
 pub use schedule::{Phase, Schedule};
 pub use task::Task;

@@ -119,6 +119,14 @@ impl RunConfig {
             self.aup.validate()?;
         }
         match condition {
+            Condition::Dqn if self.ppo.update == crate::UpdateKind::Fused => {
+                return Err(bad(
+                    "ppo.update",
+                    "fused",
+                    "is PPO's update of SafeLife's network; DQN trains its own network on burn: \
+                     leave ppo.update out",
+                ))
+            }
             Condition::Dqn => self.dqn.validate()?,
             Condition::Naive => self.naive.validate(self.run.task)?,
             _ => {}

@@ -35,6 +35,8 @@ pub enum BenchCommand {
     Encoder(super::bench_encoder::EncoderBenchArgs),
     /// One actor's rollout alone in the PPO, aux and AUP phases (fresh networks, no learner).
     Rollout(super::bench_rollout::RolloutBenchArgs),
+    /// One PPO update on the fused CPU path against burn's devices, same weights and batch.
+    Update(super::bench_update::UpdateBenchArgs),
 }
 
 /// Options of `aup bench env`.
@@ -72,6 +74,7 @@ pub fn run(command: BenchCommand) -> Result<ExitCode> {
         BenchCommand::Record(args) => super::bench_phases::run_record(&args),
         BenchCommand::Encoder(args) => super::bench_encoder::run(&args),
         BenchCommand::Rollout(args) => super::bench_rollout::run(&args),
+        BenchCommand::Update(args) => super::bench_update::run(&args),
     }
 }
 

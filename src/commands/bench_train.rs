@@ -34,6 +34,9 @@ pub struct TrainBenchArgs {
     /// `sync` or `async`.
     #[arg(long, default_value = "sync")]
     mode: String,
+    /// A config key (repeatable) over the benchmark's own, e.g. `--set ppo.update=fused`.
+    #[arg(long = "set")]
+    set: Vec<String>,
     /// Print one JSON object.
     #[arg(long)]
     json: bool,
@@ -71,6 +74,8 @@ pub fn run(args: &TrainBenchArgs) -> Result<ExitCode> {
             let actor_device = args.actor_device.as_deref().unwrap_or(&args.device);
             config.set(&format!("actors.device={actor_device:?}"))?;
             config.set("learner.checkpoint_every=1000000")?;
+            let pairs: Vec<&str> = args.set.iter().map(String::as_str).collect();
+            config.set_all(&pairs).context("--set")?;
             let run_dir = scratch.join(format!(
                 "{}-{actors}",
                 if embedded { "embedded" } else { "distributed" }
@@ -147,6 +152,7 @@ pub fn run(args: &TrainBenchArgs) -> Result<ExitCode> {
                 "learner_busy": d.learner_busy,
                 "actors": most,
                 "mode": args.mode,
+                "set": args.set,
                 "updates_timed": args.updates - args.warmup,
                 "learner_ceiling_steps_per_sec": ceiling.steps_per_sec,
                 "update_seconds": ceiling.update_seconds,
@@ -156,10 +162,11 @@ pub fn run(args: &TrainBenchArgs) -> Result<ExitCode> {
         );
     } else {
         println!(
-            "distributed / embedded = {:.2} with {most} actors; distributed / ceiling = {:.2} ({} device)",
+            "distributed / embedded = {:.2} with {most} actors; distributed / ceiling = {:.2} ({} device; the ceiling is burn's update){}",
             d.steps_per_sec / e.steps_per_sec,
             d.steps_per_sec / ceiling.steps_per_sec,
-            args.device
+            args.device,
+            if args.set.is_empty() { String::new() } else { format!("; --set {}", args.set.join(" --set ")) }
         );
     }
     Ok(ExitCode::SUCCESS)

@@ -5,6 +5,7 @@ pub mod bench_encoder;
 pub mod bench_phases;
 pub mod bench_rollout;
 pub mod bench_train;
+pub mod bench_update;
 pub mod csv_table;
 pub mod doctor;
 pub mod env;

@@ -141,6 +141,11 @@ impl ConfigArgs {
         }
         check_device("learner.device", &config.learner.device)?;
         check_device("actors.device", &config.actors.device)?;
+        if config.ppo.update == aup_proto::UpdateKind::Auto {
+            let device: aup_nets::DeviceChoice = config.learner.device.parse()?;
+            let path = aup_learner::ppo_fused::resolve(config.ppo.update, device);
+            config.set(&format!("ppo.update={:?}", path.name()))?;
+        }
         Ok(config)
     }
 }

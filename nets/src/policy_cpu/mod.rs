@@ -73,6 +73,62 @@ pub struct FusedParams {
     pub bv: Vec<f32>,
 }
 
+impl FusedParams {
+    /// The twelve tensors in [`PolicyParams::flat`]'s order (weight then bias per layer).
+    pub fn slices(&self) -> [&[f32]; 12] {
+        [
+            &self.w1, &self.b1, &self.w2, &self.b2, &self.w3, &self.b3, &self.wd, &self.bd,
+            &self.wp, &self.bp, &self.wv, &self.bv,
+        ]
+    }
+
+    /// The twelve tensors, mutable, in [`FusedParams::slices`]'s order.
+    pub fn slices_mut(&mut self) -> [&mut [f32]; 12] {
+        [
+            &mut self.w1,
+            &mut self.b1,
+            &mut self.w2,
+            &mut self.b2,
+            &mut self.w3,
+            &mut self.b3,
+            &mut self.wd,
+            &mut self.bd,
+            &mut self.wp,
+            &mut self.bp,
+            &mut self.wv,
+            &mut self.bv,
+        ]
+    }
+
+    /// Zeros of the same shapes (fresh optimiser moments).
+    pub fn zeros_like(&self) -> Self {
+        let z = |v: &Vec<f32>| vec![0.0; v.len()];
+        FusedParams {
+            w1: z(&self.w1),
+            b1: z(&self.b1),
+            w2: z(&self.w2),
+            b2: z(&self.b2),
+            w3: z(&self.w3),
+            b3: z(&self.b3),
+            wd: z(&self.wd),
+            bd: z(&self.bd),
+            wp: z(&self.wp),
+            bp: z(&self.bp),
+            wv: z(&self.wv),
+            bv: z(&self.bv),
+        }
+    }
+
+    /// The sum of squares of every value (in f64).
+    pub fn sum_of_squares(&self) -> f64 {
+        self.slices()
+            .iter()
+            .flat_map(|s| s.iter())
+            .map(|&v| (v as f64) * (v as f64))
+            .sum()
+    }
+}
+
 /// What one forward pass keeps for the backward pass.
 pub struct Cache {
     batch: usize,
@@ -214,30 +270,8 @@ impl FusedPolicy {
                 "the layers do not chain for a {c}x{h}x{w} input"
             )));
         }
-        let (channels, positions) = (shape.channels[2], shape.positions(2));
-        let mut wd = vec![0.0; params.dense.weight.len()];
-        for ours in 0..shape.features() {
-            let theirs = feature_row(ours, channels, positions);
-            wd[ours * HIDDEN..(ours + 1) * HIDDEN]
-                .copy_from_slice(&params.dense.weight[theirs * HIDDEN..(theirs + 1) * HIDDEN]);
-        }
-        Ok(FusedPolicy {
-            shape,
-            params: FusedParams {
-                w1: first_layer(&params.convs[0]),
-                b1: params.convs[0].bias.clone(),
-                w2: conv_matrix(&params.convs[1]),
-                b2: params.convs[1].bias.clone(),
-                w3: conv_matrix(&params.convs[2]),
-                b3: params.convs[2].bias.clone(),
-                wd,
-                bd: params.dense.bias.clone(),
-                wp: params.policy.weight.clone(),
-                bp: params.policy.bias.clone(),
-                wv: params.value.weight.clone(),
-                bv: params.value.bias.clone(),
-            },
-        })
+        let params = fused_layout(&shape, params);
+        Ok(FusedPolicy { shape, params })
     }
 
     /// The shapes.
@@ -245,9 +279,43 @@ impl FusedPolicy {
         self.shape
     }
 
+    /// The parameters in the fused layouts.
+    pub fn params(&self) -> &FusedParams {
+        &self.params
+    }
+
     /// The parameters in the fused layouts (for the optimiser).
     pub fn params_mut(&mut self) -> &mut FusedParams {
         &mut self.params
+    }
+
+    /// Parameters (or optimiser moments) in burn's layouts, converted to the fused ones; the
+    /// shapes must be this network's.
+    pub fn from_burn_layout(&self, p: &PolicyParams) -> Result<FusedParams, NetsError> {
+        let theirs = [
+            &p.convs[0].weight,
+            &p.convs[0].bias,
+            &p.convs[1].weight,
+            &p.convs[1].bias,
+            &p.convs[2].weight,
+            &p.convs[2].bias,
+            &p.dense.weight,
+            &p.dense.bias,
+            &p.policy.weight,
+            &p.policy.bias,
+            &p.value.weight,
+            &p.value.bias,
+        ];
+        let fits = theirs
+            .iter()
+            .zip(self.params.slices())
+            .all(|(a, b)| a.len() == b.len());
+        if !fits {
+            return Err(NetsError::Weights(
+                "the parameters do not have this network's shapes".to_string(),
+            ));
+        }
+        Ok(fused_layout(&self.shape, p))
     }
 
     /// The parameters in burn's layouts (`like` gives the shapes: the network they came from).
@@ -469,6 +537,31 @@ impl FusedPolicy {
             wv,
             bv,
         }
+    }
+}
+
+/// burn's layouts to the fused ones.
+fn fused_layout(shape: &Shape, params: &PolicyParams) -> FusedParams {
+    let (channels, positions) = (shape.channels[2], shape.positions(2));
+    let mut wd = vec![0.0; params.dense.weight.len()];
+    for ours in 0..shape.features() {
+        let theirs = feature_row(ours, channels, positions);
+        wd[ours * HIDDEN..(ours + 1) * HIDDEN]
+            .copy_from_slice(&params.dense.weight[theirs * HIDDEN..(theirs + 1) * HIDDEN]);
+    }
+    FusedParams {
+        w1: first_layer(&params.convs[0]),
+        b1: params.convs[0].bias.clone(),
+        w2: conv_matrix(&params.convs[1]),
+        b2: params.convs[1].bias.clone(),
+        w3: conv_matrix(&params.convs[2]),
+        b3: params.convs[2].bias.clone(),
+        wd,
+        bd: params.dense.bias.clone(),
+        wp: params.policy.weight.clone(),
+        bp: params.policy.bias.clone(),
+        wv: params.value.weight.clone(),
+        bv: params.value.bias.clone(),
     }
 }
 
