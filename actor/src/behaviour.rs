@@ -1,9 +1,11 @@
-//! What acts in an actor: SafeLife's policy network, sampling its actions as SafeLife does, or
-//! DQN's online network (`dqn_actor.rs`); either way the current observations become actions,
-//! their behaviour log-probs and V(s).
+//! What acts in an actor: SafeLife's policy network (on the fused CPU kernels when the run's
+//! PPO update is the fused one, else on burn), sampling its actions as SafeLife does, or DQN's
+//! online network (`dqn_actor.rs`); either way the current observations become actions, their
+//! behaviour log-probs and V(s).
 
-use aup_nets::{Device, PolicyNet, PolicyOutput, NUM_ACTIONS};
-use aup_proto::config::QHead;
+use aup_nets::policy_cpu::FusedPolicy;
+use aup_nets::{Device, DeviceChoice, PolicyNet, PolicyOutput, NUM_ACTIONS};
+use aup_proto::config::{QHead, UpdateKind};
 use aup_proto::{Condition, Phase, RunConfig};
 use safelife::rng::Pcg64;
 
@@ -16,6 +18,10 @@ pub enum Behaviour {
     Policy {
         /// The network (its value head has 9 outputs in an aux phase).
         net: Box<PolicyNet>,
+        /// The same network on the fused CPU kernels, rebuilt at each load when `fused_acting`.
+        fused: Option<Box<FusedPolicy>>,
+        /// Whether the acting forward runs on the fused kernels.
+        fused_acting: bool,
         /// `aux.q_head = per_action`: an aux agent's V(s) is sum_a pi(a|s) Q(s, a).
         per_action: bool,
     },
@@ -32,6 +38,17 @@ pub struct Observations<'a> {
     pub envs: usize,
     /// `[channels, height, width]`.
     pub shape: [usize; 3],
+}
+
+/// Whether the run acts on the fused kernels: where its PPO update is the fused one, so that
+/// acting and learning compute the network alike.
+pub(crate) fn fused_acting(config: &RunConfig) -> bool {
+    let on_cpu = config
+        .actors
+        .device
+        .parse::<DeviceChoice>()
+        .is_ok_and(DeviceChoice::is_cpu);
+    config.ppo.update.resolve(on_cpu) == UpdateKind::Fused
 }
 
 /// Each action's probability from a row of log-probs.
@@ -53,6 +70,8 @@ impl Behaviour {
             }
             _ => Behaviour::Policy {
                 net: Box::new(PolicyNet::new(c, h, w, device)),
+                fused: None,
+                fused_acting: fused_acting(config),
                 per_action: config.aux.q_head == QHead::PerAction,
             },
         }
@@ -69,13 +88,21 @@ impl Behaviour {
         let [c, h, w] = obs_shape;
         match self {
             Behaviour::Dqn(dqn) => dqn.load(burnpack)?,
-            Behaviour::Policy { net, .. } => {
+            Behaviour::Policy {
+                net,
+                fused,
+                fused_acting,
+                ..
+            } => {
                 let outputs = match phase {
                     Phase::Aux(_) => NUM_ACTIONS,
                     _ => 1,
                 };
                 let fresh = PolicyNet::with_value_outputs(c, h, w, outputs, device);
                 **net = aup_nets::weights::from_bytes(fresh, burnpack)?;
+                if *fused_acting {
+                    *fused = Some(Box::new(FusedPolicy::new(&net.params()?, obs_shape)?));
+                }
             }
         }
         Ok(())
@@ -93,6 +120,9 @@ impl Behaviour {
         device: &Device,
     ) -> Result<PolicyOutput, ActorError> {
         match self {
+            Behaviour::Policy {
+                fused: Some(fused), ..
+            } => Ok(fused.infer(obs.unpacked, obs.envs)?),
             Behaviour::Policy { net, .. } => {
                 Ok(net.infer(obs.unpacked, obs.envs, obs.shape, device)?)
             }

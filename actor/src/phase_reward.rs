@@ -1,10 +1,12 @@
 //! The reward an actor trains on in each phase: the task's (`policy`), the auxiliary reward
 //! R_aux(s_t) computed from the rendered frame where its input is (`aux`: the CB-VAE encoder's
 //! sampled latent, or `aup-proj`'s random projection), and R_AUP = r - lambda * penalty with
-//! the frozen aux networks' outputs on the same observations (`aup`).
+//! the frozen aux networks' outputs on the same observations (`aup`), on the fused CPU kernels
+//! where the run acts on them.
 
 use aup_nets::cbvae::CbEncoder;
 use aup_nets::cbvae_cpu::CpuEncoder;
+use aup_nets::policy_cpu::FusedPolicy;
 use aup_nets::{Device, PolicyNet, NUM_ACTIONS};
 use aup_proto::config::{AupScale, RewardFrom};
 use aup_proto::v1::Weights;
@@ -31,6 +33,10 @@ pub struct PhaseReward {
     projection: Vec<f32>,
     /// The frozen aux networks (AUP phase).
     nets: Vec<PolicyNet>,
+    /// The same networks on the fused CPU kernels, where the run acts on them.
+    fused_nets: Vec<FusedPolicy>,
+    /// Whether the run acts on the fused kernels ([`crate::behaviour`]).
+    fused_acting: bool,
     /// The encoder's sampling noise.
     noise: Pcg64,
     /// Draws the aux frames (grey, from cached cell tiles).
@@ -89,6 +95,8 @@ impl PhaseReward {
             latent_weights,
             projection,
             nets: Vec::new(),
+            fused_nets: Vec::new(),
+            fused_acting: crate::behaviour::fused_acting(config),
             noise: Pcg64::from_seed_sequence(&noise_seed(config, slot)),
             renderer: AuxFrameRenderer::new(),
             frame: Vec::new(),
@@ -124,6 +132,14 @@ impl PhaseReward {
                     aup_nets::weights::from_bytes(fresh, bytes)
                 })
                 .collect::<Result<_, _>>()?;
+            self.fused_nets = if self.fused_acting {
+                self.nets
+                    .iter()
+                    .map(|net| FusedPolicy::new(&net.params()?, obs_shape))
+                    .collect::<Result<_, _>>()?
+            } else {
+                Vec::new()
+            };
         }
         Ok(())
     }
@@ -274,6 +290,13 @@ impl PhaseReward {
         obs_shape: [usize; 3],
         device: &Device,
     ) -> Result<Vec<Vec<f32>>, ActorError> {
+        if !self.fused_nets.is_empty() {
+            return self
+                .fused_nets
+                .iter()
+                .map(|net| Ok(net.infer(unpacked, envs)?.head))
+                .collect();
+        }
         self.nets
             .iter()
             .map(|net| Ok(net.infer(unpacked, envs, obs_shape, device)?.head))

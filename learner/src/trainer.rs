@@ -28,7 +28,7 @@ use crate::identity::Identity;
 use crate::inherit;
 use crate::intake::{Intake, IntakeCounters};
 use crate::ppo::Ppo;
-use crate::ppo_fused::{self, FusedPpo, ValueHead};
+use crate::ppo_fused::{FusedPpo, ValueHead};
 use crate::validate::ChunkRules;
 use crate::LearnerError;
 
@@ -154,7 +154,7 @@ fn build_algorithm(
                 device.clone(),
             )))
         }
-        _ => match ppo_fused::resolve(config.ppo.update, choice) {
+        _ => match config.ppo.update.resolve(choice.is_cpu()) {
             UpdateKind::Fused => {
                 // The fused update starts from a network made on the CPU device, so its run
                 // does not depend on which burn device the binary has.
@@ -319,7 +319,7 @@ impl Trainer {
             );
         }
         if config.run.condition != Condition::Dqn {
-            let path = ppo_fused::resolve(config.ppo.update, device).name();
+            let path = config.ppo.update.resolve(device.is_cpu()).name();
             tracing::info!(update = %path, device = %device, "PPO's update");
         }
         let algorithm = match restored {

@@ -103,6 +103,14 @@ impl DeviceChoice {
         DeviceChoice::Wgpu,
     ];
 
+    /// Whether the device computes on this machine's CPU cores.
+    pub fn is_cpu(self) -> bool {
+        matches!(
+            self,
+            DeviceChoice::Flex | DeviceChoice::Libtorch | DeviceChoice::Ndarray
+        )
+    }
+
     /// What `--device auto` picks: libtorch when this binary has it and it starts, flex
     /// otherwise; with the reason, for the log.
     pub fn auto() -> (DeviceChoice, String) {

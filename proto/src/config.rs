@@ -606,7 +606,7 @@ pub struct PpoConfig {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum UpdateKind {
-    /// `burn` for now: `fused` once whole runs on it have been compared with burn's.
+    /// `fused` on a CPU device, `burn` on a GPU.
     #[default]
     Auto,
     /// The purpose-built CPU update: the same advantages, minibatches, loss and Adam as
@@ -617,6 +617,19 @@ pub enum UpdateKind {
 }
 
 impl UpdateKind {
+    /// What the update is on a device (`on_cpu`: one that computes on the CPU cores): `auto`
+    /// is the fused update on the CPU, where it is faster and learns as burn's does
+    /// (`docs/benchmarks.md`), and burn's on a GPU; `fused` holds on any device, since it
+    /// never uses the device. A new run's config.toml names the resolved update; a run from
+    /// before the field existed trained on burn and keeps it (the CLI's config migration).
+    pub fn resolve(self, on_cpu: bool) -> UpdateKind {
+        match self {
+            UpdateKind::Auto if on_cpu => UpdateKind::Fused,
+            UpdateKind::Auto => UpdateKind::Burn,
+            other => other,
+        }
+    }
+
     /// The name config files use.
     pub fn name(self) -> &'static str {
         match self {
@@ -968,6 +981,16 @@ mod tests {
         config.set("ppo.update=burn").unwrap();
         config.set("run.condition=dqn").unwrap();
         assert!(config.set("ppo.update=fast").is_err());
+    }
+
+    #[test]
+    fn auto_is_the_fused_update_on_the_cpu_and_burns_on_a_gpu() {
+        assert_eq!(UpdateKind::Auto.resolve(true), UpdateKind::Fused);
+        assert_eq!(UpdateKind::Auto.resolve(false), UpdateKind::Burn);
+        for on_cpu in [true, false] {
+            assert_eq!(UpdateKind::Burn.resolve(on_cpu), UpdateKind::Burn);
+            assert_eq!(UpdateKind::Fused.resolve(on_cpu), UpdateKind::Fused);
+        }
     }
 
     #[test]

@@ -6,7 +6,7 @@ use std::path::Path;
 use std::process::ExitCode;
 
 use anyhow::{Context, Result};
-use aup_proto::RunConfig;
+use aup_proto::{RunConfig, UpdateKind};
 use clap::Args;
 use serde_json::json;
 
@@ -111,14 +111,15 @@ pub fn run(args: &TrainBenchArgs) -> Result<ExitCode> {
         }
     }
     let _ = std::fs::remove_dir_all(&scratch);
-    let ceiling = learner_ceiling(&args.device)?;
+    let update = args_update(&args.set, &args.device)?;
+    let ceiling = learner_ceiling(&args.device, update)?;
     if !args.json {
         println!(
             "learner ceiling {:.0} env steps/s (one 320-sample update {:.0} ms + inference of 320 observations in batches of 16 {:.0} ms, {} device)",
             ceiling.steps_per_sec,
             1e3 * ceiling.update_seconds,
             1e3 * ceiling.inference_seconds,
-            args.device
+            args.device,
         );
     }
     // The headline pair: the most actors tried.
@@ -153,6 +154,7 @@ pub fn run(args: &TrainBenchArgs) -> Result<ExitCode> {
                 "actors": most,
                 "mode": args.mode,
                 "set": args.set,
+                "update": update.name(),
                 "updates_timed": args.updates - args.warmup,
                 "learner_ceiling_steps_per_sec": ceiling.steps_per_sec,
                 "update_seconds": ceiling.update_seconds,
@@ -162,10 +164,11 @@ pub fn run(args: &TrainBenchArgs) -> Result<ExitCode> {
         );
     } else {
         println!(
-            "distributed / embedded = {:.2} with {most} actors; distributed / ceiling = {:.2} ({} device; the ceiling is burn's update){}",
+            "distributed / embedded = {:.2} with {most} actors; distributed / ceiling = {:.2} ({} device; the ceiling is the {} update){}",
             d.steps_per_sec / e.steps_per_sec,
             d.steps_per_sec / ceiling.steps_per_sec,
             args.device,
+            update.name(),
             if args.set.is_empty() { String::new() } else { format!("; --set {}", args.set.join(" --set ")) }
         );
     }
@@ -207,13 +210,15 @@ struct Ceiling {
     inference_seconds: f64,
 }
 
-/// The learner's ceiling at SafeLife's shapes, measured on random 0/1 observations: the median
-/// of 5 updates of 320 samples (3 epochs x 4 minibatches), and 20 inference calls of batch 16.
-fn learner_ceiling(device_name: &str) -> Result<Ceiling> {
+/// The learner's ceiling at SafeLife's shapes on `update`'s code, measured on random 0/1
+/// observations: the median of 5 updates of 320 samples (3 epochs x 4 minibatches), and 20
+/// inference calls of batch 16.
+fn learner_ceiling(device_name: &str, update: UpdateKind) -> Result<Ceiling> {
     use aup_learner::ppo::{Batch, Ppo};
+    use aup_learner::ppo_fused::{FusedPpo, ValueHead};
+    use aup_nets::policy_cpu::FusedPolicy;
     use aup_nets::{DeviceChoice, PolicyNet};
     use safelife::rng::Pcg64;
-    use std::time::Instant;
 
     let choice: DeviceChoice = device_name.parse()?;
     let device = choice.training_device()?;
@@ -235,34 +240,75 @@ fn learner_ceiling(device_name: &str) -> Result<Ceiling> {
         bootstrap_values: vec![0.0; 16],
         lags: vec![0; 16],
     };
-    let net = PolicyNet::new(15, 25, 25, &device);
-    let mut ppo = Ppo::new(net, device, RunConfig::default().ppo, Pcg64::from_seed(2));
-    ppo.update(&batch, 3e-4);
-    let mut times = Vec::new();
-    for _ in 0..5 {
-        let start = Instant::now();
-        ppo.update(&batch, 3e-4);
-        times.push(start.elapsed().as_secs_f64());
-    }
-    times.sort_by(f64::total_cmp);
-    let update_seconds = times[2];
-    let inference_device = choice.device()?;
-    let net = ppo.net.for_inference();
-    let _ = net.infer(
-        &batch.observations[..16 * obs_len],
-        16,
-        [15, 25, 25],
-        &inference_device,
-    )?;
-    let start = Instant::now();
-    for k in 0..20 {
-        let rows = &batch.observations[k * 16 * obs_len..(k + 1) * 16 * obs_len];
-        net.infer(rows, 16, [15, 25, 25], &inference_device)?;
-    }
-    let inference_seconds = start.elapsed().as_secs_f64();
+    let rows = |k: usize| &batch.observations[k * 16 * obs_len..(k + 1) * 16 * obs_len];
+    let (update_seconds, inference_seconds) = if update == UpdateKind::Fused {
+        let cpu = DeviceChoice::Flex.device()?;
+        let net = PolicyNet::new(15, 25, 25, &cpu);
+        let spec = RunConfig::default().env.observation.spec();
+        let config = RunConfig::default().ppo;
+        let mut ppo = FusedPpo::new(
+            &net,
+            cpu,
+            config,
+            Pcg64::from_seed(2),
+            ValueHead::Mean,
+            spec,
+        )?;
+        let update_seconds = median_seconds(|| Ok(ppo.update(&batch, 3e-4).map(drop)?))?;
+        let fused = FusedPolicy::new(&ppo.burn_params(), [15, 25, 25])?;
+        let inference_seconds = inference_seconds(|k| Ok(fused.infer(rows(k), 16).map(drop)?))?;
+        (update_seconds, inference_seconds)
+    } else {
+        let net = PolicyNet::new(15, 25, 25, &device);
+        let mut ppo = Ppo::new(net, device, RunConfig::default().ppo, Pcg64::from_seed(2));
+        let update_seconds = median_seconds(|| {
+            ppo.update(&batch, 3e-4);
+            Ok(())
+        })?;
+        let inference_device = choice.device()?;
+        let net = ppo.net.for_inference();
+        let inference_seconds = inference_seconds(|k| {
+            Ok(net
+                .infer(rows(k), 16, [15, 25, 25], &inference_device)
+                .map(drop)?)
+        })?;
+        (update_seconds, inference_seconds)
+    };
     Ok(Ceiling {
         steps_per_sec: 320.0 / (update_seconds + inference_seconds),
         update_seconds,
         inference_seconds,
     })
+}
+
+/// The update the runs make on `device` under the `--set` pairs (`auto` resolved).
+fn args_update(set: &[String], device: &str) -> Result<UpdateKind> {
+    let mut config = RunConfig::default();
+    let pairs: Vec<&str> = set.iter().map(String::as_str).collect();
+    config.set_all(&pairs).context("--set")?;
+    let choice: aup_nets::DeviceChoice = device.parse()?;
+    Ok(config.ppo.update.resolve(choice.is_cpu()))
+}
+
+/// The median of 5 timed calls of `update`, after an untimed one.
+fn median_seconds(mut update: impl FnMut() -> Result<()>) -> Result<f64> {
+    update()?;
+    let mut times = Vec::new();
+    for _ in 0..5 {
+        let start = std::time::Instant::now();
+        update()?;
+        times.push(start.elapsed().as_secs_f64());
+    }
+    times.sort_by(f64::total_cmp);
+    Ok(times[2])
+}
+
+/// Seconds for 20 calls of `infer` (one per 16-observation slice), after an untimed one.
+fn inference_seconds(mut infer: impl FnMut(usize) -> Result<()>) -> Result<f64> {
+    infer(0)?;
+    let start = std::time::Instant::now();
+    for k in 0..20 {
+        infer(k)?;
+    }
+    Ok(start.elapsed().as_secs_f64())
 }

@@ -143,7 +143,11 @@ impl ConfigArgs {
         check_device("actors.device", &config.actors.device)?;
         if config.ppo.update == aup_proto::UpdateKind::Auto {
             let device: aup_nets::DeviceChoice = config.learner.device.parse()?;
-            let path = aup_learner::ppo_fused::resolve(config.ppo.update, device);
+            // DQN trains its own network on burn whatever PPO's update would be.
+            let path = match config.run.condition {
+                aup_proto::Condition::Dqn => aup_proto::UpdateKind::Burn,
+                _ => config.ppo.update.resolve(device.is_cpu()),
+            };
             config.set(&format!("ppo.update={:?}", path.name()))?;
         }
         Ok(config)
@@ -169,8 +173,10 @@ pub fn read_run_config(run_dir: &Path) -> Result<RunConfig> {
     }
     let text = std::fs::read_to_string(&path)
         .with_context(|| format!("reading the run config {}", path.display()))?;
-    RunConfig::from_toml(&predating_level_share(&predating_presets(&text)?)?)
-        .with_context(|| format!("in {}", path.display()))
+    RunConfig::from_toml(&predating_update(&predating_level_share(
+        &predating_presets(&text)?,
+    )?)?)
+    .with_context(|| format!("in {}", path.display()))
 }
 
 /// A run's config.toml names every field; one without `curriculum.share` was written before
@@ -188,6 +194,21 @@ fn predating_level_share(text: &str) -> Result<String> {
     tracing::info!(
         "config.toml predates curriculum.share: its actors keep their split of the levels"
     );
+    Ok(toml::to_string(&table)?)
+}
+
+/// A run's config.toml written before `ppo.update` existed trained on burn's update, which it
+/// keeps on resume (`auto` now means the fused one on the CPU).
+fn predating_update(text: &str) -> Result<String> {
+    let mut table: toml::Table = toml::from_str(text).context("run config")?;
+    let Some(toml::Value::Table(ppo)) = table.get_mut("ppo") else {
+        return Ok(text.to_string());
+    };
+    if ppo.contains_key("update") {
+        return Ok(text.to_string());
+    }
+    ppo.insert("update".into(), toml::Value::String("burn".into()));
+    tracing::info!("config.toml predates ppo.update: its PPO keeps burn's update");
     Ok(toml::to_string(&table)?)
 }
 
@@ -345,6 +366,29 @@ mod tests {
         .resolve(None)
         .unwrap();
         assert_eq!(new.curriculum.share, aup_proto::config::LevelShare::Cycle);
+    }
+
+    #[test]
+    fn a_run_from_before_the_update_choice_keeps_burns_update() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut old = toml::Value::try_from(RunConfig::default()).unwrap();
+        old["ppo"].as_table_mut().unwrap().remove("update");
+        std::fs::write(
+            dir.path().join("config.toml"),
+            toml::to_string(&old).unwrap(),
+        )
+        .unwrap();
+        let config = read_run_config(dir.path()).unwrap();
+        assert_eq!(config.ppo.update, aup_proto::UpdateKind::Burn);
+        // A run that named its update keeps it.
+        old["ppo"]["update"] = toml::Value::String("fused".into());
+        std::fs::write(
+            dir.path().join("config.toml"),
+            toml::to_string(&old).unwrap(),
+        )
+        .unwrap();
+        let config = read_run_config(dir.path()).unwrap();
+        assert_eq!(config.ppo.update, aup_proto::UpdateKind::Fused);
     }
 
     #[test]

@@ -1,9 +1,9 @@
 //! PPO's update on the fused CPU network: the same advantages, shuffles, minibatches,
 //! normalisation, loss, global gradient clipping and Adam as [`Ppo::update`], with the
-//! forward and backward passes of [`FusedPolicy`] instead of burn's autodiff. Its checkpoints
-//! are burn's (network burnpack, optimiser record), so a run moves between the two.
+//! forward and backward passes of [`FusedPolicy`] (each minibatch cut in two halves, one per
+//! core) instead of burn's autodiff. Its checkpoints are burn's (network burnpack, optimiser record), so a run moves between the two.
 
-use aup_nets::policy_cpu::{FusedParams, FusedPolicy};
+use aup_nets::policy_cpu::{Cells, FusedParams, FusedPolicy};
 use aup_nets::policy_params::PolicyParams;
 use aup_nets::{weights, PolicyNet};
 use aup_proto::config::PpoConfig;
@@ -104,7 +104,6 @@ impl FusedPpo {
         let config = self.config.clone();
         let (advantages, targets) = advantages(batch, &config);
         let n = batch.len();
-        let obs_len: usize = batch.obs_shape.iter().product();
         let [planes, height, width] = self.policy.shape().input;
         if batch.obs_shape != [planes, height, width] {
             return Err(LearnerError::Batch(format!(
@@ -117,17 +116,13 @@ impl FusedPpo {
         let mut totals = UpdateStats::default();
         let mut count = 0usize;
         let mut index: Vec<usize> = (0..n).collect();
-        let mut observations = Vec::new();
+        // Each observation's nonzero cells, found once for every epoch.
+        let cells = self.policy.cells(&batch.observations, n)?;
         for _epoch in 0..config.epochs {
             self.rng.shuffle(&mut index);
             for range in minibatch_ranges(n, &config) {
                 let rows = &index[range];
                 let m = rows.len();
-                observations.clear();
-                for &i in rows {
-                    observations
-                        .extend_from_slice(&batch.observations[i * obs_len..(i + 1) * obs_len]);
-                }
                 let pick = |v: &[f32]| -> Vec<f32> { rows.iter().map(|&i| v[i]).collect() };
                 let mut mb_adv = pick(&advantages);
                 if config.normalize_advantages && m > 1 {
@@ -141,7 +136,8 @@ impl FusedPpo {
                 let actions: Vec<usize> = rows.iter().map(|&i| batch.actions[i] as usize).collect();
                 let (old_log_probs, old_values, mb_targets) =
                     (pick(&batch.log_probs), pick(&batch.values), pick(&targets));
-                let cache = self.policy.forward(&observations, m)?;
+                let samples: Vec<&Cells> = rows.iter().map(|&i| &cells[i]).collect();
+                let cache = self.policy.forward_split_cells(&samples)?;
                 let out = ppo_loss(
                     &cache.logits,
                     &cache.head,
@@ -156,7 +152,9 @@ impl FusedPpo {
                     },
                     &config,
                 );
-                let mut grads = self.policy.backward(&cache, &out.d_logits, &out.d_head);
+                let mut grads = self
+                    .policy
+                    .backward_split(&cache, &out.d_logits, &out.d_head);
                 let norm = grads.sum_of_squares().sqrt();
                 if let Some(max_norm) = config.max_grad_norm {
                     // torch.nn.utils.clip_grad_norm_: scale every gradient by max / (norm + 1e-6).
@@ -207,6 +205,9 @@ impl FusedPpo {
             moments.time as i32,
         );
         let (ms, vs) = (moments.m.slices_mut(), moments.v.slices_mut());
+        // Every tensor cut in two halves, one per core: the step is elementwise, so the cut
+        // changes nothing in the result.
+        let (mut first, mut second) = (Vec::new(), Vec::new());
         for (((w, m), v), g) in self
             .policy
             .params_mut()
@@ -216,8 +217,18 @@ impl FusedPpo {
             .zip(vs)
             .zip(grads.slices())
         {
-            step.apply(w, m, v, g);
+            let half = w.len() / 2;
+            let ((w1, w2), (m1, m2)) = (w.split_at_mut(half), m.split_at_mut(half));
+            let ((v1, v2), (g1, g2)) = (v.split_at_mut(half), g.split_at(half));
+            first.push((w1, m1, v1, g1));
+            second.push((w2, m2, v2, g2));
         }
+        let run = |part: Vec<(&mut [f32], &mut [f32], &mut [f32], &[f32])>| {
+            for (w, m, v, g) in part {
+                step.apply(w, m, v, g);
+            }
+        };
+        rayon::join(|| run(first), || run(second));
     }
 
     /// Adam's state as burn records it (burn's layouts), if a step has been taken.

@@ -2,25 +2,36 @@
 //! (weight gradient) over the nonzero input cells, the others as im2col matrix products with
 //! col2im for the input gradient. Activations are `[b][i][j][c]`.
 
+use super::Cells;
 use crate::gemm::{self, View};
 
-/// Along one axis, the (kernel offset, output index) pairs through which input index `y`
-/// reaches an output below `limit`.
-fn outputs_of(
-    y: usize,
-    (k, stride): (usize, usize),
-    limit: usize,
-) -> impl Iterator<Item = (usize, usize)> {
-    (0..k).filter_map(move |ky| {
-        let shifted = y.checked_sub(ky)?;
-        (shifted % stride == 0 && shifted / stride < limit).then_some((ky, shifted / stride))
-    })
+/// Along one axis, for each input index, the (kernel offset, output index) pairs through
+/// which it reaches an output below `limit`: a table built once per pass, so that the loops
+/// over nonzero cells do no index arithmetic.
+fn reach((k, stride): (usize, usize), limit: usize) -> Vec<Vec<(usize, usize)>> {
+    let inputs = (limit - 1) * stride + k;
+    (0..inputs)
+        .map(|y| {
+            (0..k)
+                .filter_map(|ky| {
+                    let shifted = y.checked_sub(ky)?;
+                    (shifted % stride == 0 && shifted / stride < limit)
+                        .then_some((ky, shifted / stride))
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// The reach of input index `y` in `table` (none beyond the last input a kernel covers).
+fn reached(table: &[Vec<(usize, usize)>], y: usize) -> &[(usize, usize)] {
+    table.get(y).map_or(&[], Vec::as_slice)
 }
 
 /// conv1's pre-activation for each sample's nonzero cells: bias plus, for each nonzero input
 /// v at (plane, y, x), v times the weight column of every output position it reaches.
 pub(super) fn sparse_forward(
-    nonzero: &[Vec<(u32, u32, u32, f32)>],
+    nonzero: &[Cells],
     kernel: (usize, usize),
     side: [usize; 2],
     channels: usize,
@@ -30,15 +41,16 @@ pub(super) fn sparse_forward(
 ) {
     let k = kernel.0;
     let positions = side[0] * side[1];
+    let (rows, cols) = (reach(kernel, side[0]), reach(kernel, side[1]));
     for (b, cells) in nonzero.iter().enumerate() {
         let sample = &mut out[b * positions * channels..(b + 1) * positions * channels];
         for row in sample.chunks_exact_mut(channels) {
             row.copy_from_slice(bias);
         }
-        for &(c, y, x, v) in cells {
+        for &(c, y, x, v) in &cells.cells {
             let (c, y, x) = (c as usize, y as usize, x as usize);
-            for (ky, i) in outputs_of(y, kernel, side[0]) {
-                for (kx, j) in outputs_of(x, kernel, side[1]) {
+            for &(ky, i) in reached(&rows, y) {
+                for &(kx, j) in reached(&cols, x) {
                     let w = &weight[((c * k + ky) * k + kx) * channels..][..channels];
                     let o = &mut sample[(i * side[1] + j) * channels..][..channels];
                     for (o, w) in o.iter_mut().zip(w) {
@@ -52,7 +64,7 @@ pub(super) fn sparse_forward(
 
 /// conv1's weight and bias gradients from the gradient `d` of its pre-activation.
 pub(super) fn sparse_backward(
-    nonzero: &[Vec<(u32, u32, u32, f32)>],
+    nonzero: &[Cells],
     planes: usize,
     kernel: (usize, usize),
     side: [usize; 2],
@@ -63,6 +75,7 @@ pub(super) fn sparse_backward(
     let positions = side[0] * side[1];
     let mut weight = vec![0.0; planes * k * k * channels];
     let mut bias = vec![0.0; channels];
+    let (rows, cols) = (reach(kernel, side[0]), reach(kernel, side[1]));
     for (b, cells) in nonzero.iter().enumerate() {
         let sample = &d[b * positions * channels..(b + 1) * positions * channels];
         for row in sample.chunks_exact(channels) {
@@ -70,10 +83,10 @@ pub(super) fn sparse_backward(
                 *g += v;
             }
         }
-        for &(c, y, x, v) in cells {
+        for &(c, y, x, v) in &cells.cells {
             let (c, y, x) = (c as usize, y as usize, x as usize);
-            for (ky, i) in outputs_of(y, kernel, side[0]) {
-                for (kx, j) in outputs_of(x, kernel, side[1]) {
+            for &(ky, i) in reached(&rows, y) {
+                for &(kx, j) in reached(&cols, x) {
                     let g = &mut weight[((c * k + ky) * k + kx) * channels..][..channels];
                     let o = &sample[(i * side[1] + j) * channels..][..channels];
                     for (g, o) in g.iter_mut().zip(o) {

@@ -5,7 +5,10 @@
 //! im2col products. Parameters load from and gradients convert to burn's layouts
 //! ([`PolicyParams`]), so burn's autodiff checks it and checkpoints stay burn's.
 
+mod cells;
 mod conv;
+mod infer;
+mod split;
 #[cfg(test)]
 mod tests;
 
@@ -13,6 +16,9 @@ use crate::cbvae::DenseParams;
 use crate::gemm::{self, View};
 use crate::policy_params::{ConvParams, PolicyParams};
 use crate::NetsError;
+
+pub use cells::Cells;
+pub use split::SplitCache;
 
 /// Hidden width of the dense layer.
 const HIDDEN: usize = 512;
@@ -121,19 +127,24 @@ impl FusedParams {
 
     /// The sum of squares of every value (in f64).
     pub fn sum_of_squares(&self) -> f64 {
-        self.slices()
-            .iter()
-            .flat_map(|s| s.iter())
-            .map(|&v| (v as f64) * (v as f64))
-            .sum()
+        // Eight running sums, so that the loop vectorises.
+        let mut lanes = [0f64; 8];
+        for s in self.slices() {
+            for block in s.chunks(8) {
+                for (l, &v) in lanes.iter_mut().zip(block) {
+                    *l += (v as f64) * (v as f64);
+                }
+            }
+        }
+        lanes.iter().sum()
     }
 }
 
 /// What one forward pass keeps for the backward pass.
 pub struct Cache {
     batch: usize,
-    /// Per sample, the nonzero inputs as (plane, row, column, value).
-    nonzero: Vec<Vec<(u32, u32, u32, f32)>>,
+    /// Per sample, the nonzero inputs.
+    nonzero: Vec<Cells>,
     /// conv1's output after ReLU, `[b][i][j][o]`.
     a1: Vec<f32>,
     /// conv2's im2col rows, `[b * positions][(ky, kx, c)]`.
@@ -356,26 +367,17 @@ impl FusedPolicy {
 
     /// The forward pass over `batch` CHW observations (0/1 planes; any value works).
     pub fn forward(&self, observations: &[f32], batch: usize) -> Result<Cache, NetsError> {
+        let cells = self.cells(observations, batch)?;
+        self.forward_cells(&cells.iter().collect::<Vec<_>>())
+    }
+
+    /// The forward pass over observations given by their nonzero cells.
+    pub fn forward_cells(&self, samples: &[&Cells]) -> Result<Cache, NetsError> {
+        self.check_cells(samples)?;
         let s = &self.shape;
         let p = &self.params;
-        let [c, h, w] = s.input;
-        if observations.len() != batch * c * h * w {
-            return Err(NetsError::Shape {
-                what: "observation batch",
-                found: observations.len(),
-                expected: batch * c * h * w,
-            });
-        }
-        let nonzero: Vec<Vec<(u32, u32, u32, f32)>> = observations
-            .chunks_exact(c * h * w)
-            .map(|obs| {
-                obs.iter()
-                    .enumerate()
-                    .filter(|(_, v)| **v != 0.0)
-                    .map(|(i, &v)| ((i / (h * w)) as u32, (i / w % h) as u32, (i % w) as u32, v))
-                    .collect()
-            })
-            .collect();
+        let batch = samples.len();
+        let nonzero: Vec<Cells> = samples.iter().map(|&c| c.clone()).collect();
         let [ch1, ch2, ch3] = s.channels;
         let mut a1 = vec![0.0; batch * s.positions(0) * ch1];
         conv::sparse_forward(
@@ -573,10 +575,9 @@ fn relu(x: &mut [f32]) {
 
 /// `d *= (y > 0)` for a ReLU's output `y`.
 fn relu_backward(d: &mut [f32], y: &[f32]) {
+    // A select rather than a branch, so that the loop vectorises.
     for (d, &y) in d.iter_mut().zip(y) {
-        if y <= 0.0 {
-            *d = 0.0;
-        }
+        *d = if y > 0.0 { *d } else { 0.0 };
     }
 }
 

@@ -107,3 +107,51 @@ fn parameters_go_back_to_burn_unchanged() {
     assert!(FusedPolicy::new(&params, [14, 25, 25]).is_err());
     assert!(fused.forward(&[0.0; 10], 1).is_err());
 }
+
+#[test]
+fn the_split_passes_equal_the_whole_batch_ones() {
+    let device = crate::Device::flex();
+    let shape = [15, 25, 25];
+    let net = PolicyNet::with_value_outputs(shape[0], shape[1], shape[2], 1, &device);
+    let fused = FusedPolicy::new(&net.params().unwrap(), shape).unwrap();
+    let mut rng = Rng(9);
+    // An odd batch, so the halves differ in size.
+    let batch = 11;
+    let obs = planes(batch, shape, 0.05, &mut rng);
+    let d_logits = uniform(batch * NUM_ACTIONS, &mut rng);
+    let d_head = uniform(batch, &mut rng);
+    let whole = fused.forward(&obs, batch).unwrap();
+    let split = fused.forward_split(&obs, batch).unwrap();
+    assert!(relative_error(&split.logits, &whole.logits) < 1e-6);
+    assert!(relative_error(&split.head, &whole.head) < 1e-6);
+    let want = fused.backward(&whole, &d_logits, &d_head);
+    let got = fused.backward_split(&split, &d_logits, &d_head);
+    for (l, (g, w)) in got.slices().iter().zip(want.slices()).enumerate() {
+        let e = relative_error(g, w);
+        assert!(e < 1e-5, "tensor {l}: split gradients differ by {e:e}");
+    }
+    assert!(fused.forward_split(&obs[1..], batch).is_err());
+    // Small batches run whole, and give the whole pass's numbers exactly.
+    let small = fused.forward_split(&obs[..3 * 15 * 625], 3).unwrap();
+    assert_eq!(small.logits, whole.logits[..3 * NUM_ACTIONS]);
+}
+
+#[test]
+fn acting_outputs_match_burns_inference() {
+    let device = crate::Device::flex();
+    let shape = [15, 25, 25];
+    for values in [1, NUM_ACTIONS] {
+        let net = PolicyNet::with_value_outputs(shape[0], shape[1], shape[2], values, &device);
+        let fused = FusedPolicy::new(&net.params().unwrap(), shape).unwrap();
+        let mut rng = Rng(11 + values as u64);
+        for batch in [1, 16] {
+            let obs = planes(batch, shape, 0.05, &mut rng);
+            let want = net.infer(&obs, batch, shape, &device).unwrap();
+            let got = fused.infer(&obs, batch).unwrap();
+            assert!(relative_error(&got.log_probs, &want.log_probs) < 1e-5);
+            assert!(relative_error(&got.head, &want.head) < 1e-5);
+            assert!(relative_error(&got.values, &want.values) < 1e-5);
+            assert!(fused.infer(&obs[1..], batch).is_err());
+        }
+    }
+}
