@@ -52,12 +52,13 @@ fn a_run_on_the_releases_view_trains_on_its_ten_channels() {
 
 #[test]
 fn an_embedded_run_is_bitwise_reproducible_for_a_seed() {
-    check_reproducible(&[], "update=burn");
+    // The default on the CPU: the fused update and acting.
+    check_reproducible(&[], "update=fused");
 }
 
 #[test]
-fn an_embedded_run_on_the_fused_update_is_bitwise_reproducible_for_a_seed() {
-    check_reproducible(&["--set", "ppo.update=fused"], "update=fused");
+fn an_embedded_run_on_burns_update_is_bitwise_reproducible_for_a_seed() {
+    check_reproducible(&["--set", "ppo.update=burn"], "update=burn");
 }
 
 /// Two embedded runs of one seed (with `extra` flags, whose learner logs `path`) give the same

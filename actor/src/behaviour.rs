@@ -98,6 +98,13 @@ impl Behaviour {
                     Phase::Aux(_) => NUM_ACTIONS,
                     _ => 1,
                 };
+                // The fused kernels take the weights from a copy on flex: on libtorch even a
+                // load leaves its OpenMP threads spinning beside the rollout.
+                let device = if *fused_acting {
+                    &Device::flex()
+                } else {
+                    device
+                };
                 let fresh = PolicyNet::with_value_outputs(c, h, w, outputs, device);
                 **net = aup_nets::weights::from_bytes(fresh, burnpack)?;
                 if *fused_acting {

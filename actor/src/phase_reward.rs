@@ -6,6 +6,7 @@
 
 use aup_nets::cbvae::CbEncoder;
 use aup_nets::cbvae_cpu::CpuEncoder;
+use aup_nets::cbvae_stream::StreamEncoder;
 use aup_nets::policy_cpu::FusedPolicy;
 use aup_nets::{Device, PolicyNet, NUM_ACTIONS};
 use aup_proto::config::{AupScale, RewardFrom};
@@ -24,8 +25,9 @@ pub struct PhaseReward {
     condition: Condition,
     reward_from: RewardFrom,
     scale: AupScale,
-    /// The CB-VAE encoder of the current aux agent (`aup`, aux phase), on the CPU.
-    encoder: Option<CpuEncoder>,
+    /// The CB-VAE encoder of the current aux agent (`aup`, aux phase), on the CPU, over each
+    /// env's stream of frames.
+    encoder: Option<StreamEncoder>,
     /// U(0, 1) weights of the latents (1 for Z = 1).
     latent_weights: Vec<f32>,
     /// `aup-proj`: the column sums of P (sum_{i,j} (S P^T)_ij = sum_k colsum(S)_k colsum(P)_k),
@@ -118,16 +120,23 @@ impl PhaseReward {
         let [c, h, w] = obs_shape;
         if !weights.encoder_burnpack.is_empty() {
             let [rows, cols] = self.frame_size(vec_env);
-            let fresh = CbEncoder::new(rows * cols, self.latent_weights.len(), device);
+            // Read on flex: it runs on the CPU kernels whatever the actor's device.
+            let fresh = CbEncoder::new(rows * cols, self.latent_weights.len(), &Device::flex());
             let encoder: CbEncoder =
                 aup_nets::weights::from_bytes(fresh, &weights.encoder_burnpack)?;
-            self.encoder = Some(CpuEncoder::new(&encoder)?);
+            self.encoder = Some(StreamEncoder::new(CpuEncoder::new(&encoder)?)?);
         }
         if !weights.aux_burnpacks.is_empty() {
             self.nets = weights
                 .aux_burnpacks
                 .iter()
                 .map(|bytes| {
+                    // On flex where the fused kernels run them (see `Behaviour::load`).
+                    let device = if self.fused_acting {
+                        &Device::flex()
+                    } else {
+                        device
+                    };
                     let fresh = PolicyNet::with_value_outputs(c, h, w, NUM_ACTIONS, device);
                     aup_nets::weights::from_bytes(fresh, bytes)
                 })

@@ -18,10 +18,14 @@ fn dense(layer: &DenseParams, x: &[f32], batch: usize, y: &mut Vec<f32>, elu: bo
     let shape = [layer.inputs, layer.outputs];
     affine(x, batch, &layer.weight, &layer.bias, shape, y);
     if elu {
-        for v in y.iter_mut() {
-            if *v <= 0.0 {
-                *v = v.exp_m1();
-            }
+        self::elu(y);
+    }
+}
+
+fn elu(y: &mut [f32]) {
+    for v in y.iter_mut() {
+        if *v <= 0.0 {
+            *v = v.exp_m1();
         }
     }
 }
@@ -29,8 +33,20 @@ fn dense(layer: &DenseParams, x: &[f32], batch: usize, y: &mut Vec<f32>, elu: bo
 impl CpuEncoder {
     /// The encoder's weights, copied out of burn.
     pub fn new(encoder: &CbEncoder) -> Result<Self, NetsError> {
+        Self::from_layers(encoder.dense_layers()?)
+    }
+
+    /// An encoder from its seven dense layers (enc1, enc2, enc3, mean1, mean2, std1, std2).
+    pub fn from_layers(layers: Vec<DenseParams>) -> Result<Self, NetsError> {
+        if layers.len() != 7 {
+            return Err(NetsError::Shape {
+                what: "encoder layers",
+                found: layers.len(),
+                expected: 7,
+            });
+        }
         Ok(CpuEncoder {
-            layers: encoder.dense_layers()?,
+            layers,
             hidden: Default::default(),
         })
     }
@@ -59,10 +75,25 @@ impl CpuEncoder {
                 expected,
             });
         }
+        let mut first = std::mem::take(&mut self.hidden[0]);
+        dense(&self.layers[0], frames, batch, &mut first, false);
+        let out = self.encode_after_first(&mut first, batch);
+        self.hidden[0] = first;
+        Ok(out)
+    }
+
+    /// The first layer's weights and biases (`pixels x 512`, row-major).
+    pub fn first_layer(&self) -> &DenseParams {
+        &self.layers[0]
+    }
+
+    /// Means and standard deviations from the first layer's pre-activation `first`
+    /// (`batch * 512`, ELU applied here, in place).
+    pub fn encode_after_first(&mut self, first: &mut [f32], batch: usize) -> (Vec<f32>, Vec<f32>) {
+        elu(first);
         let l = &self.layers;
-        let [h1, h2, h3, head] = &mut self.hidden;
-        dense(&l[0], frames, batch, h1, true);
-        dense(&l[1], h1, batch, h2, true);
+        let [_, h2, h3, head] = &mut self.hidden;
+        dense(&l[1], first, batch, h2, true);
         dense(&l[2], h2, batch, h3, true);
         let (mut mean, mut std) = (Vec::new(), Vec::new());
         dense(&l[3], h3, batch, head, true);
@@ -73,7 +104,7 @@ impl CpuEncoder {
             // softplus, as burn's with beta 1.
             *s = s.max(0.0) + (-s.abs()).exp().ln_1p();
         }
-        Ok((mean, std))
+        (mean, std)
     }
 }
 

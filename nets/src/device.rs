@@ -29,6 +29,9 @@ pub enum NetsError {
         /// What failed, and what to do.
         why: String,
     },
+    /// An input value outside what the network reads.
+    #[error("input out of range: {0}")]
+    Input(String),
     /// An input of the wrong size.
     #[error("{what}: {found} values, expected {expected}")]
     Shape {

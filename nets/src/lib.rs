@@ -15,6 +15,7 @@
 
 pub mod cbvae;
 pub mod cbvae_cpu;
+pub mod cbvae_stream;
 pub mod device;
 pub mod dqn;
 pub mod gemm;

@@ -381,7 +381,10 @@ mod tests {
         let config = read_run_config(dir.path()).unwrap();
         assert_eq!(config.ppo.update, aup_proto::UpdateKind::Burn);
         // A run that named its update keeps it.
-        old["ppo"]["update"] = toml::Value::String("fused".into());
+        old["ppo"]
+            .as_table_mut()
+            .unwrap()
+            .insert("update".into(), toml::Value::String("fused".into()));
         std::fs::write(
             dir.path().join("config.toml"),
             toml::to_string(&old).unwrap(),

@@ -132,8 +132,9 @@ fn the_split_passes_equal_the_whole_batch_ones() {
     }
     assert!(fused.forward_split(&obs[1..], batch).is_err());
     // Small batches run whole, and give the whole pass's numbers exactly.
-    let small = fused.forward_split(&obs[..3 * 15 * 625], 3).unwrap();
-    assert_eq!(small.logits, whole.logits[..3 * NUM_ACTIONS]);
+    let three = &obs[..3 * 15 * 625];
+    let small = fused.forward_split(three, 3).unwrap();
+    assert_eq!(small.logits, fused.forward(three, 3).unwrap().logits);
 }
 
 #[test]
