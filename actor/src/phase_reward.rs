@@ -12,7 +12,7 @@ use aup_nets::{Device, PolicyNet, NUM_ACTIONS};
 use aup_proto::config::{AupScale, RewardFrom};
 use aup_proto::v1::Weights;
 use aup_proto::{Condition, Phase, RunConfig};
-use safelife::aux_frame::AuxFrameRenderer;
+use safelife::aux_frame_stream::AuxFrameStreams;
 use safelife::render;
 use safelife::rng::{Pcg64, SeedSequence};
 use safelife::vec_env::VecEnv;
@@ -41,8 +41,9 @@ pub struct PhaseReward {
     fused_acting: bool,
     /// The encoder's sampling noise.
     noise: Pcg64,
-    /// Draws the aux frames (grey, from cached cell tiles).
-    renderer: AuxFrameRenderer,
+    /// Draws the aux frames (grey, from cached cell tiles), each env's redrawn where its
+    /// board changed.
+    frames_drawn: AuxFrameStreams,
     /// One env's frame, and every env's frames (the encoder's batch).
     frame: Vec<f32>,
     frames: Vec<f32>,
@@ -100,7 +101,7 @@ impl PhaseReward {
             fused_nets: Vec::new(),
             fused_acting: crate::behaviour::fused_acting(config),
             noise: Pcg64::from_seed_sequence(&noise_seed(config, slot)),
-            renderer: AuxFrameRenderer::new(),
+            frames_drawn: AuxFrameStreams::new(),
             frame: Vec::new(),
             frames: Vec::new(),
             episode_penalty: vec![0.0; envs],
@@ -211,13 +212,12 @@ impl PhaseReward {
     /// Renders env `e`'s board into `self.frame` (the aux frame); returns its size.
     pub fn render_frame(&mut self, vec_env: &VecEnv, e: usize) -> (usize, usize) {
         let game = &vec_env.env(e).expect("env index in range").game;
-        self.renderer.render(
-            &game.board,
-            &game.goals,
-            game.height,
-            game.width,
-            &mut self.frame,
-        )
+        let (frame, size) =
+            self.frames_drawn
+                .render(e, &game.board, &game.goals, game.height, game.width);
+        self.frame.clear();
+        self.frame.extend_from_slice(frame);
+        size
     }
 
     /// The frame last rendered by [`PhaseReward::render_frame`].

@@ -69,7 +69,11 @@ impl StreamEncoder {
     /// weight that is not finite or not below 256 in size, or more pixels than the sums hold.
     pub fn new(encoder: CpuEncoder) -> Result<Self, NetsError> {
         let layer = encoder.first_layer();
-        if let Some(w) = layer.weight.iter().find(|w| !(w.abs() < MAX_WEIGHT)) {
+        if let Some(w) = layer
+            .weight
+            .iter()
+            .find(|w| !w.is_finite() || w.abs() >= MAX_WEIGHT)
+        {
             return Err(NetsError::Weights(format!(
                 "the CB-VAE encoder's first layer has a weight of {w}: its streamed sums take \
                  finite weights below {MAX_WEIGHT} in size (has the fit diverged?)"
@@ -137,7 +141,7 @@ impl StreamEncoder {
                 if new.to_bits() == old.to_bits() {
                     continue;
                 }
-                if !(new.abs() <= 1.0) {
+                if !new.is_finite() || new.abs() > 1.0 {
                     return Err(NetsError::Input(format!(
                         "pixel {p} of a frame is {new}: the encoder reads grey levels in [0, 1]"
                     )));
@@ -172,7 +176,7 @@ mod tests {
         (0..8100u64)
             .map(|i| {
                 let h = (i ^ seed).wrapping_mul(0x9e37_79b9_7f4a_7c15) >> 40;
-                if h % 3 == 0 {
+                if h.is_multiple_of(3) {
                     (h % 255) as f32 / 255.0
                 } else {
                     0.0

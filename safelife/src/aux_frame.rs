@@ -22,7 +22,8 @@ impl AuxFrameRenderer {
         Self::default()
     }
 
-    fn tile(&mut self, cell: Cell, goal: Cell) -> &[f64] {
+    /// The grey tile of `cell` over `goal`, drawn once and cached.
+    pub(crate) fn tile(&mut self, cell: Cell, goal: Cell) -> &[f64] {
         let key = (cell, color_index(goal));
         let image = &mut self.tile_image;
         self.tiles.entry(key).or_insert_with(|| {

@@ -24,6 +24,7 @@
 #![doc = include_str!("../README.md")]
 
 pub mod aux_frame;
+pub mod aux_frame_stream;
 pub mod bitboard;
 pub mod cell;
 pub mod curriculum;

@@ -105,17 +105,22 @@ pub(crate) fn pool(
     out.reserve(rows * cols);
     for r in 0..rows {
         for c in 0..cols {
-            let mut sum = 0.0f64;
-            for dy in 0..POOL_SIZE {
-                let base = (r * POOL_STRIDE + dy) * width + c * POOL_STRIDE;
-                for &v in &grey[base..base + POOL_SIZE] {
-                    sum += v;
-                }
-            }
-            out.push((sum / (POOL_SIZE * POOL_SIZE) as f64 / 255.0) as f32);
+            out.push(pool_at(grey, width, r, c));
         }
     }
     (rows, cols)
+}
+
+/// The pooled pixel (r, c) of a grey image `width` pixels wide, in [0, 1].
+pub(crate) fn pool_at(grey: &[f64], width: usize, r: usize, c: usize) -> f32 {
+    let mut sum = 0.0f64;
+    for dy in 0..POOL_SIZE {
+        let base = (r * POOL_STRIDE + dy) * width + c * POOL_STRIDE;
+        for &v in &grey[base..base + POOL_SIZE] {
+            sum += v;
+        }
+    }
+    (sum / (POOL_SIZE * POOL_SIZE) as f64 / 255.0) as f32
 }
 
 /// Encodes an image as a binary PPM (P6), which every image tool reads.

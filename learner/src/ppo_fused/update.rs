@@ -24,6 +24,9 @@ use crate::LearnerError;
 const BETA_1: f32 = 0.9;
 const BETA_2: f32 = 0.999;
 
+/// One tensor's (or half a tensor's) weights, moments and gradients for Adam's step.
+type AdamSlices<'a> = (&'a mut [f32], &'a mut [f32], &'a mut [f32], &'a [f32]);
+
 /// Adam's moments in the fused layouts.
 struct Moments {
     m: FusedParams,
@@ -223,7 +226,7 @@ impl FusedPpo {
             first.push((w1, m1, v1, g1));
             second.push((w2, m2, v2, g2));
         }
-        let run = |part: Vec<(&mut [f32], &mut [f32], &mut [f32], &[f32])>| {
+        let run = |part: Vec<AdamSlices>| {
             for (w, m, v, g) in part {
                 step.apply(w, m, v, g);
             }
