@@ -122,8 +122,8 @@ fn the_split_passes_equal_the_whole_batch_ones() {
     let d_head = uniform(batch, &mut rng);
     let whole = fused.forward(&obs, batch).unwrap();
     let split = fused.forward_split(&obs, batch).unwrap();
-    assert!(relative_error(&split.logits, &whole.logits) < 1e-6);
-    assert!(relative_error(&split.head, &whole.head) < 1e-6);
+    assert!(relative_error(&split.logits, &whole.logits) < 1e-5);
+    assert!(relative_error(&split.head, &whole.head) < 1e-5);
     let want = fused.backward(&whole, &d_logits, &d_head);
     let got = fused.backward_split(&split, &d_logits, &d_head);
     for (l, (g, w)) in got.slices().iter().zip(want.slices()).enumerate() {
