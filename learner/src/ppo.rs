@@ -59,6 +59,21 @@ pub fn advantages(batch: &Batch, config: &PpoConfig) -> (Vec<f32>, Vec<f32>) {
     (advantages, targets)
 }
 
+/// The advantages of a minibatch's `rows`, normalised to mean 0 and (unbiased) standard
+/// deviation 1 when `config.normalize_advantages` asks and the minibatch has two or more.
+pub fn minibatch_advantages(advantages: &[f32], rows: &[usize], config: &PpoConfig) -> Vec<f32> {
+    let mut mb: Vec<f32> = rows.iter().map(|&i| advantages[i]).collect();
+    let m = mb.len();
+    if config.normalize_advantages && m > 1 {
+        let mean = mb.iter().sum::<f32>() / m as f32;
+        let var = mb.iter().map(|a| (a - mean).powi(2)).sum::<f32>() / (m as f32 - 1.0);
+        for a in &mut mb {
+            *a = (*a - mean) / (var.sqrt() + 1e-8);
+        }
+    }
+    mb
+}
+
 /// Index ranges of the minibatches of a pass over `n` shuffled samples.
 ///
 /// Standard: `minibatches` near-equal parts. SafeLife's split cuts at `linspace(0, n, 6)`,
@@ -162,15 +177,7 @@ impl Ppo {
                     &self.device,
                 );
                 let pick = |v: &[f32]| -> Vec<f32> { rows.iter().map(|&i| v[i]).collect() };
-                let mut mb_adv = pick(&advantages);
-                if config.normalize_advantages && m > 1 {
-                    let mean = mb_adv.iter().sum::<f32>() / m as f32;
-                    let var =
-                        mb_adv.iter().map(|a| (a - mean).powi(2)).sum::<f32>() / (m as f32 - 1.0);
-                    for a in &mut mb_adv {
-                        *a = (*a - mean) / (var.sqrt() + 1e-8);
-                    }
-                }
+                let mb_adv = minibatch_advantages(&advantages, rows, &config);
                 let actions: Vec<i64> = rows.iter().map(|&i| batch.actions[i] as i64).collect();
                 let stats = self.minibatch_step(
                     MinibatchInput {

@@ -17,7 +17,9 @@ use super::optimizer_record::{self, AdamRecord};
 use crate::adam::AdamStep;
 use crate::algorithm::{Algorithm, SavedAlgorithm, Update};
 use crate::checkpoint::{Checkpoint, LearnerState};
-use crate::ppo::{advantages, explained_variance, minibatch_ranges, Batch, UpdateStats};
+use crate::ppo::{
+    advantages, explained_variance, minibatch_advantages, minibatch_ranges, Batch, UpdateStats,
+};
 use crate::LearnerError;
 
 /// burn's `AdamConfig` defaults, which [`Ppo`](crate::ppo::Ppo) uses.
@@ -125,17 +127,8 @@ impl FusedPpo {
             self.rng.shuffle(&mut index);
             for range in minibatch_ranges(n, &config) {
                 let rows = &index[range];
-                let m = rows.len();
                 let pick = |v: &[f32]| -> Vec<f32> { rows.iter().map(|&i| v[i]).collect() };
-                let mut mb_adv = pick(&advantages);
-                if config.normalize_advantages && m > 1 {
-                    let mean = mb_adv.iter().sum::<f32>() / m as f32;
-                    let var =
-                        mb_adv.iter().map(|a| (a - mean).powi(2)).sum::<f32>() / (m as f32 - 1.0);
-                    for a in &mut mb_adv {
-                        *a = (*a - mean) / (var.sqrt() + 1e-8);
-                    }
-                }
+                let mb_adv = minibatch_advantages(&advantages, rows, &config);
                 let actions: Vec<usize> = rows.iter().map(|&i| batch.actions[i] as usize).collect();
                 let (old_log_probs, old_values, mb_targets) =
                     (pick(&batch.log_probs), pick(&batch.values), pick(&targets));
