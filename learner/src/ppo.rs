@@ -111,6 +111,34 @@ pub struct UpdateStats {
     pub learning_rate: f64,
 }
 
+impl UpdateStats {
+    /// Adds one minibatch's figures (losses, entropy, KL, clip fraction, gradient norm).
+    pub fn add_minibatch(&mut self, m: &UpdateStats) {
+        self.policy_loss += m.policy_loss;
+        self.value_loss += m.value_loss;
+        self.entropy += m.entropy;
+        self.approx_kl += m.approx_kl;
+        self.clip_fraction += m.clip_fraction;
+        self.grad_norm += m.grad_norm;
+    }
+
+    /// The sums of `count` minibatches' figures as their means, with the update's explained
+    /// variance and learning rate.
+    pub fn averaged(self, count: usize, explained_variance: f64, learning_rate: f64) -> Self {
+        let k = count.max(1) as f64;
+        UpdateStats {
+            policy_loss: self.policy_loss / k,
+            value_loss: self.value_loss / k,
+            entropy: self.entropy / k,
+            approx_kl: self.approx_kl / k,
+            clip_fraction: self.clip_fraction / k,
+            grad_norm: self.grad_norm / k,
+            explained_variance,
+            learning_rate,
+        }
+    }
+}
+
 /// The network, its optimiser and the minibatch shuffler: everything an update changes.
 pub struct Ppo {
     /// The policy being trained (on an autodiff device).
@@ -190,26 +218,12 @@ impl Ppo {
                     },
                     learning_rate,
                 );
-                totals.policy_loss += stats.policy_loss;
-                totals.value_loss += stats.value_loss;
-                totals.entropy += stats.entropy;
-                totals.approx_kl += stats.approx_kl;
-                totals.clip_fraction += stats.clip_fraction;
-                totals.grad_norm += stats.grad_norm;
+                totals.add_minibatch(&stats);
                 minibatch_count += 1;
             }
         }
-        let k = minibatch_count.max(1) as f64;
-        UpdateStats {
-            policy_loss: totals.policy_loss / k,
-            value_loss: totals.value_loss / k,
-            entropy: totals.entropy / k,
-            approx_kl: totals.approx_kl / k,
-            clip_fraction: totals.clip_fraction / k,
-            grad_norm: totals.grad_norm / k,
-            explained_variance: explained_variance(&batch.values, &targets),
-            learning_rate,
-        }
+        let variance = explained_variance(&batch.values, &targets);
+        totals.averaged(minibatch_count, variance, learning_rate)
     }
 
     /// The losses of one minibatch without a step (for tests that compare devices).

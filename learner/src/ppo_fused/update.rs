@@ -162,27 +162,15 @@ impl FusedPpo {
                     }
                 }
                 self.adam_step(&grads, learning_rate);
-                let s = out.stats;
-                totals.policy_loss += s.policy_loss;
-                totals.value_loss += s.value_loss;
-                totals.entropy += s.entropy;
-                totals.approx_kl += s.approx_kl;
-                totals.clip_fraction += s.clip_fraction;
-                totals.grad_norm += norm;
+                totals.add_minibatch(&UpdateStats {
+                    grad_norm: norm,
+                    ..out.stats
+                });
                 count += 1;
             }
         }
-        let k = count.max(1) as f64;
-        Ok(UpdateStats {
-            policy_loss: totals.policy_loss / k,
-            value_loss: totals.value_loss / k,
-            entropy: totals.entropy / k,
-            approx_kl: totals.approx_kl / k,
-            clip_fraction: totals.clip_fraction / k,
-            grad_norm: totals.grad_norm / k,
-            explained_variance: explained_variance(&batch.values, &targets),
-            learning_rate,
-        })
+        let variance = explained_variance(&batch.values, &targets);
+        Ok(totals.averaged(count, variance, learning_rate))
     }
 
     fn adam_step(&mut self, grads: &FusedParams, learning_rate: f64) {
