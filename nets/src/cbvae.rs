@@ -336,13 +336,7 @@ impl CbEncoder {
         device: &Device,
     ) -> Result<(Vec<f32>, Vec<f32>), NetsError> {
         let pixels = self.pixels();
-        if frames.len() != batch * pixels {
-            return Err(NetsError::Shape {
-                what: "frame batch",
-                found: frames.len(),
-                expected: batch * pixels,
-            });
-        }
+        check_frames(frames, batch, pixels)?;
         let input =
             Tensor::<2>::from_data(TensorData::new(frames.to_vec(), [batch, pixels]), device);
         let (mean, std) = self.encode(input);
@@ -399,6 +393,18 @@ pub fn loss(output: &VaeOutput, targets: Tensor<2>) -> Tensor<1> {
         .mul_scalar(-0.5);
     let log_c = log_normaliser(lambda).sum();
     bce + kl - log_c
+}
+
+/// An error unless `frames` holds `batch` frames of `pixels` values.
+pub(crate) fn check_frames(frames: &[f32], batch: usize, pixels: usize) -> Result<(), NetsError> {
+    if frames.len() == batch * pixels {
+        return Ok(());
+    }
+    Err(NetsError::Shape {
+        what: "frame batch",
+        found: frames.len(),
+        expected: batch * pixels,
+    })
 }
 
 #[cfg(test)]

@@ -67,14 +67,7 @@ impl CpuEncoder {
         frames: &[f32],
         batch: usize,
     ) -> Result<(Vec<f32>, Vec<f32>), NetsError> {
-        let expected = batch * self.pixels();
-        if frames.len() != expected {
-            return Err(NetsError::Shape {
-                what: "frame batch",
-                found: frames.len(),
-                expected,
-            });
-        }
+        crate::cbvae::check_frames(frames, batch, self.pixels())?;
         let mut first = std::mem::take(&mut self.hidden[0]);
         dense(&self.layers[0], frames, batch, &mut first, false);
         let out = self.encode_after_first(&mut first, batch);

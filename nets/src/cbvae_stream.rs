@@ -114,13 +114,7 @@ impl StreamEncoder {
         batch: usize,
     ) -> Result<(Vec<f32>, Vec<f32>), NetsError> {
         let pixels = self.pixels();
-        if frames.len() != batch * pixels {
-            return Err(NetsError::Shape {
-                what: "frame batch",
-                found: frames.len(),
-                expected: batch * pixels,
-            });
-        }
+        crate::cbvae::check_frames(frames, batch, pixels)?;
         let layer = self.encoder.first_layer();
         let units = layer.outputs;
         if self.envs.len() != batch {
