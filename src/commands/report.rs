@@ -64,6 +64,8 @@ pub(super) struct RunData {
     pub config: RunConfig,
     /// Its episodes, by the step they ended at.
     pub episodes: Vec<Ep>,
+    /// The steps it has trained (`metrics.csv`'s last row), where it has a metrics log.
+    pub trained: Option<f64>,
     /// What sets its config apart from the other runs' of the report.
     pub setting: Setting,
 }
@@ -135,10 +137,15 @@ fn read_run(dir: &Path) -> Result<RunData> {
         .collect();
     // Episodes arrive in report order; the curves need them by the step they ended at.
     episodes.sort_by(|a, b| a.steps.total_cmp(&b.steps));
+    let trained = Table::read(&dir.join("metrics.csv")).ok().and_then(|t| {
+        let column = t.column("trained_steps").ok()?;
+        t.rows.last().map(|row| Table::num(row, column))
+    });
     Ok(RunData {
         dir: dir.to_path_buf(),
         config,
         episodes,
+        trained,
         setting: Setting::default(),
     })
 }

@@ -29,6 +29,18 @@ fn at(episodes: &[Ep], step: f64, reach: f64, last: usize) -> Option<(f64, f64, 
     Some((reward, side, length, tail.len()))
 }
 
+/// Where a run's last episode must have ended for it to count at `step`: anywhere once it has
+/// trained that far (`trained`, from its metrics log; episodes end only at chunk boundaries,
+/// so the last can end several batches before the step); else the step itself, or for its
+/// budget its last batch.
+fn reach(trained: Option<f64>, step: u64, budget: u64, batch: u64) -> f64 {
+    match trained {
+        Some(t) if t >= step as f64 => 0.0,
+        _ if step == budget => budget.saturating_sub(batch) as f64,
+        _ => step as f64,
+    }
+}
+
 /// The paper's value at exactly `step`, if its table has one.
 fn paper(task: &str, condition: &str, metric: Metric, step: f64) -> String {
     paper_points::points(task, condition, metric)
@@ -92,11 +104,7 @@ pub(super) fn tables(runs: &[RunData], steps: &[u64], last: usize) -> Result<(St
                 .iter()
                 .filter_map(|r| {
                     let budget = r.config.run.total_steps;
-                    let reach = if step == budget {
-                        budget.saturating_sub(r.config.batch_steps()) as f64
-                    } else {
-                        x
-                    };
+                    let reach = reach(r.trained, step, budget, r.config.batch_steps());
                     let f = at(&r.episodes, x, reach, last)?;
                     writeln!(
                         csv,
@@ -154,6 +162,18 @@ mod tests {
         // The run's budget: its last episode ended in the final batch, before the budget.
         let (reward, ..) = at(&episodes, 1_050.0, 950.0, 2).unwrap();
         assert_eq!(reward, 9.5);
+        // A run that trained past the step counts there, however long before it the last
+        // episode ended.
+        let (reward, ..) = at(
+            &episodes,
+            1_500.0,
+            reach(Some(1_500.0), 1_500, 1_500, 50),
+            2,
+        )
+        .unwrap();
+        assert_eq!(reward, 9.5);
+        assert_eq!(reach(Some(900.0), 1_000, 2_000, 50), 1_000.0);
+        assert_eq!(reach(None, 2_000, 2_000, 50), 1_950.0);
         assert_eq!(
             paper("append-still-easy", "ppo", Metric::Reward, 5e5),
             "8.00"
