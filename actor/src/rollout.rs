@@ -55,7 +55,7 @@ pub struct Rollout {
     phase: Phase,
     lambda: f64,
     assets: String,
-    /// `actors.aux_thread`: the aux work on a second thread beside the policy.
+    /// `actors.aux_thread`: the aux work beside the policy, on the thread pool.
     aux_thread: bool,
 }
 
@@ -465,7 +465,7 @@ impl Rollout {
 
     /// The acting network's output for the current states and, in the aux and AUP phases,
     /// what the phase needs of the same states (R_aux(s_t) into `aux_rewards`, the frozen aux
-    /// networks' outputs into `heads`), computed on a second thread beside the policy: they do
+    /// networks' outputs into `heads`), computed beside the policy on the thread pool: they do
     /// not depend on the action, and the learner waits while actors roll out.
     fn infer_beside_aux(
         &mut self,
@@ -499,22 +499,25 @@ impl Rollout {
             vec_env,
             ..
         } = self;
-        let (out, side) = std::thread::scope(|scope| {
-            let side = scope.spawn(|| match phase {
+        // On the shared pool's two threads (no thread spawned per step); the fused passes
+        // inside split again into the same pool.
+        let (out, side) = rayon::join(
+            || {
+                let obs = Observations {
+                    unpacked,
+                    envs: *envs,
+                    shape,
+                };
+                behaviour.infer(obs, device)
+            },
+            || match phase {
                 Phase::Aup => reward
                     .heads(unpacked, *envs, shape, device)
                     .map(|h| *heads = h),
                 _ => reward.rewards(vec_env, aux_rewards),
-            });
-            let obs = Observations {
-                unpacked,
-                envs: *envs,
-                shape,
-            };
-            let out = behaviour.infer(obs, device);
-            (out, side.join())
-        });
-        side.map_err(|_| ActorError::Config("the aux thread panicked".into()))??;
+            },
+        );
+        side?;
         out
     }
 

@@ -525,8 +525,8 @@ pub struct ActorsConfig {
     /// The actors' inference device (`auto` as for the learner).
     pub device: String,
     /// In the aux and AUP phases, compute the aux reward (render and encode) or the frozen aux
-    /// networks' outputs on a second thread beside the policy's forward pass (the same results;
-    /// it pays while the learner waits for the rollout and a core is free).
+    /// networks' outputs beside the policy's forward pass, on the other core of the shared
+    /// thread pool (the same results; it pays while the learner waits for the rollout).
     pub aux_thread: bool,
     /// A new registration takes over a slot only once the slot's holder has been silent (no
     /// registration, renewal or episode report) this long, so that no one holding only the
