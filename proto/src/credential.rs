@@ -7,7 +7,9 @@ use std::io::{Read, Write};
 use std::os::unix::fs::OpenOptionsExt;
 use std::path::Path;
 
-use sha2::{Digest, Sha256};
+use hmac::{Hmac, Mac};
+use sha2::Sha256;
+use subtle::ConstantTimeEq;
 
 use crate::v1::Role;
 
@@ -124,15 +126,10 @@ pub(crate) fn random_bytes<const N: usize>() -> std::io::Result<[u8; N]> {
     Ok(bytes)
 }
 
-/// Whether two secrets (credentials, proofs) are equal, in time that depends on their length
-/// only, not on where they first differ.
+/// Whether two secrets (credentials, proofs, tokens) are equal, in time that depends on their
+/// length only, not on where they first differ (`subtle`).
 pub(crate) fn equal_in_constant_time(expected: &str, given: &str) -> bool {
-    expected.len() == given.len()
-        && expected
-            .bytes()
-            .zip(given.bytes())
-            .fold(0u8, |acc, (a, b)| acc | (a ^ b))
-            == 0
+    expected.as_bytes().ct_eq(given.as_bytes()).into()
 }
 
 /// Lower-case hex of `bytes`.
@@ -140,24 +137,11 @@ pub(crate) fn hex(bytes: &[u8]) -> String {
     bytes.iter().map(|b| format!("{b:02x}")).collect()
 }
 
-/// RFC 2104 HMAC over SHA-256 (the key is never longer than a block here).
+/// HMAC-SHA-256 (RFC 2104, RustCrypto's `hmac`).
 pub(crate) fn hmac_sha256(key: &[u8; KEY_BYTES], message: &[u8]) -> [u8; 32] {
-    const BLOCK: usize = 64;
-    let mut inner_pad = [0x36u8; BLOCK];
-    let mut outer_pad = [0x5cu8; BLOCK];
-    for (i, k) in key.iter().enumerate() {
-        inner_pad[i] ^= k;
-        outer_pad[i] ^= k;
-    }
-    let inner = Sha256::new()
-        .chain_update(inner_pad)
-        .chain_update(message)
-        .finalize();
-    Sha256::new()
-        .chain_update(outer_pad)
-        .chain_update(inner)
-        .finalize()
-        .into()
+    let mut mac = Hmac::<Sha256>::new_from_slice(key).expect("HMAC takes a key of any length");
+    mac.update(message);
+    mac.finalize().into_bytes().into()
 }
 
 #[cfg(test)]
@@ -174,6 +158,21 @@ mod tests {
             hex(&hmac_sha256(&key, b"Hi There")),
             "b0344c61d8db38535ca8afceaf0bf12b881dc200c9833da726e9376c2e32cff7"
         );
+    }
+
+    #[test]
+    fn hmac_matches_rfc_4231_case_2_and_compares_in_constant_time() {
+        // Case 2: the key "Jefe", zero-padded as above.
+        let mut key = [0u8; KEY_BYTES];
+        key[..4].copy_from_slice(b"Jefe");
+        let mac = hex(&hmac_sha256(&key, b"what do ya want for nothing?"));
+        assert_eq!(
+            mac,
+            "5bdcc146bf60754e6a042426089575c75a003f089d2739839dec58b964ec3843"
+        );
+        assert!(equal_in_constant_time(&mac, &mac.clone()));
+        assert!(!equal_in_constant_time(&mac, &mac[1..]));
+        assert!(!equal_in_constant_time(&mac, &mac.replace('5', "6")));
     }
 
     #[test]

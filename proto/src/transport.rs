@@ -235,7 +235,7 @@ impl Interceptor for CheckToken {
             .get("authorization")
             .and_then(|v| v.to_str().ok());
         match given {
-            Some(value) if constant_time_eq(value.as_bytes(), token.header().as_bytes()) => {
+            Some(value) if crate::credential::equal_in_constant_time(&token.header(), value) => {
                 Ok(request)
             }
             Some(_) => Err(Status::unauthenticated("wrong token")),
@@ -260,10 +260,6 @@ impl Interceptor for AttachToken {
         }
         Ok(request)
     }
-}
-
-fn constant_time_eq(a: &[u8], b: &[u8]) -> bool {
-    a.len() == b.len() && a.iter().zip(b).fold(0u8, |acc, (x, y)| acc | (x ^ y)) == 0
 }
 
 #[cfg(test)]
