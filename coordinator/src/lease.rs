@@ -3,6 +3,7 @@
 //! checkpoints and proved that it holds it (a MAC over the coordinator's challenge keyed by the
 //! checkpoint's state digest), never by merely saying it is the learner or naming a checkpoint.
 
+use aup_proto::checkpoint_name::CheckpointName;
 use std::collections::BTreeMap;
 use std::path::Path;
 use std::time::Duration;
@@ -77,10 +78,8 @@ pub fn check_resume(
         }
         return Ok(0);
     }
-    let version = resumed_from
-        .strip_prefix("update-")
-        .filter(|digits| digits.len() == 8 && digits.bytes().all(|b| b.is_ascii_digit()))
-        .and_then(|digits| digits.parse::<u64>().ok())
+    let version = CheckpointName::parse(resumed_from)
+        .map(CheckpointName::version)
         .ok_or_else(|| {
             Rejection::Malformed(format!(
                 "resumed_from {resumed_from:?} is not a checkpoint name (update-NNNNNNNN)"

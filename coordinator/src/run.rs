@@ -1,6 +1,7 @@
 //! The run as the coordinator keeps it: counters, registrations, the episode and metrics logs,
 //! and `run.json`, rewritten atomically after every update so a restart resumes the counters.
 
+use aup_proto::checkpoint_name::CheckpointName;
 use std::collections::{HashSet, VecDeque};
 use std::fs::{self, File, OpenOptions};
 use std::io::Write;
@@ -784,7 +785,7 @@ impl Run {
         if report.checkpoint.is_empty() {
             return Ok(());
         }
-        let expected = format!("update-{:08}", report.policy_version);
+        let expected = CheckpointName(report.policy_version).to_string();
         if report.checkpoint != expected {
             return Err(CoordinatorError::Refused(Rejection::Malformed(format!(
                 "checkpoint {:?} of version {} should be named {expected}",

@@ -1,6 +1,7 @@
 //! The learner's checkpoints: weights, Adam's state, counters and the shuffler's RNG, written to
 //! a temporary directory and renamed into place, so a crash never leaves half a checkpoint.
 
+use aup_proto::checkpoint_name::CheckpointName;
 use std::collections::BTreeMap;
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -141,7 +142,6 @@ pub struct Checkpoint {
     pub fit: Option<Vec<u8>>,
 }
 
-const PREFIX: &str = "update-";
 /// A checkpoint moved aside while its version is written again.
 const OLD: &str = ".old-";
 
@@ -156,7 +156,7 @@ fn io(path: &Path) -> impl FnOnce(std::io::Error) -> CheckpointError + '_ {
 /// returns the directory's name.
 pub fn write(dir: &Path, checkpoint: &Checkpoint, keep: usize) -> Result<String, CheckpointError> {
     fs::create_dir_all(dir).map_err(io(dir))?;
-    let name = name(checkpoint.state.policy_version);
+    let name = CheckpointName(checkpoint.state.policy_version).to_string();
     let tmp = dir.join(format!(".tmp-{name}"));
     if tmp.exists() {
         fs::remove_dir_all(&tmp).map_err(io(&tmp))?;
@@ -215,11 +215,6 @@ pub fn write(dir: &Path, checkpoint: &Checkpoint, keep: usize) -> Result<String,
     Ok(name)
 }
 
-/// The directory name of the checkpoint of `version` (`update-NNNNNNNN`).
-pub fn name(version: u64) -> String {
-    format!("{PREFIX}{version:08}")
-}
-
 /// The SHA-256 (hex) of the `state.json` of the checkpoint in `path`: the key of the proof
 /// that takes the run's lease ([`aup_proto::lease_proof`]).
 pub fn state_digest(path: &Path) -> Result<String, CheckpointError> {
@@ -249,11 +244,8 @@ pub fn list(dir: &Path) -> Result<Vec<(u64, PathBuf)>, CheckpointError> {
             fs::rename(&path, &back).map_err(io(&back))?;
             (name, path) = (moved.to_string(), back);
         }
-        if let Some(version) = name
-            .strip_prefix(PREFIX)
-            .and_then(|v| v.parse::<u64>().ok())
-        {
-            found.push((version, path));
+        if let Some(checkpoint) = CheckpointName::parse(&name) {
+            found.push((checkpoint.version(), path));
         }
     }
     found.sort();

@@ -3,6 +3,7 @@
 //! publishes each new version with what actors need for its phase, reports every update to the
 //! coordinator (whose schedule says when a phase ends) and writes checkpoints.
 
+use aup_proto::checkpoint_name::CheckpointName;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
@@ -472,7 +473,7 @@ impl Trainer {
             finished = ack.finished || self.trained_steps >= total_steps;
             if ack.finished && self.trained_steps < total_steps {
                 tracing::info!("the coordinator ended the run");
-                if clock.last_checkpoint != format!("update-{:08}", self.version) {
+                if clock.last_checkpoint != CheckpointName(self.version).to_string() {
                     clock.last_checkpoint = self.write_checkpoint()?;
                 }
             }
@@ -937,7 +938,9 @@ impl Trainer {
     /// The checkpoint this learner resumed from (`update-NNNNNNNN`), "" when it started fresh:
     /// what it tells the coordinator when it asks for the lease.
     pub fn resumed_from(&self) -> String {
-        self.resumed.map(checkpoint::name).unwrap_or_default()
+        self.resumed
+            .map(|v| CheckpointName(v).to_string())
+            .unwrap_or_default()
     }
 
     /// The proof this learner gives for the lease: over the coordinator's `challenge` and the
@@ -948,7 +951,10 @@ impl Trainer {
             return String::new();
         };
         match checkpoint::state_digest(
-            &self.settings.checkpoint_dir.join(checkpoint::name(version)),
+            &self
+                .settings
+                .checkpoint_dir
+                .join(CheckpointName(version).to_string()),
         ) {
             Ok(digest) => aup_proto::lease_proof::prove(&digest, challenge, address),
             Err(e) => {
