@@ -54,6 +54,14 @@ pub enum ActorError {
         /// Its message.
         message: String,
     },
+    /// Weights came for a phase this actor does not know or cannot act in.
+    #[error("weights for phase {phase} (aux index {aux_index}), which is not a training phase: is the learner from another version?")]
+    UnknownPhase {
+        /// The message's phase number.
+        phase: i32,
+        /// Its aux index.
+        aux_index: u32,
+    },
     /// An address is unusable.
     #[error(transparent)]
     Transport(#[from] aup_proto::transport::TransportError),

@@ -252,10 +252,11 @@ impl Rollout {
     /// Loads what a Weights reply carries: the policy for its phase, and the phase's encoder
     /// or frozen aux networks when sent.
     pub fn load(&mut self, weights: &Weights) -> Result<(), ActorError> {
-        let phase = aup_proto::v1::RunPhase::try_from(weights.phase)
-            .ok()
-            .and_then(|p| Phase::from_wire(p, weights.aux_index))
-            .unwrap_or(Phase::Policy);
+        let phase =
+            Phase::decode(weights.phase, weights.aux_index).ok_or(ActorError::UnknownPhase {
+                phase: weights.phase,
+                aux_index: weights.aux_index,
+            })?;
         let shape = self.obs_shape();
         self.behaviour
             .load(&weights.burnpack, phase, shape, &self.device)?;
@@ -661,11 +662,20 @@ mod tests {
         let mut again = Rollout::new(&config, 1, DeviceChoice::Flex).unwrap();
         let weights = Weights {
             burnpack: weights::to_bytes(&rollout_net(&rollout)).unwrap().into(),
+            phase: aup_proto::v1::RunPhase::Policy as i32,
             ..Weights::default()
         };
         let mut first = Rollout::new(&config, 1, DeviceChoice::Flex).unwrap();
         first.load(&weights).unwrap();
         again.load(&weights).unwrap();
+        // Weights for no training phase are refused, not read as the policy's.
+        let e = first
+            .load(&Weights {
+                phase: aup_proto::v1::RunPhase::Finished as i32,
+                ..weights.clone()
+            })
+            .unwrap_err();
+        assert!(matches!(e, ActorError::UnknownPhase { .. }), "{e}");
         assert_eq!(
             first.collect("run", 1, 0, 0).unwrap().0,
             again.collect("run", 1, 0, 0).unwrap().0

@@ -167,9 +167,7 @@ impl EpisodeLog {
 
 /// The `phase` column: the phase's short name ("" for none).
 pub fn phase_name(phase: i32, aux_index: u32) -> &'static str {
-    aup_proto::v1::RunPhase::try_from(phase)
-        .ok()
-        .and_then(|p| aup_proto::Phase::from_wire(p, aux_index))
+    aup_proto::Phase::decode(phase, aux_index)
         .map(aup_proto::Phase::name)
         .unwrap_or("")
 }

@@ -713,9 +713,7 @@ impl Run {
         if resumed.is_some() {
             self.rewind_metrics((report.policy_version, report.encoder_epoch))?;
         }
-        let phase = RunPhase::try_from(report.phase)
-            .ok()
-            .and_then(|p| Phase::from_wire(p, report.aux_index));
+        let phase = Phase::decode(report.phase, report.aux_index);
         if let Some(phase) = phase {
             let (at, steps) = self.last_report;
             phase_times::credit(

@@ -13,7 +13,7 @@ use aup_nets::cbvae_cpu::CpuEncoder;
 use aup_nets::{weights, Device, DeviceChoice, PolicyNet, NUM_ACTIONS};
 use aup_proto::clients::{Backoff, CoordinatorClient};
 use aup_proto::config::{OnDivergence, QHead, UpdateKind};
-use aup_proto::v1::{RunPhase, UpdateAck, UpdateMetrics, UpdateReport};
+use aup_proto::v1::{UpdateAck, UpdateMetrics, UpdateReport};
 use aup_proto::{Condition, Phase, RunConfig};
 use bytes::Bytes;
 use safelife::rng::{Pcg64, SeedSequence};
@@ -477,9 +477,7 @@ impl Trainer {
                     clock.last_checkpoint = self.write_checkpoint()?;
                 }
             }
-            let next = RunPhase::try_from(ack.phase)
-                .ok()
-                .and_then(|p| Phase::from_wire(p, ack.aux_index));
+            let next = Phase::decode(ack.phase, ack.aux_index);
             let phase_changes = matches!(next, Some(next) if next != self.phase);
             if let Some(lambda) = foreseen.filter(|_| !finished) {
                 if phase_changes || lambda != ack.lambda {

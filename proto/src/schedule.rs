@@ -45,6 +45,14 @@ impl Phase {
         })
     }
 
+    /// The training phase of a message's `phase` and `aux_index` fields; `None` for an unknown
+    /// number and for the phases before and after training.
+    pub fn decode(phase: i32, aux_index: u32) -> Option<Self> {
+        RunPhase::try_from(phase)
+            .ok()
+            .and_then(|p| Phase::from_wire(p, aux_index))
+    }
+
     /// A short name for logs and CSV columns (`explore`, `encoder`, `aux`, `aup`, `policy`).
     pub fn name(self) -> &'static str {
         match self {
@@ -281,6 +289,7 @@ mod tests {
         ] {
             let (wire, index) = phase.to_wire();
             assert_eq!(Phase::from_wire(wire, index), Some(phase));
+            assert_eq!(Phase::decode(wire as i32, index), Some(phase));
             assert_eq!(
                 Phase::from_name(phase.name(), phase.aux_index()),
                 Some(phase)

@@ -84,6 +84,7 @@ fn batch(config: &RunConfig, policy: &[u8], density: Option<f64>) -> Result<Batc
         let mut rollout = Rollout::new(config, slot, DeviceChoice::Flex)?;
         rollout.load(&Weights {
             burnpack: policy.to_vec().into(),
+            phase: aup_proto::v1::RunPhase::Policy as i32,
             ..Weights::default()
         })?;
         let mut chunk = None;
