@@ -8,8 +8,9 @@
 use crate::cbvae_cpu::CpuEncoder;
 use crate::NetsError;
 
-/// The fixed-point unit, 2^-40: below f32's resolution for any weight the fit gives, and
-/// 8100 terms of |weight| < 2^9 stay inside an i64.
+/// The fixed-point scale, 2^40 (a unit of 2^-40, far below f32's resolution of a
+/// pre-activation); [`StreamEncoder::new`] checks that a frame's terms, each below
+/// [`MAX_WEIGHT`] 2^40 in size, cannot overflow an i64.
 const SCALE: f64 = (1u64 << 40) as f64;
 
 /// The largest |weight| the fixed-point sums take.
