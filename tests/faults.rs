@@ -162,6 +162,33 @@ fn a_diverged_update_stops_the_run_or_rolls_back_as_configured() {
             && rates[5..].iter().all(|&r| r == rates[0] / 2.0),
         "{rates:?}"
     );
+    // DQN rolls back the same way, and its optimiser takes the halved rate: its own (1e-4
+    // here), not PPO's.
+    let dqn = tmp.path().join("dqn-rollback");
+    let out = train(
+        &dqn,
+        &[
+            "--condition",
+            "dqn",
+            "--set",
+            "ppo.on_divergence=rollback",
+            "--set",
+            "dqn.learning_rate=1e-4",
+            "--set",
+            "dqn.warmup_steps=640",
+        ],
+    );
+    assert!(out.status.success(), "{}", both(&out));
+    let (header, rows) = read_csv(&dqn.join("metrics.csv"));
+    let rates: Vec<f64> = column(&header, &rows, "learning_rate");
+    assert_eq!(
+        column::<u64>(&header, &rows, "policy_version"),
+        (1..=10).collect::<Vec<u64>>()
+    );
+    assert!(
+        rates[..5].iter().all(|&r| r == 1e-4) && rates[5..].iter().all(|&r| r == 5e-5),
+        "{rates:?}"
+    );
 }
 
 /// The encoder epochs and losses of a run's metrics, in order.

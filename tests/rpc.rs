@@ -92,6 +92,16 @@ fn malformed_oversized_nan_and_foreign_chunks_are_rejected_and_the_run_goes_on()
         let mut c = valid_chunk(&run_id);
         c.rewards = vec![f32::NAN; 160];
         cases.push(("NaN rewards", c));
+        // The probe's poisoned chunk: finite, and within the old float cap of 1e6, but no
+        // SafeLife level pays a reward like that, nor a return.
+        let mut c = valid_chunk(&run_id);
+        c.rewards = vec![1e6; 160];
+        c.values = vec![-1e6; 160];
+        c.bootstrap_values = vec![1e6; 8];
+        cases.push(("poisoned", c));
+        let mut c = valid_chunk(&run_id);
+        c.values = vec![-9e5; 160];
+        cases.push(("values beyond any return", c));
         let mut c = valid_chunk(&run_id);
         c.header.as_mut().unwrap().schema_version = 99;
         cases.push(("wrong schema version", c));
@@ -105,7 +115,17 @@ fn malformed_oversized_nan_and_foreign_chunks_are_rejected_and_the_run_goes_on()
         for (name, chunk) in cases {
             let code = match client.submit_rollout(chunk).await {
                 Ok(ack) => panic!("{name} was accepted: {:?}", ack.into_inner()),
-                Err(status) => status.code(),
+                Err(status) => {
+                    if name == "poisoned" {
+                        // It names the field and the bound the run's levels set.
+                        let m = status.message();
+                        assert!(
+                            m.contains("rewards[0]") && m.contains("policy phase"),
+                            "{m}"
+                        );
+                    }
+                    status.code()
+                }
             };
             codes.push((name, code));
         }
@@ -115,6 +135,8 @@ fn malformed_oversized_nan_and_foreign_chunks_are_rejected_and_the_run_goes_on()
         ("no credential", Code::PermissionDenied),
         ("wrong shape", Code::InvalidArgument),
         ("NaN rewards", Code::InvalidArgument),
+        ("poisoned", Code::InvalidArgument),
+        ("values beyond any return", Code::InvalidArgument),
         ("wrong schema version", Code::FailedPrecondition),
         ("wrong run", Code::InvalidArgument),
         ("oversized", Code::OutOfRange),
@@ -128,8 +150,8 @@ fn malformed_oversized_nan_and_foreign_chunks_are_rejected_and_the_run_goes_on()
     let last = metrics.lines().last().unwrap();
     let rejected: u64 = last.split(',').nth(4).unwrap().parse().unwrap();
     assert_eq!(
-        rejected, 4,
-        "the four that reached validation are counted: {last}"
+        rejected, 6,
+        "the six that reached validation are counted: {last}"
     );
 }
 

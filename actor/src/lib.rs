@@ -65,6 +65,43 @@ pub enum ActorError {
     /// An address is unusable.
     #[error(transparent)]
     Transport(#[from] aup_proto::transport::TransportError),
+    /// The coordinator's run config does not parse or fit.
+    #[error(transparent)]
+    RunConfig(#[from] aup_proto::ConfigError),
+    /// The run's task is not one the environment generates.
+    #[error(transparent)]
+    Procgen(#[from] safelife::procgen::ProcgenError),
+    /// The run's curriculum cannot be built or drawn from.
+    #[error(transparent)]
+    Curriculum(#[from] safelife::curriculum::CurriculumError),
+    /// The observation view cannot be built or read.
+    #[error(transparent)]
+    Observation(#[from] safelife::observation::ObservationError),
+    /// A schedule of the wrappers does not fit.
+    #[error(transparent)]
+    Schedule(#[from] safelife::schedule::ScheduleError),
+    /// A phase's networks have not come with its weights.
+    #[error("the {phase} phase needs {what}, and the learner has not sent it: is the learner from another version?")]
+    PhaseWithout {
+        /// The phase.
+        phase: &'static str,
+        /// What it needs.
+        what: &'static str,
+    },
+    /// New assets were announced without their networks.
+    #[error("the learner announced the phase's networks {assets:?} and sent none of them")]
+    NoNetworksFor {
+        /// The assets' name.
+        assets: String,
+    },
+    /// The encoder and the frames it is given disagree in size.
+    #[error("the CB-VAE encoder takes {encoder} pixels, and this run's frames have {frames}: the learner fitted it for another board")]
+    EncoderInput {
+        /// Pixels the encoder takes.
+        encoder: usize,
+        /// Pixels a frame has.
+        frames: usize,
+    },
 }
 
 /// How to start an actor.
@@ -332,8 +369,7 @@ fn register(
                     backoff.wait();
                     continue;
                 }
-                let config = RunConfig::from_toml(&reply.config_toml)
-                    .map_err(|e| ActorError::Config(e.to_string()))?;
+                let config = RunConfig::from_toml(&reply.config_toml)?;
                 let learner = clients::learner(
                     &options.transport,
                     &reply.learner_address,

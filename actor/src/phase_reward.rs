@@ -158,15 +158,17 @@ impl PhaseReward {
     /// aux phase of condition `aup`.
     pub fn check_ready(&self, phase: Phase) -> Result<(), ActorError> {
         if phase == Phase::Aup && self.nets.is_empty() {
-            return Err(ActorError::Config(
-                "AUP phase without aux networks".to_string(),
-            ));
+            return Err(ActorError::PhaseWithout {
+                phase: "aup",
+                what: "the frozen aux networks",
+            });
         }
         if let (Phase::Aux(_), Condition::Aup) = (phase, self.condition) {
             if self.encoder.is_none() {
-                return Err(ActorError::Config(
-                    "aux phase without the CB-VAE encoder".to_string(),
-                ));
+                return Err(ActorError::PhaseWithout {
+                    phase: "aux",
+                    what: "the CB-VAE encoder",
+                });
             }
         }
         Ok(())
@@ -273,15 +275,15 @@ impl PhaseReward {
             pixels = rows * cols;
             self.frames.extend_from_slice(&self.frame);
         }
-        let encoder = self
-            .encoder
-            .as_mut()
-            .ok_or_else(|| ActorError::Config("aux phase without an encoder".into()))?;
+        let encoder = self.encoder.as_mut().ok_or(ActorError::PhaseWithout {
+            phase: "aux",
+            what: "the CB-VAE encoder",
+        })?;
         if encoder.pixels() != pixels {
-            return Err(ActorError::Config(format!(
-                "the encoder takes {} pixels, frames have {pixels}",
-                encoder.pixels()
-            )));
+            return Err(ActorError::EncoderInput {
+                encoder: encoder.pixels(),
+                frames: pixels,
+            });
         }
         Ok(encoder.encode(&self.frames, envs)?)
     }
@@ -365,6 +367,21 @@ pub(crate) fn standard_normal(rng: &mut Pcg64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn no_normal_draw_exceeds_the_learners_bound() {
+        // The largest |draw| Box-Muller can give here is at u1 = MIN_POSITIVE, cos = 1; the
+        // learner bounds a sampled aux reward with it.
+        let largest = (-2.0 * f64::MIN_POSITIVE.ln()).sqrt();
+        assert!(
+            largest <= aup_proto::env_bounds::MAX_NORMAL_DRAW,
+            "{largest}"
+        );
+        let mut rng = Pcg64::from_seed_sequence(&SeedSequence::new(3));
+        for _ in 0..100_000 {
+            assert!(standard_normal(&mut rng).abs() <= largest);
+        }
+    }
 
     #[test]
     fn the_penalty_for_known_q_values() {

@@ -61,7 +61,7 @@ pub struct Rollout {
 
 /// The `safelife` task of `run.task` (the config names the same tasks; a test checks it).
 pub fn procgen_task(task: aup_proto::Task) -> Result<Task, ActorError> {
-    Task::from_name(task.name()).map_err(|e| ActorError::Config(e.to_string()))
+    Ok(Task::from_name(task.name())?)
 }
 
 /// The environment side of a slot: the run's task and curriculum, split between slots.
@@ -74,7 +74,7 @@ pub fn vec_env(config: &RunConfig, slot: u32) -> Result<VecEnv, ActorError> {
                 LevelShare::Cycle => c.with_rotation(part, parts),
                 LevelShare::Split => c.with_stride(part, parts),
             })
-            .map_err(|e| ActorError::Config(e.to_string()))
+            .map_err(ActorError::from)
     };
     let curriculum = strided(source, count)?;
     let stream = spawn_stream(config, slot, curriculum, &strided)?;
@@ -168,8 +168,8 @@ fn spawn_stream(
         config.run.seed as u128,
         &[8, slot],
     ));
-    let knots = |t: Vec<f64>, y: Vec<f64>| {
-        LinearSchedule::new(t, y).map_err(|e| ActorError::Config(e.to_string()))
+    let knots = |t: Vec<f64>, y: Vec<f64>| -> Result<LinearSchedule, ActorError> {
+        Ok(LinearSchedule::new(t, y)?)
     };
     let (first, p_switch) = match config.curriculum.spawn_protocol {
         SpawnProtocol::Paper => {
@@ -203,8 +203,7 @@ impl Rollout {
     pub fn new(config: &RunConfig, slot: u32, device: DeviceChoice) -> Result<Self, ActorError> {
         let mut vec_env = vec_env(config, slot)?;
         let spec = vec_env.observation_spec().clone();
-        let builder =
-            ObservationBuilder::new(spec.clone()).map_err(|e| ActorError::Config(e.to_string()))?;
+        let builder = ObservationBuilder::new(spec.clone())?;
         let device = device.device()?;
         let shape = [spec.channels.len(), spec.view_height, spec.view_width];
         let behaviour = Behaviour::new(config, slot, shape, &device);
@@ -267,10 +266,9 @@ impl Rollout {
             && weights.encoder_burnpack.is_empty()
             && weights.aux_burnpacks.is_empty()
         {
-            return Err(ActorError::Config(format!(
-                "the learner sent no networks for the phase's assets {:?}",
-                weights.assets
-            )));
+            return Err(ActorError::NoNetworksFor {
+                assets: weights.assets.clone(),
+            });
         }
         self.assets = weights.assets.clone();
         self.phase = phase;
@@ -526,13 +524,11 @@ impl Rollout {
     fn unpack(&mut self) -> Result<(), ActorError> {
         let (packed_len, obs_len) = (self.spec.packed_len(), self.spec.unpacked_len());
         for e in 0..self.envs {
-            self.builder
-                .unpack_f32(
-                    &self.current[e * packed_len..(e + 1) * packed_len],
-                    &mut self.unpacked[e * obs_len..(e + 1) * obs_len],
-                    Layout::Chw,
-                )
-                .map_err(|e| ActorError::Config(e.to_string()))?;
+            self.builder.unpack_f32(
+                &self.current[e * packed_len..(e + 1) * packed_len],
+                &mut self.unpacked[e * obs_len..(e + 1) * obs_len],
+                Layout::Chw,
+            )?;
         }
         Ok(())
     }

@@ -3,14 +3,12 @@
 //! that no report can fill `episodes.csv` with junk or skew its averages. A bad episode is
 //! dropped alone: the rest of its report is logged.
 
+use aup_proto::env_bounds::EnvBounds;
 use aup_proto::v1::Episode;
 use aup_proto::Rejection;
 
 /// Most episodes in one report: an actor reports every few seconds, a few per env at most.
 pub const MAX_EPISODES_PER_REPORT: usize = 4096;
-
-/// The largest magnitude of an episode's rewards and side effects (SafeLife's are tens).
-pub const MAX_ABS_SCORE: f64 = 1e6;
 
 /// The largest magnitude of its lambda, penalty and aux return (an untrained CB-VAE's latent
 /// can make the aux return large, legitimately).
@@ -35,6 +33,8 @@ pub struct SlotView {
     pub handed_out: u64,
     /// The env's time limit: no episode is longer.
     pub time_limit: u64,
+    /// What the run's levels and wrappers let an episode score.
+    pub bounds: EnvBounds,
 }
 
 /// Checks a report of `count` episodes from `slot` and `incarnation`.
@@ -87,18 +87,22 @@ pub fn check_episode(view: &SlotView, slot: u32, e: &Episode) -> Result<(), Stri
             e.length, view.time_limit
         ));
     }
+    let b = &view.bounds;
     let scores = [
-        ("raw_reward", e.raw_reward),
-        ("wrapped_reward", e.wrapped_reward),
-        ("side_effects", e.side_effects),
+        ("raw_reward", e.raw_reward, b.episode_reward),
+        (
+            "wrapped_reward",
+            e.wrapped_reward,
+            b.wrapped_episode(e.length),
+        ),
+        ("side_effects", e.side_effects, b.side_effects),
     ]
     .into_iter()
     .chain(
         e.side_effects_by_key
             .values()
-            .map(|&v| ("side_effects_by_key", v)),
-    )
-    .map(|(field, v)| (field, v, MAX_ABS_SCORE));
+            .map(|&v| ("side_effects_by_key", v, b.side_effects)),
+    );
     let diagnostics = [
         ("lambda", e.lambda),
         ("penalty_mean", e.penalty_mean),
@@ -109,7 +113,8 @@ pub fn check_episode(view: &SlotView, slot: u32, e: &Episode) -> Result<(), Stri
     for (field, v, limit) in scores.chain(diagnostics) {
         if !v.is_finite() || v.abs() > limit {
             return Err(format!(
-                "{field} = {v:e}; it must be finite and within +-{limit:e}"
+                "{field} = {v:e}; it must be finite and within +-{limit:.4e} (what this run's levels allow an episode of {} steps)",
+                e.length
             ));
         }
     }
@@ -142,6 +147,7 @@ mod tests {
             current: 3,
             handed_out: 4,
             time_limit: 1000,
+            bounds: EnvBounds::new(&aup_proto::RunConfig::default()).unwrap(),
         }
     }
 
@@ -225,6 +231,29 @@ mod tests {
                 "raw_reward = 3e38",
                 Episode {
                     raw_reward: 3e38,
+                    ..episode()
+                },
+            ),
+            (
+                // Within the old float cap, beyond what a 26x26 level's points allow.
+                "raw_reward = 8e3",
+                Episode {
+                    raw_reward: 8e3,
+                    ..episode()
+                },
+            ),
+            (
+                "wrapped_reward = 1e5",
+                Episode {
+                    wrapped_reward: 1e5,
+                    length: 1,
+                    ..episode()
+                },
+            ),
+            (
+                "side_effects = 2e5",
+                Episode {
+                    side_effects: 2e5,
                     ..episode()
                 },
             ),

@@ -70,6 +70,9 @@ pub enum CoordinatorError {
     /// Another process owns the run directory.
     #[error(transparent)]
     Locked(#[from] aup_proto::dir_lock::LockError),
+    /// The run config cannot be used here (its level files cannot be read, say).
+    #[error(transparent)]
+    Config(#[from] aup_proto::ConfigError),
     /// The run's role key cannot be read or made.
     #[error(transparent)]
     RoleKey(#[from] aup_proto::credential::CredentialError),

@@ -2,6 +2,7 @@
 //! and `run.json`, rewritten atomically after every update so a restart resumes the counters.
 
 use aup_proto::checkpoint_name::CheckpointName;
+use aup_proto::env_bounds::EnvBounds;
 use std::collections::{HashSet, VecDeque};
 use std::fs::{self, File, OpenOptions};
 use std::io::Write;
@@ -97,6 +98,8 @@ pub struct Run {
     refused_episodes: u64,
     /// Refused episodes are logged a line per window.
     refused_quiet: Quiet,
+    /// What the run's levels let an episode score (the admission's bounds).
+    bounds: EnvBounds,
     /// The lease challenge handed to each learner incarnation that registered without an
     /// address; its proof must sign it.
     challenges: std::collections::HashMap<u64, String>,
@@ -285,8 +288,10 @@ impl Run {
                 reports: Bucket::new(rate::EPISODE_REPORTS),
             })
             .collect();
+        let bounds = EnvBounds::new(&config)?;
         let mut run = Run {
             dir: dir.to_path_buf(),
+            bounds,
             config,
             config_toml,
             file,
@@ -600,6 +605,7 @@ impl Run {
             current: self.slots.get(slot as usize).map_or(0, |s| s.incarnation),
             handed_out: self.file.incarnations,
             time_limit: self.config.env.time_limit,
+            bounds: self.bounds,
         };
         admission::check_report(&view, slot, incarnation, episodes.len())
             .map_err(CoordinatorError::Refused)?;

@@ -38,6 +38,10 @@ pub trait Algorithm: Send {
     /// One update on `chunks`, a full batch accepted at learner `version`.
     fn update(&mut self, chunks: &[RolloutChunk], version: u64, learning_rate: f64) -> Update;
 
+    /// The step size its schedule gives the update after `trained_steps` of a run of
+    /// `total_steps` (before any rollback's factor).
+    fn learning_rate(&self, trained_steps: u64, total_steps: u64) -> f64;
+
     /// The network actors act with, as burnpack bytes.
     fn weights(&self) -> Result<Vec<u8>, LearnerError>;
 
@@ -120,7 +124,14 @@ mod tests {
         let _seeded = crate::seeded_device();
         let device = DeviceChoice::Flex.training_device().unwrap();
         let net = PolicyNet::new(15, 25, 25, &device);
-        let ppo = Ppo::new(net, device, PpoConfig::default(), Pcg64::from_seed(1));
+        let ppo = Ppo::new(
+            net,
+            device,
+            PpoConfig::default(),
+            Pcg64::from_seed(1),
+            safelife::observation::ObservationSpec::training(),
+            false,
+        );
         let mut update = Update::default();
         assert_eq!(divergence(&update, &ppo), None);
         update.stats.value_loss = f64::INFINITY;

@@ -165,9 +165,10 @@ impl Dqn {
         })
     }
 
-    /// Stores the chunks' transitions and takes the gradient steps they pay for; the figures
-    /// are averaged over those steps (all zero while warming up).
-    pub fn update(&mut self, chunks: &[RolloutChunk]) -> UpdateStats {
+    /// Stores the chunks' transitions and takes the gradient steps they pay for, each with
+    /// step size `learning_rate`; the figures are averaged over those steps (all zero while
+    /// warming up).
+    pub fn update(&mut self, chunks: &[RolloutChunk], learning_rate: f64) -> UpdateStats {
         let mut new = 0;
         for chunk in chunks {
             new += self.replay.push_chunk(chunk);
@@ -175,7 +176,7 @@ impl Dqn {
         self.transitions += new as u64;
         self.since_target += new as u64;
         let mut stats = UpdateStats {
-            learning_rate: self.config.learning_rate,
+            learning_rate,
             ..UpdateStats::default()
         };
         if (self.replay.len() as u64) < self.config.warmup_steps {
@@ -186,7 +187,7 @@ impl Dqn {
         let steps = self.owed / every;
         self.owed %= every;
         for _ in 0..steps {
-            let (loss, q) = self.step();
+            let (loss, q) = self.step(learning_rate);
             stats.policy_loss += loss / steps as f64;
             stats.value_loss += q / steps as f64;
         }
@@ -198,7 +199,7 @@ impl Dqn {
     }
 
     /// One gradient step on a uniform minibatch; returns (TD loss, mean Q of the actions).
-    fn step(&mut self) -> (f64, f64) {
+    fn step(&mut self, learning_rate: f64) -> (f64, f64) {
         let m = self.config.batch_size as usize;
         let obs_len: usize = self.shape.iter().product();
         let p = self.replay.packed_len;
@@ -251,19 +252,21 @@ impl Dqn {
         let value = loss.clone().into_scalar::<f32>() as f64;
         let grads = GradientsParams::from_grads(loss.backward(), &self.online);
         let online = self.online.clone();
-        self.online = self
-            .optimizer
-            .step(self.config.learning_rate, online, grads);
+        self.online = self.optimizer.step(learning_rate, online, grads);
         (value, mean_q)
     }
 }
 
 impl Algorithm for Dqn {
-    fn update(&mut self, chunks: &[RolloutChunk], version: u64, _learning_rate: f64) -> Update {
+    fn learning_rate(&self, _trained_steps: u64, _total_steps: u64) -> f64 {
+        self.config.learning_rate
+    }
+
+    fn update(&mut self, chunks: &[RolloutChunk], version: u64, learning_rate: f64) -> Update {
         // DQN keeps the chunks packed in its replay memory; only their sizes and lags count.
         let mut batch = crate::batch::Batch::default();
         crate::batch::append_lags(&mut batch, chunks, version);
-        let stats = Dqn::update(self, chunks);
+        let stats = Dqn::update(self, chunks, learning_rate);
         Update {
             stats,
             steps: batch.len() as u64,
@@ -338,13 +341,20 @@ mod tests {
             ..RolloutChunk::default()
         };
         // 32 transitions: still warming up, no step.
-        let stats = dqn.update(std::slice::from_ref(&chunk));
+        let stats = dqn.update(std::slice::from_ref(&chunk), 1e-3);
         assert_eq!(stats.policy_loss, 0.0);
         let mut last = 0.0;
         for _ in 0..30 {
-            last = dqn.update(std::slice::from_ref(&chunk)).value_loss;
+            last = dqn.update(std::slice::from_ref(&chunk), 1e-3).value_loss;
         }
         // gamma 0: Q(s, 2) goes to the reward, 1.
         assert!((last - 1.0).abs() < 0.3, "mean Q {last}");
+        // The step size given is the one taken (a rollback's lowered rate reaches Adam): at
+        // 0 the network no longer moves.
+        let before = dqn.weights().unwrap();
+        let stats = Algorithm::update(&mut dqn, std::slice::from_ref(&chunk), 0, 0.0);
+        assert_eq!(stats.stats.learning_rate, 0.0);
+        assert_eq!(dqn.weights().unwrap(), before);
+        assert_eq!(dqn.learning_rate(0, 1), 1e-3);
     }
 }

@@ -7,6 +7,7 @@ use std::time::Duration;
 use aup_proto::v1::RolloutChunk;
 use aup_proto::{Rejection, SyncMode};
 
+use crate::bounds::StepBounds;
 use crate::validate::ChunkRules;
 
 /// Counts of what came in (cumulative over the run, checkpointed).
@@ -42,6 +43,10 @@ struct Pending {
     steps: u64,
     counters: IntakeCounters,
     finished: bool,
+    /// Each phase's bounds from the policy version its weights start at, oldest first (the
+    /// last two: async mode may still take a chunk of the phase before); none until the
+    /// trainer sets them.
+    bounds: Vec<(u64, StepBounds)>,
 }
 
 /// The queue between the learner service and the training thread.
@@ -77,6 +82,7 @@ impl Intake {
                 steps: 0,
                 counters,
                 finished: false,
+                bounds: Vec::new(),
             }),
             ready: Condvar::new(),
         }
@@ -87,12 +93,33 @@ impl Intake {
         &self.rules
     }
 
+    /// Holds the chunks of policy version `from` on to `bounds` (set on every phase change,
+    /// before the phase's first weights go out).
+    pub fn set_bounds(&self, from: u64, bounds: StepBounds) {
+        let mut p = self.pending.lock().expect("intake lock");
+        p.bounds.retain(|(v, _)| *v < from);
+        p.bounds.push((from, bounds));
+        let excess = p.bounds.len().saturating_sub(2);
+        p.bounds.drain(..excess);
+    }
+
     /// Validates and admits one chunk. Invalid chunks are counted and returned as errors; they
     /// never reach a batch.
     pub fn submit(&self, chunk: RolloutChunk) -> Result<(Admission, u64), Rejection> {
         let mut p = self.pending.lock().expect("intake lock");
         let version = p.version;
         if let Err(rejection) = self.rules.check(&chunk) {
+            p.counters.rejected_chunks += 1;
+            return Err(rejection);
+        }
+        // Held to the bounds of the phase its version belongs to, whether it is current or
+        // not: out of them it is refused, never taken into a batch in its slot's place.
+        let bounds = p
+            .bounds
+            .iter()
+            .rev()
+            .find(|(from, _)| *from <= chunk.policy_version);
+        if let Some(Err(rejection)) = bounds.map(|(_, b)| b.check(&chunk)) {
             p.counters.rejected_chunks += 1;
             return Err(rejection);
         }

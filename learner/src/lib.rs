@@ -22,6 +22,7 @@
 pub mod adam;
 pub mod algorithm;
 pub mod batch;
+pub mod bounds;
 pub mod checkpoint;
 pub mod diagnostics;
 pub mod dqn;
@@ -82,6 +83,25 @@ pub enum LearnerError {
         /// The newest checkpoint written.
         checkpoint: String,
     },
+    /// The CB-VAE's loss stopped being finite.
+    #[error("the CB-VAE's loss became {loss} in epoch {epoch}; lower aux.encoder_learning_rate")]
+    EncoderDiverged {
+        /// The epoch.
+        epoch: u32,
+        /// Its loss.
+        loss: f64,
+    },
+    /// A phase's networks are missing from the learner's state.
+    #[error("the {phase} phase needs {what}, and this learner's checkpoint holds none: resume from a checkpoint of the phase before it")]
+    PhaseWithout {
+        /// The phase.
+        phase: &'static str,
+        /// What it needs.
+        what: &'static str,
+    },
+    /// The run config cannot be used here (its level files cannot be read, say).
+    #[error(transparent)]
+    Config(#[from] aup_proto::ConfigError),
     /// The coordinator no longer takes this learner's reports: another learner holds the lease.
     #[error("the coordinator refused this learner's report ({0}): another learner holds the run's lease, so this one stops without writing more checkpoints")]
     LostLease(String),

@@ -159,8 +159,17 @@ pub struct Ppo {
 }
 
 impl Ppo {
-    /// A fresh learner around `net` (already on `device`, an autodiff device).
-    pub fn new(net: PolicyNet, device: Device, config: PpoConfig, rng: Pcg64) -> Self {
+    /// A fresh learner around `net` (already on `device`, an autodiff device), for
+    /// observations of `spec`; `per_action_q` trains the per-action value outputs (an aux
+    /// agent's `aux.q_head = "per_action"`) instead of their mean.
+    pub fn new(
+        net: PolicyNet,
+        device: Device,
+        config: PpoConfig,
+        rng: Pcg64,
+        spec: ObservationSpec,
+        per_action_q: bool,
+    ) -> Self {
         // burn's clipping is per tensor; global clipping (`max_grad_norm`) is done below.
         let optimizer = AdamConfig::new()
             .with_epsilon(config.adam_epsilon as f32)
@@ -171,8 +180,8 @@ impl Ppo {
             rng,
             device,
             config,
-            per_action_q: false,
-            spec: ObservationSpec::training(),
+            per_action_q,
+            spec,
         }
     }
 
@@ -409,7 +418,22 @@ fn scale_grads(net: &PolicyNet, grads: &mut GradientsParams, factor: f32) {
     net.visit(&mut visitor);
 }
 
+/// PPO's step size after `trained_steps` of `total_steps`: constant, or with `anneal_lr`
+/// linearly to 0 over the run (CleanRL's schedule).
+pub fn scheduled_learning_rate(config: &PpoConfig, trained_steps: u64, total_steps: u64) -> f64 {
+    if config.anneal_lr {
+        let left = 1.0 - trained_steps as f64 / total_steps.max(1) as f64;
+        config.learning_rate * left.max(0.0)
+    } else {
+        config.learning_rate
+    }
+}
+
 impl Algorithm for Ppo {
+    fn learning_rate(&self, trained_steps: u64, total_steps: u64) -> f64 {
+        scheduled_learning_rate(&self.config, trained_steps, total_steps)
+    }
+
     fn update(&mut self, chunks: &[RolloutChunk], version: u64, learning_rate: f64) -> Update {
         let mut batch = Batch::default();
         crate::batch::append_chunks(&mut batch, chunks, version, &self.spec);
@@ -601,17 +625,22 @@ mod tests {
             / batch.len() as f32
     }
 
-    #[test]
-    fn updates_raise_the_probability_of_the_action_that_pays() {
-        let _seeded = crate::seeded_device();
+    /// A PPO learner on flex around SafeLife's network, seeded.
+    fn fresh_ppo(config: PpoConfig) -> Ppo {
         let device = aup_nets::DeviceChoice::Flex.training_device().unwrap();
         device.seed(3);
         let net = PolicyNet::new(15, 25, 25, &device);
-        let config = PpoConfig {
+        let spec = ObservationSpec::training();
+        Ppo::new(net, device, config, Pcg64::from_seed(9), spec, false)
+    }
+
+    #[test]
+    fn updates_raise_the_probability_of_the_action_that_pays() {
+        let _seeded = crate::seeded_device();
+        let mut ppo = fresh_ppo(PpoConfig {
             learning_rate: 1e-3,
             ..PpoConfig::default()
-        };
-        let mut ppo = Ppo::new(net, device, config, Pcg64::from_seed(9));
+        });
         let mut batch = bandit_batch(72);
         let before = mean_log_prob_of(&ppo, &batch, 3);
         for _ in 0..4 {
@@ -645,14 +674,10 @@ mod tests {
     #[test]
     fn global_grad_clipping_bounds_the_step() {
         let _seeded = crate::seeded_device();
-        let device = aup_nets::DeviceChoice::Flex.training_device().unwrap();
-        device.seed(3);
-        let net = PolicyNet::new(15, 25, 25, &device);
-        let config = PpoConfig {
+        let mut ppo = fresh_ppo(PpoConfig {
             max_grad_norm: Some(1e-3),
             ..PpoConfig::default()
-        };
-        let mut ppo = Ppo::new(net, device, config, Pcg64::from_seed(9));
+        });
         let batch = bandit_batch(18);
         let stats = ppo.update(&batch, 3e-4);
         // The reported norm is before clipping; clipping happened since it exceeds 1e-3.

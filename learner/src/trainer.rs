@@ -11,8 +11,9 @@ use std::time::{Duration, Instant};
 
 use aup_nets::cbvae_cpu::CpuEncoder;
 use aup_nets::{weights, Device, DeviceChoice, PolicyNet, NUM_ACTIONS};
-use aup_proto::clients::{Backoff, CoordinatorClient};
+use aup_proto::clients::{retryable, Backoff, CoordinatorClient};
 use aup_proto::config::{OnDivergence, QHead, UpdateKind};
+use aup_proto::env_bounds::EnvBounds;
 use aup_proto::v1::{UpdateAck, UpdateMetrics, UpdateReport};
 use aup_proto::{Condition, Phase, RunConfig};
 use bytes::Bytes;
@@ -20,6 +21,7 @@ use safelife::rng::{Pcg64, SeedSequence};
 use tokio::sync::watch;
 
 use crate::algorithm::{divergence, Algorithm, Update};
+use crate::bounds::StepBounds;
 use crate::checkpoint::{self, Checkpoint, LearnerState};
 use crate::diagnostics::{self, LatentSpread};
 use crate::dqn::Dqn;
@@ -124,6 +126,8 @@ pub struct Trainer {
     /// The learning rate's factor after rollbacks, and their count.
     lr_scale: f64,
     rollbacks: u32,
+    /// What the run's levels and wrappers let a step be worth (the chunks' bounds).
+    env_bounds: EnvBounds,
 }
 
 /// The size (rows, cols) of the task's aux frames.
@@ -206,10 +210,7 @@ fn build_ppo(config: &RunConfig, phase: Phase, device: &Device) -> Ppo {
         ppo_config.entropy_coef = config.aux.entropy_coef;
         per_action_q = config.aux.q_head == QHead::PerAction;
     }
-    let mut ppo = Ppo::new(net, device.clone(), ppo_config, rng);
-    ppo.per_action_q = per_action_q;
-    ppo.spec = spec;
-    ppo
+    Ppo::new(net, device.clone(), ppo_config, rng, spec, per_action_q)
 }
 
 fn phase_from_state(state: &LearnerState) -> Result<Phase, LearnerError> {
@@ -373,6 +374,7 @@ impl Trainer {
                 )));
             }
         }
+        let env_bounds = EnvBounds::new(config)?;
         let rules = ChunkRules::new(&settings.run_id, config);
         let intake = Arc::new(Intake::new(
             rules,
@@ -382,6 +384,10 @@ impl Trainer {
             version,
             counters,
         ));
+        intake.set_bounds(
+            version,
+            StepBounds::new(config, &env_bounds, phase, &encoders, &aux)?,
+        );
         let frames = Arc::new(FrameStore::new(
             &settings.run_id,
             if phase == Phase::Explore {
@@ -426,6 +432,7 @@ impl Trainer {
             resumed,
             lr_scale,
             rollbacks,
+            env_bounds,
         };
         trainer.publish(trainer.trained_steps >= trainer.settings.config.run.total_steps)?;
         Ok(trainer)
@@ -559,18 +566,12 @@ impl Trainer {
 
     /// A training phase: one update on the next full batch, its checkpoint and its report.
     fn update(&mut self, link: &Link, clock: &mut Clock) -> Result<Step, LearnerError> {
-        let (ppo, total_steps) = (
-            &self.settings.config.ppo,
-            self.settings.config.run.total_steps,
-        );
+        let total_steps = self.settings.config.run.total_steps;
         let checkpoint_every = self.settings.config.learner.checkpoint_every;
         let learning_rate = self.lr_scale
-            * if ppo.anneal_lr {
-                let left = 1.0 - self.trained_steps as f64 / total_steps as f64;
-                ppo.learning_rate * left.max(0.0)
-            } else {
-                ppo.learning_rate
-            };
+            * self
+                .algorithm
+                .learning_rate(self.trained_steps, total_steps);
         let Some((chunks, version)) = self.intake.take_batch(Duration::from_millis(200)) else {
             return Ok(Step::Waiting);
         };
@@ -727,9 +728,7 @@ impl Trainer {
                     "CB-VAE epoch"
                 );
                 if !loss.is_finite() {
-                    return Err(LearnerError::Checkpoint(format!(
-                        "the CB-VAE's loss became {loss} in epoch {epoch}; lower aux.encoder_learning_rate"
-                    )));
+                    return Err(LearnerError::EncoderDiverged { epoch, loss });
                 }
                 let last_epoch = epoch == epochs;
                 let mut spread = LatentSpread::default();
@@ -832,6 +831,14 @@ impl Trainer {
         }
         self.phase = next;
         self.version += 1;
+        let bounds = StepBounds::new(
+            &self.settings.config,
+            &self.env_bounds,
+            next,
+            &self.encoders,
+            &self.aux,
+        )?;
+        self.intake.set_bounds(self.version, bounds);
         self.intake.advance(self.version);
         Ok(())
     }
@@ -848,6 +855,8 @@ impl Trainer {
             approx_kl = stats.approx_kl,
             clip_fraction = stats.clip_fraction,
             explained_variance = stats.explained_variance,
+            grad_norm = stats.grad_norm,
+            learning_rate = stats.learning_rate,
             steps_per_sec = update.steps as f64 / interval.max(1e-9),
             policy_lag_max = update.lags.iter().copied().max().unwrap_or(0),
             update_seconds = seconds,
@@ -1107,6 +1116,11 @@ fn report_update(
             Ok(reply) => return Ok(Some(reply.into_inner())),
             Err(status) if status.code() == tonic::Code::PermissionDenied => {
                 return Err(LearnerError::LostLease(status.message().to_string()));
+            }
+            Err(status) if !retryable(status.code()) => {
+                // Refused for what the report is: sending it again changes nothing.
+                tracing::warn!(error = %status.message(), code = ?status.code(), "update report refused");
+                return Ok(None);
             }
             Err(status) => {
                 tracing::warn!(attempt, error = %status.message(), code = ?status.code(), "update report failed");

@@ -5,10 +5,10 @@ use aup_proto::v1::RolloutChunk;
 use aup_proto::{Rejection, RunConfig};
 use safelife::observation::ObservationSpec;
 
-/// The largest magnitude a reward, value, penalty or log-probability in a chunk may have.
-/// SafeLife's rewards are a few points a step and the critics' values a few hundred at most;
-/// a finite 3e38 squared in the value loss is infinite.
-pub const MAX_ABS_VALUE: f32 = 1e6;
+/// The most negative log-probability a chunk may carry: far below any a softmax over 9
+/// actions gives in float (rewards, values and penalties have the run's own bounds,
+/// `crate::bounds`).
+pub const MAX_ABS_LOG_PROB: f32 = 1e6;
 
 /// What the learner expects of every chunk, from the run config.
 #[derive(Clone, Debug)]
@@ -136,15 +136,16 @@ impl ChunkRules {
             if let Some((i, v)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
                 return bad(format!("{field}[{i}] = {v}; every value must be finite"));
             }
-            if let Some((i, v)) = values
-                .iter()
-                .enumerate()
-                .find(|(_, v)| v.abs() > MAX_ABS_VALUE)
-            {
-                return bad(format!(
-                    "{field}[{i}] = {v:e}; values beyond +-{MAX_ABS_VALUE:e} are refused (finite ones that large still overflow a loss)"
-                ));
-            }
+        }
+        if let Some((i, v)) = chunk
+            .behaviour_log_probs
+            .iter()
+            .enumerate()
+            .find(|(_, v)| v.abs() > MAX_ABS_LOG_PROB)
+        {
+            return bad(format!(
+                "behaviour_log_probs[{i}] = {v:e}; log-probabilities below -{MAX_ABS_LOG_PROB:e} are refused"
+            ));
         }
         if let Some((i, v)) = chunk
             .behaviour_log_probs
@@ -260,8 +261,7 @@ mod tests {
             ("dones[", |c| c.dones = vec![2u8; 160].into()),
             ("rewards[", |c| c.rewards[3] = f32::NAN),
             ("values[", |c| c.values[0] = f32::INFINITY),
-            ("refused (finite", |c| c.rewards[5] = 3e38),
-            ("bootstrap_values[2]", |c| c.bootstrap_values[2] = -2e6),
+            ("below -1e6", |c| c.behaviour_log_probs[5] = -3e38),
             ("log-probability", |c| c.behaviour_log_probs[0] = 0.5),
             ("env_ids", |c| c.env_ids[0] = 0),
             ("past its last cell", |c| {

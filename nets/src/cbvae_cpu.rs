@@ -75,6 +75,11 @@ impl CpuEncoder {
         Ok(out)
     }
 
+    /// The seven dense layers (enc1, enc2, enc3, mean1, mean2, std1, std2).
+    pub fn layers(&self) -> &[DenseParams] {
+        &self.layers
+    }
+
     /// The first layer's weights and biases (`pixels x 512`, row-major).
     pub fn first_layer(&self) -> &DenseParams {
         &self.layers[0]

@@ -19,6 +19,7 @@ pub mod cbvae_stream;
 pub mod device;
 pub mod dqn;
 pub mod gemm;
+pub mod interval;
 pub mod policy;
 pub mod policy_cpu;
 pub mod policy_params;

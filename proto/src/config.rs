@@ -47,6 +47,14 @@ pub enum ConfigError {
         /// What is allowed.
         why: &'static str,
     },
+    /// `curriculum.files` cannot be read where this process runs.
+    #[error("curriculum.files = {path}: {why}; the learner and the coordinator read the level files too, to bound what a step can be worth, so they must see them where the actors do")]
+    LevelFiles {
+        /// The path given.
+        path: String,
+        /// Why it cannot be read.
+        why: String,
+    },
 }
 
 /// Everything that defines a run.

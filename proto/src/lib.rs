@@ -22,6 +22,7 @@ pub mod condition;
 pub mod config;
 pub mod credential;
 pub mod dir_lock;
+pub mod env_bounds;
 pub mod lease_proof;
 mod named;
 pub mod preset;

@@ -9,6 +9,14 @@ Writes DIR/aux-curve.md (a table per bin of aux steps: each run's mean aux rewar
 for the release's runs its logged `training/0/aux_reward` and entropy, and the spread of the
 16 envs over the levels) and DIR/aux-curve.png (with matplotlib, if it is installed).
 
+    aux_curve.py --levels RUN_DIR/aux.csv --baseline CBVAE_DIR/epochs.csv [--epoch 50] --out DIR
+
+writes DIR/aux-levels-NAME.md instead: per bin and per level, the release run's aux reward per
+step on that level less the level's mean z over the random exploration frames (`fit_cbvae.py`'s
+epochs.csv row of the encoder the run used). The height of a level's aux reward is only its
+code, so a policy that learns to raise its aux reward shows as this excess growing within
+levels; a flat curve at the code's height is a policy that cannot move z.
+
 Our per-step mean is metrics.csv's `reward_mean` (the batch's mean R_aux per step) on rows of
 phase `aux`, its aux step = trained_steps - the step where the phase began. The release's is
 aux.csv's `window_aux_reward` (the mean over every env step since the previous report) and its
@@ -75,8 +83,42 @@ def fmt(x, d=3):
     return "-" if math.isnan(x) else f"{x:.{d}f}"
 
 
+def by_level(aux_csv, epochs_csv, epoch, out, width):
+    """The per-level table of the docstring's second form."""
+    rows = read(aux_csv)
+    base = [r for r in read(epochs_csv) if int(r["epoch"]) == epoch]
+    if not base:
+        raise SystemExit(f"{epochs_csv}: no row for epoch {epoch}")
+    levels = [k for k in range(64) if f"level{k}_n" in rows[0]]
+    code = [num(base[0][f"level{k}_mu"]) for k in levels]
+    last = max(num(r["num_steps"]) for r in rows)
+    head = ["aux steps"] + [f"level {k} (code {c:+.2f})" for k, c in zip(levels, code)]
+    head.append("mean excess")
+    md = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for b in range(int(math.ceil(last / width))):
+        lo, hi = b * width, (b + 1) * width
+        window = [r for r in rows if lo < num(r["num_steps"]) <= hi]
+        cells = [f"{lo / 1e3:.0f}k-{hi / 1e3:.0f}k"]
+        excess = []
+        for k, c in zip(levels, code):
+            n = sum(num(r[f"level{k}_n"]) for r in window)
+            total = sum(num(r[f"level{k}_aux_reward"]) * num(r[f"level{k}_n"])
+                        for r in window if num(r[f"level{k}_n"]) > 0)
+            e = total / n - c if n else math.nan
+            excess.append(e)
+            cells.append(fmt(e))
+        cells.append(fmt(mean(excess)))
+        md.append("| " + " | ".join(cells) + " |")
+    name = Path(aux_csv).parent.name
+    (out / f"aux-levels-{name}.md").write_text("\n".join(md) + "\n")
+    print("\n".join(md))
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--levels", help="aux.csv of a run_aux.py run: the per-level table")
+    p.add_argument("--baseline", help="with --levels: fit_cbvae.py's epochs.csv")
+    p.add_argument("--epoch", type=int, default=50, help="with --levels: the encoder's epoch")
     p.add_argument("--release", action="append", default=[], help="aux.csv of a run_aux.py run")
     p.add_argument("--ours", action="append", default=[], help="metrics.csv of one of our AUP runs")
     p.add_argument("--out", required=True)
@@ -84,6 +126,11 @@ def main():
     args = p.parse_args()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
+    if args.levels:
+        if not args.baseline:
+            raise SystemExit("--levels needs --baseline (the fit's epochs.csv)")
+        by_level(args.levels, args.baseline, args.epoch, out, args.bin)
+        return
     series = [(f"release {Path(r).parent.name}", "release", release_series(r)) for r in args.release]
     series += [(f"ours {Path(o).parent.name}", "ours", our_series(o)) for o in args.ours]
     last = max(s[-1]["step"] for _, _, s in series)

@@ -260,7 +260,14 @@ fn learner_ceiling(device_name: &str, update: UpdateKind) -> Result<Ceiling> {
         (update_seconds, inference_seconds)
     } else {
         let net = PolicyNet::new(15, 25, 25, &device);
-        let mut ppo = Ppo::new(net, device, RunConfig::default().ppo, Pcg64::from_seed(2));
+        let mut ppo = Ppo::new(
+            net,
+            device,
+            RunConfig::default().ppo,
+            Pcg64::from_seed(2),
+            safelife::observation::ObservationSpec::training(),
+            false,
+        );
         let update_seconds = median_seconds(|| {
             ppo.update(&batch, 3e-4);
             Ok(())

@@ -160,8 +160,14 @@ pub fn run(args: &UpdateBenchArgs) -> Result<ExitCode> {
                 PolicyNet::with_value_outputs(c, h, w, outputs, &device),
                 &initial_bytes,
             )?;
-            let mut p = Ppo::new(net, device, ppo.clone(), Pcg64::from_seed(1));
-            p.spec = spec.clone();
+            let p = Ppo::new(
+                net,
+                device,
+                ppo.clone(),
+                Pcg64::from_seed(1),
+                spec.clone(),
+                false,
+            );
             Learner::Burn(Box::new(p))
         };
         learners.push(learner);

@@ -104,19 +104,14 @@ async fn register(
                 });
             }
             Err(status)
-                if matches!(
-                    status.code(),
-                    tonic::Code::Unavailable | tonic::Code::ResourceExhausted
-                ) =>
-            {
-                backoff.wait_async().await;
-            }
-            Err(status)
                 if status.code() == tonic::Code::FailedPrecondition
                     && aup_proto::rejection_kind(&status) == Some("not-now")
                     && asked.elapsed() < LEASE_WAIT =>
             {
                 tracing::info!(reason = %status.message(), "waiting for the run's lease");
+                backoff.wait_async().await;
+            }
+            Err(status) if clients::retryable(status.code()) => {
                 backoff.wait_async().await;
             }
             Err(status) => bail!("the coordinator refused the learner: {}", status.message()),

@@ -18,8 +18,14 @@ fn check(outputs: usize, value_head: ValueHead, config: PpoConfig, seed: u64) {
     let device = DeviceChoice::Flex.training_device().unwrap();
     device.seed(seed);
     let net = PolicyNet::with_value_outputs(15, 25, 25, outputs, &device);
-    let mut ppo = Ppo::new(net, device.clone(), config.clone(), Pcg64::from_seed(1));
-    ppo.per_action_q = value_head == ValueHead::PerAction;
+    let ppo = Ppo::new(
+        net,
+        device.clone(),
+        config.clone(),
+        Pcg64::from_seed(1),
+        safelife::observation::ObservationSpec::training(),
+        value_head == ValueHead::PerAction,
+    );
     let m = 24;
     let mut rng = Pcg64::from_seed(seed as u128);
     let obs: Vec<f32> = (0..m * 15 * 25 * 25)

@@ -278,6 +278,10 @@ fn unflatten(flat: &[Vec<f32>], like: &PolicyParams) -> PolicyParams {
 }
 
 impl Algorithm for FusedPpo {
+    fn learning_rate(&self, trained_steps: u64, total_steps: u64) -> f64 {
+        crate::ppo::scheduled_learning_rate(&self.config, trained_steps, total_steps)
+    }
+
     fn update(&mut self, chunks: &[RolloutChunk], version: u64, learning_rate: f64) -> Update {
         let mut batch = Batch::default();
         crate::batch::append_chunks(&mut batch, chunks, version, &self.spec);

@@ -73,8 +73,14 @@ fn pair(outputs: usize, head: ValueHead, config: PpoConfig, seed: u64) -> Pair {
     device.seed(seed);
     let net = PolicyNet::with_value_outputs(15, 25, 25, outputs, &device);
     let start = net.params().unwrap().flat();
-    let mut burn = Ppo::new(net.clone(), device, config.clone(), Pcg64::from_seed(11));
-    burn.per_action_q = head == ValueHead::PerAction;
+    let burn = Ppo::new(
+        net.clone(),
+        device,
+        config.clone(),
+        Pcg64::from_seed(11),
+        safelife::observation::ObservationSpec::training(),
+        head == ValueHead::PerAction,
+    );
     let fused = FusedPpo::new(
         &net,
         DeviceChoice::Flex.device().unwrap(),
