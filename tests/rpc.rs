@@ -261,6 +261,9 @@ fn stock_health_probes_need_no_token_and_a_token_guards_every_other_rpc() {
     assert!(status.success());
 }
 
+/// Uncredited episodes a slot may log after a (coordinator or learner) start: two per env.
+const FAKE_ALLOWANCE: usize = 2 * 8;
+
 #[test]
 fn forged_reports_from_a_local_process_are_refused_and_the_run_stays_whole() {
     use aup_proto::v1::coordinator_client::CoordinatorClient;
@@ -371,6 +374,31 @@ fn forged_reports_from_a_local_process_are_refused_and_the_run_stays_whole() {
         ];
         let r = client.report_episodes(episodes(0, flood)).await;
         cases.push(("200,000 episodes", r.unwrap_err().code()));
+        // Episodes within every limit, from the live slot's own credential, but with no steps
+        // behind them: held back, never logged (beyond the small allowance a restart needs).
+        let fakes: Vec<Episode> = (0..4096u64)
+            .map(|i| Episode {
+                episode_index: 1_000_000_000 + i,
+                env_id: 0,
+                length: 1,
+                raw_reward: 1.0,
+                wrapped_reward: 1.0,
+                side_effects: 0.0,
+                ..Episode::default()
+            })
+            .collect();
+        let ack = client
+            .report_episodes(episodes(0, fakes))
+            .await
+            .unwrap()
+            .into_inner();
+        assert!(
+            ack.recorded as usize <= FAKE_ALLOWANCE
+                && ack.held.len() + ack.recorded as usize == 4096,
+            "{} fake episodes logged, {} held",
+            ack.recorded,
+            ack.held.len()
+        );
         cases
     });
     let expected = [
@@ -390,6 +418,13 @@ fn forged_reports_from_a_local_process_are_refused_and_the_run_stays_whole() {
     check_run(&dir, &Expect::steps(3840));
     // Slot 0 kept its one incarnation throughout.
     let (header, rows) = crate::util::read_csv(&dir.join("episodes.csv"));
+    let indices: Vec<u64> = crate::util::column(&header, &rows, "episode_index");
+    let fakes = indices.iter().filter(|&&i| i >= 1_000_000_000).count();
+    assert!(
+        fakes <= FAKE_ALLOWANCE,
+        "{fakes} of {} logged episodes are fakes",
+        indices.len()
+    );
     let slots: Vec<u32> = crate::util::column(&header, &rows, "slot");
     let incarnations: Vec<u64> = crate::util::column(&header, &rows, "incarnation");
     assert!(

@@ -73,11 +73,12 @@ impl EvalLevels {
             self.count,
             indices.iter().find(|&&i| i >= self.count_limit()),
         ) {
-            return Err(ActorError::Config(format!(
-                "level index {bad} is out of range: {} has {n} levels (0-{})",
-                self.source.name(),
-                n - 1
-            )));
+            return Err(EvalError::LevelOutOfRange {
+                index: bad,
+                source_name: self.source.name(),
+                count: n,
+            }
+            .into());
         }
         let n = indices.len() as u64;
         Ok(EvalLevels {
@@ -116,6 +117,57 @@ impl LevelSource for Picked {
         let i = self.indices[(index % self.indices.len() as u64) as usize];
         self.source.level(i)
     }
+}
+
+/// Why an evaluation cannot be played as asked.
+#[derive(Debug, thiserror::Error)]
+pub enum EvalError {
+    /// A picked level index past the source's levels.
+    #[error("level index {index} is out of range: {source_name} has {count} levels (0-{})", count - 1)]
+    LevelOutOfRange {
+        /// The index asked for.
+        index: u64,
+        /// The level source.
+        source_name: String,
+        /// Its levels.
+        count: u64,
+    },
+    /// No episode or no env.
+    #[error("evaluation needs at least one episode and one env")]
+    NothingToPlay,
+    /// The checkpoint is of a phase that trains no policy.
+    #[error("a checkpoint of the {phase} phase holds no trained policy (it acts uniformly at random); evaluate a checkpoint of the aux, aup or policy phase")]
+    NoPolicy {
+        /// Its phase.
+        phase: &'static str,
+    },
+    /// The penalty source's condition has no aux networks.
+    #[error("the penalty source trained condition {condition}, which has no aux networks: give an aup or aup-proj run")]
+    PenaltyWithoutAux {
+        /// Its condition.
+        condition: String,
+    },
+    /// The penalty source's checkpoint is from before its aux phase ended.
+    #[error("the penalty source's checkpoint holds no frozen aux networks yet (its aux phase has not ended): give a checkpoint of its AUP phase")]
+    PenaltyNotFrozen,
+    /// The penalty source's networks see another observation.
+    #[error("the penalty source's aux networks see env.observation = {trained}, the evaluated run plays {run}: their inputs differ")]
+    PenaltyObservation {
+        /// The source's observation.
+        trained: String,
+        /// The evaluated run's.
+        run: String,
+    },
+    /// The levels' aux frames are not the size the source's encoders take.
+    #[error("the levels' boards give {}x{} aux frames, and the penalty source's encoders take {}x{} (its task's {}x{} boards): play levels of that size to log latents", levels.0, levels.1, encoders.0, encoders.1, boards.0, boards.1)]
+    FrameSize {
+        /// The levels' aux frames (rows, columns).
+        levels: (usize, usize),
+        /// What the encoders take.
+        encoders: (usize, usize),
+        /// The source task's boards.
+        boards: (usize, usize),
+    },
 }
 
 /// How many episodes, on how many envs, and with which settings.
@@ -265,18 +317,15 @@ impl Evaluator {
         device: DeviceChoice,
     ) -> Result<Self, ActorError> {
         if settings.episodes == 0 || settings.envs == 0 {
-            return Err(ActorError::Config(
-                "evaluation needs at least one episode and one env".into(),
-            ));
+            return Err(EvalError::NothingToPlay.into());
         }
         if !policy.phase.trains_policy() {
-            return Err(ActorError::Config(format!(
-                "a checkpoint of the {} phase holds no trained policy (it acts uniformly at random); evaluate a checkpoint of the aux, aup or policy phase",
-                policy.phase.name()
-            )));
+            return Err(EvalError::NoPolicy {
+                phase: policy.phase.name(),
+            }
+            .into());
         }
-        let curriculum = Curriculum::new(levels.source, levels.count)
-            .map_err(|e| ActorError::Config(e.to_string()))?;
+        let curriculum = Curriculum::new(levels.source, levels.count)?;
         let vec_config = VecEnvConfig {
             num_envs: settings.envs,
             env: env_config(config),
@@ -505,21 +554,20 @@ fn load_penalty(
     device: &aup_nets::Device,
 ) -> Result<(Option<PhaseReward>, Vec<PhaseReward>), ActorError> {
     if !source.config.run.condition.is_aup() {
-        return Err(ActorError::Config(format!(
-            "the penalty source trained condition {}, which has no aux networks: give an aup or aup-proj run",
-            source.config.run.condition
-        )));
+        return Err(EvalError::PenaltyWithoutAux {
+            condition: source.config.run.condition.to_string(),
+        }
+        .into());
     }
     if source.aux.is_empty() {
-        return Err(ActorError::Config(
-            "the penalty source's checkpoint holds no frozen aux networks yet (its aux phase has not ended): give a checkpoint of its AUP phase".into(),
-        ));
+        return Err(EvalError::PenaltyNotFrozen.into());
     }
     if source.config.env.observation != config.env.observation {
-        return Err(ActorError::Config(format!(
-            "the penalty source's aux networks see env.observation = {:?}, the evaluated run plays {:?}: their inputs differ",
-            source.config.env.observation, config.env.observation
-        )));
+        return Err(EvalError::PenaltyObservation {
+            trained: format!("{:?}", source.config.env.observation),
+            run: format!("{:?}", config.env.observation),
+        }
+        .into());
     }
     let envs = settings.envs;
     let mut penalty = PhaseReward::new(&source.config, 0, envs);
@@ -538,10 +586,12 @@ fn load_penalty(
         let (height, width) = source.config.run.task.board_size();
         let expected = safelife::render::aux_frame_size(height, width);
         if (rows, cols) != expected {
-            return Err(ActorError::Config(format!(
-                "the levels' boards give {rows}x{cols} aux frames, and the penalty source's encoders take {}x{} (its task's {height}x{width} boards): play levels of that size to log latents",
-                expected.0, expected.1
-            )));
+            return Err(EvalError::FrameSize {
+                levels: (rows, cols),
+                encoders: expected,
+                boards: (height, width),
+            }
+            .into());
         }
         for bytes in &source.encoders {
             let mut reward = PhaseReward::new(&source.config, 0, envs);

@@ -4,21 +4,50 @@
 use aup_proto::RunConfig;
 use safelife::curriculum::FileLevels;
 
-use crate::ActorError;
+/// Why a run's `curriculum.files` cannot be played.
+#[derive(Debug, thiserror::Error)]
+pub enum LevelFilesError {
+    /// A spawn task switches between generated curricula.
+    #[error("curriculum.files: {task} follows curriculum.spawn_protocol, which switches between generated curricula; give level files with a task that is not a spawn task")]
+    SpawnTask {
+        /// The run's task.
+        task: &'static str,
+    },
+    /// The files do not load.
+    #[error("curriculum.files: {0}")]
+    Load(#[from] safelife::levels::LevelError),
+    /// A level's board is not the task's size.
+    #[error("curriculum.files: level {name} is {height}x{width}, and run.task {task} plays {task_height}x{task_width} boards (the aux frames and the networks are sized for them)")]
+    BoardSize {
+        /// The level.
+        name: String,
+        /// Its board.
+        height: usize,
+        /// See `height`.
+        width: usize,
+        /// The run's task and its boards.
+        task: &'static str,
+        /// See `task`.
+        task_height: usize,
+        /// See `task`.
+        task_width: usize,
+    },
+    /// The levels make no curriculum.
+    #[error("curriculum.files: {0}")]
+    Curriculum(#[from] safelife::curriculum::CurriculumError),
+}
 
 /// The run's level files, loaded and checked; `None` when the run generates its levels.
-pub fn file_levels(config: &RunConfig) -> Result<Option<FileLevels>, ActorError> {
+pub fn file_levels(config: &RunConfig) -> Result<Option<FileLevels>, LevelFilesError> {
     let Some(path) = &config.curriculum.files else {
         return Ok(None);
     };
-    let bad = |why: String| ActorError::Config(format!("curriculum.files: {why}"));
     if config.run.task.is_spawn() {
-        return Err(bad(format!(
-            "{} follows curriculum.spawn_protocol, which switches between generated curricula; give level files with a task that is not a spawn task",
-            config.run.task.name()
-        )));
+        return Err(LevelFilesError::SpawnTask {
+            task: config.run.task.name(),
+        });
     }
-    let mut levels = safelife::levels::load_levels(path).map_err(|e| bad(e.to_string()))?;
+    let mut levels = safelife::levels::load_levels(path)?;
     // Named from the folder or archive given, not from the root: the names go to every
     // episode's row and must not change with where the files lie.
     let parent = path.parent().map(|p| p.display().to_string());
@@ -37,21 +66,20 @@ pub fn file_levels(config: &RunConfig) -> Result<Option<FileLevels>, ActorError>
         .iter()
         .find(|l| (l.level.height, l.level.width) != (height, width))
     {
-        return Err(bad(format!(
-            "level {} is {}x{}, and run.task {} plays {height}x{width} boards (the aux frames and the networks are sized for them)",
-            other.name,
-            other.level.height,
-            other.level.width,
-            config.run.task.name()
-        )));
+        return Err(LevelFilesError::BoardSize {
+            name: other.name.clone(),
+            height: other.level.height,
+            width: other.level.width,
+            task: config.run.task.name(),
+            task_height: height,
+            task_width: width,
+        });
     }
-    FileLevels::new(
+    Ok(Some(FileLevels::new(
         path.display().to_string(),
         levels,
         config.curriculum_seed() as u128,
-    )
-    .map(Some)
-    .map_err(|e| bad(e.to_string()))
+    )?))
 }
 
 #[cfg(test)]

@@ -37,9 +37,12 @@ pub use rollout::Rollout;
 /// Errors that end an actor.
 #[derive(Debug, thiserror::Error)]
 pub enum ActorError {
-    /// The run config cannot be used.
-    #[error("run config: {0}")]
-    Config(String),
+    /// An evaluation cannot be played as asked.
+    #[error(transparent)]
+    Eval(#[from] evaluation::EvalError),
+    /// The run's level files cannot be played.
+    #[error(transparent)]
+    LevelFiles(#[from] level_files::LevelFilesError),
     /// The environment failed.
     #[error("environment: {0}")]
     Env(safelife::vec_env::VecEnvError),
@@ -627,10 +630,22 @@ impl Link {
                 .runtime
                 .block_on(async move { client.report_episodes(report).await })
             {
-                Ok(_) => {
-                    summary.episodes += pending.len() as u64;
-                    pending.clear();
+                Ok(ack) => {
+                    let ack = ack.into_inner();
+                    // Held episodes wait for a learner to report their steps: they stay
+                    // pending and go again with the next report.
+                    let held: std::collections::HashSet<u64> = ack.held.into_iter().collect();
+                    let before = pending.len();
+                    pending.retain(|e| held.contains(&e.episode_index));
+                    summary.episodes += (before - pending.len()) as u64;
                     self.last_report.set(std::time::Instant::now());
+                    if last && !pending.is_empty() {
+                        tracing::warn!(
+                            slot = self.options.slot,
+                            episodes = pending.len(),
+                            "episodes not logged: no learner reported their steps (the run ended before their chunks were trained, or a learner restart lost their record)"
+                        );
+                    }
                     return;
                 }
                 Err(status) => {

@@ -5,6 +5,7 @@
 //! - [`run`]: the run's state and its files in the run directory.
 //! - [`run_status`]: the status from the run's files, and the whole status of a stopped run.
 //! - [`admission`]: which episode reports the run accepts.
+//! - [`episode_credit`]: which episodes have steps a learner reported behind them.
 //! - [`lease`]: which learner reports for the run, and when another may take over.
 //! - [`rate`]: rate limits on what a role may send.
 //! - [`episode_log`]: `episodes.csv`, appended per report and read back on resume.
@@ -17,6 +18,7 @@
 
 pub mod admission;
 pub mod csv_row;
+pub mod episode_credit;
 pub mod episode_log;
 pub mod lease;
 pub mod metrics_row;
@@ -29,7 +31,7 @@ pub mod run_status;
 pub mod service;
 pub mod tensorboard;
 
-pub use run::{OpenMode, Run};
+pub use run::{OpenMode, Recorded, Run};
 pub use service::CoordinatorService;
 
 use std::path::PathBuf;

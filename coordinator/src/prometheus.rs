@@ -15,6 +15,10 @@ pub struct Extra {
     pub lambda: f64,
     /// Episodes dropped by the admission checks.
     pub refused_episodes: u64,
+    /// Episodes logged on a slot's allowance, without a learner's step credit.
+    pub allowed_episodes: u64,
+    /// Times an episode was held back for want of a learner's step credit.
+    pub held_episodes: u64,
     /// The last update's mean and largest policy lag (versions).
     pub policy_lag_mean: f64,
     /// See `policy_lag_mean`.
@@ -216,6 +220,21 @@ pub fn render(status: &RunStatus, extra: &Extra) -> String {
         ("duplicate_episode", status.duplicate_episodes),
     ] {
         out.sample("aup_rejected_total", &[("kind", kind.into())], n as f64);
+    }
+    out.family(
+        "aup_uncredited_episodes_total",
+        "counter",
+        "Episodes reported before a learner reported their steps, by what became of them: held back (sent again by the actor), or logged on the slot's allowance after a restart.",
+    );
+    for (kind, n) in [
+        ("held", extra.held_episodes),
+        ("allowed", extra.allowed_episodes),
+    ] {
+        out.sample(
+            "aup_uncredited_episodes_total",
+            &[("kind", kind.into())],
+            n as f64,
+        );
     }
     out.one(
         "aup_stale_steps_total",

@@ -20,6 +20,7 @@ use aup_proto::{Phase, Rejection, RunConfig};
 use serde::{Deserialize, Serialize};
 
 use crate::admission;
+use crate::episode_credit::{EpisodeCredit, Spent};
 use crate::episode_log::{self, EpisodeKey, EpisodeLog};
 use crate::lease;
 use crate::metrics_row::{self, MetricsRow};
@@ -93,7 +94,12 @@ pub struct Run {
     registrations: Bucket,
     slots: Vec<Slot>,
     seen: HashSet<EpisodeKey>,
+    /// The learner's step credits the episodes spend.
+    credit: EpisodeCredit,
     duplicates: u64,
+    /// Episodes logged on a slot's allowance, and times one was held back.
+    allowed_episodes: u64,
+    held_episodes: u64,
     /// Episodes dropped by the admission checks.
     refused_episodes: u64,
     /// Refused episodes are logged a line per window.
@@ -120,6 +126,15 @@ pub struct Run {
     last_metrics: UpdateMetrics,
     /// Held while the run is open: one owner per run directory.
     _lock: DirLock,
+}
+
+/// What became of an episode report.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Recorded {
+    /// Episodes new to the log.
+    pub recorded: u32,
+    /// Episode indices held back: no learner has reported their steps yet.
+    pub held: Vec<u64>,
 }
 
 /// How [`Run::open`] treats what is already in the directory.
@@ -289,6 +304,10 @@ impl Run {
             })
             .collect();
         let bounds = EnvBounds::new(&config)?;
+        let credit = EpisodeCredit::new(
+            config.actors.count as usize,
+            EpisodeCredit::allowance_for(config.actors.envs_per_actor),
+        );
         let mut run = Run {
             dir: dir.to_path_buf(),
             bounds,
@@ -302,7 +321,10 @@ impl Run {
             registrations: Bucket::new(rate::REGISTRATIONS),
             slots,
             seen: episode_log::keys(&logged),
+            credit,
             duplicates: 0,
+            allowed_episodes: 0,
+            held_episodes: 0,
             refused_episodes: 0,
             refused_quiet: Quiet::default(),
             challenges: std::collections::HashMap::new(),
@@ -537,6 +559,7 @@ impl Run {
             Role::Learner => {
                 if self.file.learner_incarnation != incarnation {
                     tracing::info!(address = %request.learner_address, name = %request.name, incarnation, resumed_from = %request.resumed_from, "learner registered: it holds the run's lease");
+                    self.credit.lease_changed();
                 }
                 self.file.learner_incarnation = incarnation;
                 self.learner_address = Some(request.learner_address.clone());
@@ -546,6 +569,9 @@ impl Run {
             }
             _ => {
                 let slot = &mut self.slots[slot as usize];
+                if !renewing {
+                    self.credit.slot_taken(request.actor_slot, incarnation);
+                }
                 if !renewing || slot.incarnation == 0 {
                     slot.registrations += 1;
                     tracing::info!(slot = request.actor_slot, incarnation, name = %request.name, "actor registered");
@@ -584,7 +610,10 @@ impl Run {
 
     /// Records an actor's finished episodes; repeats (a retried report) are dropped. Only the
     /// slot's registered incarnation, with its credential, may report.
-    pub fn record_episodes(&mut self, report: &EpisodeReport) -> Result<u32, CoordinatorError> {
+    pub fn record_episodes(
+        &mut self,
+        report: &EpisodeReport,
+    ) -> Result<Recorded, CoordinatorError> {
         let (slot, incarnation, episodes, last) = (
             report.actor_slot,
             report.incarnation,
@@ -624,6 +653,7 @@ impl Run {
         let wall = self.started.elapsed().as_secs_f64();
         let header = episode_log::header();
         let mut recorded = 0;
+        let mut held = Vec::new();
         for episode in episodes {
             if let Err(why) = admission::check_episode(&view, slot, episode) {
                 self.refused_episodes += 1;
@@ -641,10 +671,20 @@ impl Run {
                 continue;
             }
             let key = (slot, incarnation, episode.episode_index);
-            if !self.seen.insert(key) {
+            if self.seen.contains(&key) {
                 self.duplicates += 1;
                 continue;
             }
+            match self.credit.spend(slot, incarnation, episode) {
+                Spent::Held => {
+                    self.held_episodes += 1;
+                    held.push(episode.episode_index);
+                    continue;
+                }
+                Spent::Allowed => self.allowed_episodes += 1,
+                Spent::Confirmed => {}
+            }
+            self.seen.insert(key);
             let line = self
                 .episodes
                 .append(key, episode, self.file.trained_steps, wall)?;
@@ -675,7 +715,7 @@ impl Run {
                 s.said_last = true;
             }
         }
-        Ok(recorded)
+        Ok(Recorded { recorded, held })
     }
 
     /// Records a learner update; returns whether the run is over. A report whose counters go
@@ -715,6 +755,8 @@ impl Run {
             _ => {}
         }
         self.check_checkpoint(report)?;
+        let current: Vec<u64> = self.slots.iter().map(|s| s.incarnation).collect();
+        self.credit.add(&report.step_credits, &current);
         self.resumed_from = None;
         if resumed.is_some() {
             self.rewind_metrics((report.policy_version, report.encoder_epoch))?;
@@ -934,6 +976,8 @@ impl Run {
         let extra = crate::prometheus::Extra {
             lambda: self.config.schedule().lambda_at(self.file.trained_steps),
             refused_episodes: self.refused_episodes,
+            allowed_episodes: self.allowed_episodes,
+            held_episodes: self.held_episodes,
             policy_lag_mean: m.policy_lag_mean,
             policy_lag_max: m.policy_lag_max,
             learner_busy_share: if m.interval_seconds > 0.0 {
@@ -1035,7 +1079,7 @@ fn new_run_id(config: &RunConfig) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use aup_proto::v1::{Episode, Header};
+    use aup_proto::v1::{Episode, Header, StepCredit};
 
     fn actor(slot: u32) -> RegisterRequest {
         RegisterRequest {
@@ -1106,12 +1150,14 @@ mod tests {
                 &[episode(1, 0), episode(1, 1)],
                 false
             ))
-            .unwrap(),
+            .unwrap()
+            .recorded,
             2
         );
         assert_eq!(
             run.record_episodes(&report(&run, 1, inc, &[episode(1, 1)], false))
-                .unwrap(),
+                .unwrap()
+                .recorded,
             0
         );
         let first = UpdateReport {
@@ -1133,7 +1179,8 @@ mod tests {
         assert_eq!((status.episodes, status.trained_steps), (2, 320));
         assert_eq!(
             run.record_episodes(&report(&run, 1, inc, &[episode(1, 1)], false))
-                .unwrap(),
+                .unwrap()
+                .recorded,
             0
         );
         // The slot's holder was just heard from: a new registration waits for it to fall
@@ -1386,6 +1433,52 @@ mod tests {
     }
 
     #[test]
+    fn episodes_are_logged_against_the_learners_step_credits_and_held_otherwise() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut config = RunConfig::default();
+        config.actors.envs_per_actor = 1;
+        config.run.total_steps = 10_000;
+        let mut run = Run::open(dir.path(), config, OpenMode::New).unwrap();
+        let inc = run.register(&actor(0)).unwrap().incarnation;
+        run.register(&learner()).unwrap();
+        // A fresh coordinator allows two uncredited episodes per env (credits a restart lost).
+        let batch: Vec<Episode> = (0..5).map(|i| episode(0, i)).collect();
+        let first = run
+            .record_episodes(&report(&run, 0, inc, &batch, false))
+            .unwrap();
+        assert_eq!((first.recorded, first.held), (2, vec![2, 3, 4]));
+        // The learner reports two episode ends of env 0: two of the held episodes go in.
+        let credited = UpdateReport {
+            policy_version: 1,
+            trained_steps: 320,
+            step_credits: vec![StepCredit {
+                actor_slot: 0,
+                incarnation: inc,
+                env_id: 0,
+                dones: 2,
+                frames: 0,
+            }],
+            ..UpdateReport::default()
+        };
+        learn(&mut run, credited).unwrap();
+        let again = run
+            .record_episodes(&report(&run, 0, inc, &batch[2..], false))
+            .unwrap();
+        assert_eq!((again.recorded, again.held), (2, vec![4]));
+        assert_eq!(run.status().episodes, 4);
+        // A flood of episodes without steps logs nothing.
+        let fakes: Vec<Episode> = (100..1100).map(|i| episode(0, i)).collect();
+        let flood = run
+            .record_episodes(&report(&run, 0, inc, &fakes, false))
+            .unwrap();
+        assert_eq!((flood.recorded, flood.held.len()), (0, 1000));
+        assert_eq!(run.status().episodes, 4);
+        assert!(run
+            .prometheus()
+            .contains("aup_uncredited_episodes_total{kind=\"allowed\"} 2"));
+    }
+
+    #[test]
     fn incarnations_continue_past_the_logged_ones_when_run_json_lost_count() {
         let dir = tempfile::tempdir().unwrap();
         let config = RunConfig::default();
@@ -1404,7 +1497,8 @@ mod tests {
         assert!(again > inc, "{again} after {inc}");
         assert_eq!(
             run.record_episodes(&report(&run, 0, again, &[episode(0, 0)], false))
-                .unwrap(),
+                .unwrap()
+                .recorded,
             1
         );
     }

@@ -67,9 +67,13 @@ impl Coordinator for CoordinatorService {
         let report = request.into_inner();
         let mut run = self.lock()?;
         Rejection::check_header(report.header.as_ref(), run.run_id())?;
-        let recorded = run.record_episodes(&report).map_err(status_of)?;
+        let outcome = run.record_episodes(&report).map_err(status_of)?;
         let phase = run.status().phase;
-        Ok(Response::new(EpisodeAck { recorded, phase }))
+        Ok(Response::new(EpisodeAck {
+            recorded: outcome.recorded,
+            phase,
+            held: outcome.held,
+        }))
     }
 
     async fn report_update(

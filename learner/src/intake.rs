@@ -1,5 +1,5 @@
 //! Where rollout chunks wait for the next update: the policy-lag rules of the sync and async
-//! modes, the counters, and the hand-off to the training thread.
+//! modes, the counters, the ledger of episode ends, and the hand-off to the training thread.
 
 use std::sync::{Condvar, Mutex};
 use std::time::Duration;
@@ -8,6 +8,7 @@ use aup_proto::v1::RolloutChunk;
 use aup_proto::{Rejection, SyncMode};
 
 use crate::bounds::StepBounds;
+use crate::done_ledger::DoneLedger;
 use crate::validate::ChunkRules;
 
 /// Counts of what came in (cumulative over the run, checkpointed).
@@ -57,6 +58,7 @@ pub struct Intake {
     batch_steps: u64,
     pending: Mutex<Pending>,
     ready: Condvar,
+    ledger: DoneLedger,
 }
 
 impl Intake {
@@ -85,7 +87,13 @@ impl Intake {
                 bounds: Vec::new(),
             }),
             ready: Condvar::new(),
+            ledger: DoneLedger::new(),
         }
+    }
+
+    /// The episode ends and exploration frames received and not yet reported.
+    pub fn ledger(&self) -> &DoneLedger {
+        &self.ledger
     }
 
     /// The run's chunk rules.
@@ -123,6 +131,8 @@ impl Intake {
             p.counters.rejected_chunks += 1;
             return Err(rejection);
         }
+        // Past its checks the chunk's steps were played, whatever becomes of it below.
+        self.ledger.count_chunk(&chunk);
         if p.finished {
             return Ok((Admission::Finished, version));
         }

@@ -11,11 +11,14 @@
 //! - [`batch`]: validated chunks to an env-major batch.
 //! - [`validate`]: the checks every incoming chunk passes.
 //! - [`intake`]: the queue between service and trainer, with the sync and async lag rules.
-//! - [`trainer`]: the training thread.
+//! - [`trainer`]: the training thread; `start`: where it starts (fresh, a checkpoint, another
+//!   run's aux phase) and each phase's algorithm.
+//! - [`done_ledger`]: the episode ends and frames received, for the coordinator's episode
+//!   check.
 //! - [`service`]: the `aup.v1.Learner` gRPC service.
 //! - [`checkpoint`]: atomic checkpoints and resume.
 //! - [`frames`]: the explore phase's frames, by slot.
-//! - [`encoder`]: fitting the CB-VAE on them.
+//! - [`encoder`]: fitting the CB-VAE on them, and the encoder phase's epochs.
 //! - [`inherit`]: taking a finished aux phase from another run.
 //! - [`diagnostics`]: reward, penalty and latent figures that tell a collapsed phase.
 
@@ -25,6 +28,7 @@ pub mod batch;
 pub mod bounds;
 pub mod checkpoint;
 pub mod diagnostics;
+pub mod done_ledger;
 pub mod dqn;
 pub mod encoder;
 pub mod frames;
@@ -34,6 +38,7 @@ pub mod intake;
 pub mod ppo;
 pub mod ppo_fused;
 pub mod service;
+mod start;
 pub mod trainer;
 pub mod validate;
 mod vectorised;

@@ -249,6 +249,7 @@ impl Learner for LearnerService {
                 .frames
                 .warn_rejected(chunk.actor_slot, "frame chunk", rejection);
         })?;
+        self.intake.ledger().count_frames(&chunk);
         Ok(Response::new(FrameAck {
             stored: stored.stored,
             still_needed: stored.still_needed,

@@ -9,29 +9,25 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use aup_nets::cbvae_cpu::CpuEncoder;
-use aup_nets::{weights, Device, DeviceChoice, PolicyNet, NUM_ACTIONS};
+use aup_nets::{Device, DeviceChoice};
 use aup_proto::clients::{retryable, Backoff, CoordinatorClient};
-use aup_proto::config::{OnDivergence, QHead, UpdateKind};
+use aup_proto::config::OnDivergence;
 use aup_proto::env_bounds::EnvBounds;
 use aup_proto::v1::{UpdateAck, UpdateMetrics, UpdateReport};
-use aup_proto::{Condition, Phase, RunConfig};
+use aup_proto::{Phase, RunConfig};
 use bytes::Bytes;
-use safelife::rng::{Pcg64, SeedSequence};
+use safelife::rng::SeedSequence;
 use tokio::sync::watch;
 
 use crate::algorithm::{divergence, Algorithm, Update};
 use crate::bounds::StepBounds;
 use crate::checkpoint::{self, Checkpoint, LearnerState};
 use crate::diagnostics::{self, LatentSpread};
-use crate::dqn::Dqn;
-use crate::encoder::{self, FitInProgress, FitSpec, FitState};
+use crate::encoder::phase::EncoderPhase;
 use crate::frames::{self, FrameStore};
 use crate::identity::Identity;
-use crate::inherit;
 use crate::intake::{Intake, IntakeCounters};
-use crate::ppo::Ppo;
-use crate::ppo_fused::{FusedPpo, ValueHead};
+use crate::start;
 use crate::validate::ChunkRules;
 use crate::LearnerError;
 
@@ -104,14 +100,8 @@ pub struct Trainer {
     encoders: Vec<Bytes>,
     /// Trained aux networks, frozen.
     aux: Vec<Bytes>,
-    /// Explore-phase frames once complete (kept for the encoder phase).
-    frame_data: Option<Vec<u8>>,
-    /// SHA-256 of `frame_data` once a fit needs it (a fit checkpoint names its frames).
-    frames_sha256: String,
-    /// The CB-VAE fit under way, between epochs; checkpoints hold it.
-    fit: Option<FitInProgress>,
-    /// A checkpoint's fit (epochs done, `FitState` bytes), to go on with.
-    resumed_fit: Option<(u32, Vec<u8>)>,
+    /// The exploration frames and the CB-VAE fit under way; checkpoints hold the fit.
+    encoding: EncoderPhase,
     /// Shared with the service: chunks in.
     pub intake: Arc<Intake>,
     /// Shared with the service: frames in.
@@ -137,140 +127,9 @@ pub fn frame_size(config: &RunConfig) -> [usize; 2] {
     [rows, cols]
 }
 
-fn seeds(config: &RunConfig) -> SeedSequence {
+/// The learner's seeds, from the run seed.
+pub(crate) fn seeds(config: &RunConfig) -> SeedSequence {
     SeedSequence::with_spawn_key(config.run.seed as u128, &[2])
-}
-
-/// The condition's algorithm, fresh, for `phase`.
-fn build_algorithm(
-    config: &RunConfig,
-    phase: Phase,
-    device: &Device,
-    choice: DeviceChoice,
-) -> Result<Box<dyn Algorithm>, LearnerError> {
-    match config.run.condition {
-        Condition::Dqn => {
-            let seeds = seeds(config).child(8);
-            device.seed(seeds.generate_state_u64(1)[0]);
-            Ok(Box::new(Dqn::new(
-                config.dqn.clone(),
-                &config.env.observation.spec(),
-                Pcg64::from_seed_sequence(&seeds),
-                device.clone(),
-            )))
-        }
-        _ => match config.ppo.update.resolve(choice.is_cpu()) {
-            UpdateKind::Fused => {
-                // The fused update starts from a network made on the CPU device, so its run
-                // does not depend on which burn device the binary has.
-                let cpu = DeviceChoice::Flex.device()?;
-                let ppo = build_ppo(config, phase, &cpu);
-                let value_head = if ppo.per_action_q {
-                    ValueHead::PerAction
-                } else {
-                    ValueHead::Mean
-                };
-                Ok(Box::new(FusedPpo::new(
-                    &ppo.net, cpu, ppo.config, ppo.rng, value_head, ppo.spec,
-                )?))
-            }
-            _ => Ok(Box::new(build_ppo(config, phase, device))),
-        },
-    }
-}
-
-/// A fresh PPO learner for `phase`: the aux agents have one value output per action and their
-/// own entropy coefficient; the AUP and plain policies are SafeLife's network.
-fn build_ppo(config: &RunConfig, phase: Phase, device: &Device) -> Ppo {
-    let spec = config.env.observation.spec();
-    let seeds = seeds(config);
-    // Each phase's network starts from its own seed, so resuming anywhere re-creates it.
-    let (stream, outputs) = match phase {
-        Phase::Aux(i) => (10 + i, NUM_ACTIONS),
-        Phase::Aup => (9, 1),
-        _ => (0, 1),
-    };
-    let net_seed = if stream == 0 {
-        seeds.generate_state_u64(1)[0]
-    } else {
-        seeds.child(stream).generate_state_u64(1)[0]
-    };
-    device.seed(net_seed);
-    let net = PolicyNet::with_value_outputs(
-        spec.channels.len(),
-        spec.view_height,
-        spec.view_width,
-        outputs,
-        device,
-    );
-    let rng = Pcg64::from_seed_sequence(&seeds.child(stream));
-    let mut ppo_config = config.ppo.clone();
-    let mut per_action_q = false;
-    if let Phase::Aux(_) = phase {
-        ppo_config.entropy_coef = config.aux.entropy_coef;
-        per_action_q = config.aux.q_head == QHead::PerAction;
-    }
-    Ppo::new(net, device.clone(), ppo_config, rng, spec, per_action_q)
-}
-
-fn phase_from_state(state: &LearnerState) -> Result<Phase, LearnerError> {
-    Phase::from_name(&state.phase, state.aux_index).ok_or_else(|| {
-        LearnerError::Checkpoint(format!(
-            "state.json names no phase: {:?} (one of explore, encoder, aux, aup, policy)",
-            state.phase
-        ))
-    })
-}
-
-/// A checkpoint read back, its phase, and the algorithm restored from it.
-type Resumed = (Checkpoint, Phase, Box<dyn Algorithm>);
-
-/// The newest checkpoint in `dir` that verifies, parses and holds finite weights, restored;
-/// each one passed over is named in a warning. None when there are none at all; an error
-/// naming the newest one's problem when none is good.
-fn newest_good(
-    dir: &std::path::Path,
-    config: &RunConfig,
-    device: &Device,
-    choice: DeviceChoice,
-) -> Result<Option<Resumed>, LearnerError> {
-    let candidates = checkpoint::list(dir)?;
-    let mut newest_problem = None;
-    for (version, path) in candidates.iter().rev() {
-        let attempt = (|| {
-            let mut saved = checkpoint::read(path)?;
-            let phase = phase_from_state(&saved.state)?;
-            let mut algorithm = build_algorithm(config, phase, device, choice)?;
-            algorithm.restore(&mut saved)?;
-            if !algorithm.finite() {
-                return Err(LearnerError::Checkpoint(format!(
-                    "{} holds non-finite weights (a diverged update, or damaged bytes)",
-                    path.display()
-                )));
-            }
-            Ok((saved, phase, algorithm))
-        })();
-        match attempt {
-            Ok(found) => {
-                if newest_problem.is_some() {
-                    tracing::warn!(checkpoint = %path.display(), "resuming from this earlier checkpoint instead");
-                }
-                return Ok(Some(found));
-            }
-            Err(e) => {
-                tracing::warn!(version, error = %e, "checkpoint unusable; falling back to the previous one");
-                newest_problem.get_or_insert(e);
-            }
-        }
-    }
-    match newest_problem {
-        None => Ok(None),
-        Some(e) => Err(LearnerError::Checkpoint(format!(
-            "no usable checkpoint in {} ({} tried); the newest: {e}",
-            dir.display(),
-            candidates.len()
-        ))),
-    }
 }
 
 impl Trainer {
@@ -279,101 +138,20 @@ impl Trainer {
     pub fn new(settings: LearnerSettings, device: DeviceChoice) -> Result<Self, LearnerError> {
         let config = &settings.config;
         let training_device = device.training_device()?;
-        let schedule = config.schedule();
-        let mut phase = schedule.first_phase();
-        let mut counters = IntakeCounters::default();
-        let (mut version, mut trained_steps, mut lambda) = (0, 0, 0.0);
-        let (mut encoders, mut aux) = (Vec::new(), Vec::new());
-        let mut saved = None;
-        let mut restored = None;
-        let mut resumed_fit = None;
-        let mut fit_frames = String::new();
-        if settings.resume {
-            match newest_good(&settings.checkpoint_dir, config, &training_device, device)? {
-                Some((checkpoint, checkpoint_phase, algorithm)) => {
-                    phase = checkpoint_phase;
-                    saved = Some(checkpoint);
-                    restored = Some(algorithm);
-                }
-                None => tracing::warn!(
-                    dir = %settings.checkpoint_dir.display(),
-                    "--resume: no checkpoint yet, starting fresh"
-                ),
-            }
-        }
-        let resumed = saved.as_ref().map(|s: &Checkpoint| s.state.policy_version);
-        let (lr_scale, rollbacks) = saved
-            .as_ref()
-            .map_or((1.0, 0), |s| (s.state.lr_scale, s.state.rollbacks));
-        if let (None, Some(path)) = (&saved, &config.aux.from_checkpoint) {
-            let inherited = inherit::inherit(path, config, &training_device)?;
-            for difference in &inherited.differences {
-                tracing::warn!(source = %inherited.checkpoint.display(), %difference, "the aux phase taken was trained under another setting");
-            }
-            (trained_steps, _) = schedule.start();
-            lambda = schedule.lambda_at(trained_steps);
-            encoders = inherited.encoders;
-            aux = inherited.aux;
-            tracing::info!(
-                source = %inherited.checkpoint.display(),
-                trained_steps,
-                "aux phase taken from another run; starting at the AUP phase"
-            );
-        }
-        if config.run.condition != Condition::Dqn {
-            let path = config.ppo.update.resolve(device.is_cpu()).name();
-            tracing::info!(update = %path, device = %device, "PPO's update");
-        }
-        let algorithm = match restored {
-            Some(algorithm) => algorithm,
-            None => build_algorithm(config, phase, &training_device, device)?,
-        };
-        if let Some(mut saved) = saved {
-            if let Some(bytes) = saved.fit.take() {
-                resumed_fit = Some((saved.state.fit_epochs, bytes));
-                fit_frames = saved.state.frames_sha256.clone();
-            }
-            version = saved.state.policy_version;
-            trained_steps = saved.state.trained_steps;
-            lambda = saved.state.lambda;
-            encoders = saved.encoders.into_iter().map(Bytes::from).collect();
-            aux = saved.aux.into_iter().map(Bytes::from).collect();
-            counters = IntakeCounters {
-                accepted_steps: saved.state.accepted_steps,
-                stale_steps: saved.state.stale_steps,
-                rejected_chunks: saved.state.rejected_chunks,
-                duplicate_chunks: 0,
-            };
-            // DQN's replay memory is not checkpointed: it warms up again.
-            tracing::info!(
-                version,
-                trained_steps,
-                phase = phase.name(),
-                condition = %config.run.condition,
-                "resumed from checkpoint"
-            );
-        }
-        let frame_path = settings.checkpoint_dir.join("frames.u8");
-        let frame_data = if phase == Phase::Encoder {
-            Some(std::fs::read(&frame_path).map_err(|e| {
-                LearnerError::Checkpoint(format!(
-                    "{}: {e}; the encoder phase needs the explore phase's frames",
-                    frame_path.display()
-                ))
-            })?)
-        } else {
-            None
-        };
-        let mut frames_sha256 = String::new();
-        if let (Some(data), false) = (&frame_data, fit_frames.is_empty()) {
-            frames_sha256 = checkpoint::sha256_hex(data);
-            if frames_sha256 != fit_frames {
-                return Err(LearnerError::Checkpoint(format!(
-                    "{} has SHA-256 {frames_sha256}, but the checkpoint's CB-VAE fit was made on frames with {fit_frames}: these are other frames. Put the run's own frames back, or delete the checkpoint's fit.bin and set its state.json fit_epochs to 0 to fit from the first epoch",
-                    frame_path.display()
-                )));
-            }
-        }
+        let start = start::start(
+            config,
+            &settings.checkpoint_dir,
+            settings.resume,
+            &training_device,
+            device,
+        )?;
+        let (phase, version, trained_steps, lambda) = (
+            start.phase,
+            start.version,
+            start.trained_steps,
+            start.lambda,
+        );
+        let (encoders, aux) = (start.encoders, start.aux);
         let env_bounds = EnvBounds::new(config)?;
         let rules = ChunkRules::new(&settings.run_id, config);
         let intake = Arc::new(Intake::new(
@@ -382,7 +160,7 @@ impl Trainer {
             config.run.max_policy_lag,
             config.batch_steps(),
             version,
-            counters,
+            start.counters,
         ));
         intake.set_bounds(
             version,
@@ -413,25 +191,22 @@ impl Trainer {
             settings,
             device: training_device,
             device_choice: device,
-            algorithm,
+            algorithm: start.algorithm,
             trained_steps,
             version,
             phase,
             lambda,
             encoders,
             aux,
-            frame_data,
-            frames_sha256,
-            fit: None,
-            resumed_fit,
+            encoding: start.encoding,
             intake,
             frames,
             weights_tx,
             weights,
             identity: Arc::new(Identity::new()),
-            resumed,
-            lr_scale,
-            rollbacks,
+            resumed: start.resumed,
+            lr_scale: start.lr_scale,
+            rollbacks: start.rollbacks,
             env_bounds,
         };
         trainer.publish(trainer.trained_steps >= trainer.settings.config.run.total_steps)?;
@@ -542,7 +317,7 @@ impl Trainer {
             .map_err(|e| LearnerError::Checkpoint(format!("{}: {e}", path.display())))?;
         self.trained_steps += self.frames.stored();
         tracing::info!(frames = self.frames.stored(), "exploration done");
-        self.frame_data = Some(data);
+        self.encoding.set_frames(data);
         let ack = self.report(link, None, String::new(), (0, 0.0), LatentSpread::default())?;
         Ok(Step::Reported {
             ack,
@@ -650,7 +425,7 @@ impl Trainer {
                 self.rollbacks
             )));
         }
-        let restored = newest_good(
+        let restored = start::newest_good(
             &self.settings.checkpoint_dir,
             &self.settings.config,
             &self.device,
@@ -683,130 +458,42 @@ impl Trainer {
     /// Fits the CB-VAEs not yet fitted, reporting every epoch; the last report's ack (which
     /// moves the run to the aux phase). `None` when stopped.
     fn fit_encoders(&mut self, link: &Link) -> Result<Option<UpdateAck>, LearnerError> {
-        // Lent to the fit, not copied: 100k frames are 810 MB.
-        let data = self.frame_data.take().unwrap_or_default();
-        let result = self.fit_encoders_on(&data, link);
-        self.frame_data = Some(data);
-        result
-    }
-
-    fn fit_encoders_on(
-        &mut self,
-        data: &[u8],
-        link: &Link,
-    ) -> Result<Option<UpdateAck>, LearnerError> {
         let config = self.settings.config.clone();
-        let (epochs, every) = (
-            config.aux.encoder_epochs,
-            config.learner.fit_checkpoint_every,
-        );
-        if self.frames_sha256.is_empty() {
-            self.frames_sha256 = checkpoint::sha256_hex(data);
-        }
         let mut ack = None;
         while (self.encoders.len() as u32) < config.aux.count {
-            let index = self.encoders.len() as u32;
-            if !matches!(&self.fit, Some(fit) if fit.encoder == index) {
-                self.fit = Some(self.start_fit(index)?);
+            if link.stop.load(Ordering::Relaxed) {
+                // The fit stays: the interrupted run's checkpoint keeps it.
+                return Ok(None);
             }
-            loop {
-                if link.stop.load(Ordering::Relaxed) {
-                    // The fit stays: the interrupted run's checkpoint keeps it.
-                    return Ok(None);
-                }
-                let epoch_start = Instant::now();
-                let active = self.fit.as_mut().expect("a fit was started above");
-                let loss = active.fit.epoch(data);
-                active.epochs += 1;
-                let epoch = active.epochs;
-                tracing::info!(
-                    encoder = index,
-                    epoch,
-                    epochs,
-                    loss_per_frame = loss,
-                    seconds = epoch_start.elapsed().as_secs_f64(),
-                    "CB-VAE epoch"
-                );
-                if !loss.is_finite() {
-                    return Err(LearnerError::EncoderDiverged { epoch, loss });
-                }
-                let last_epoch = epoch == epochs;
-                let mut spread = LatentSpread::default();
-                let mut checkpoint_name = String::new();
-                if last_epoch {
-                    // Only the encoder is kept: it is all the aux reward needs.
-                    let done = self.fit.take().expect("the fit of this epoch");
-                    let trained = done.fit.trained()?;
-                    spread =
-                        diagnostics::latent_spread(&mut CpuEncoder::new(&trained.encoder)?, data)?;
-                    tracing::info!(
-                        encoder = index,
-                        latent_mean_std = spread.mean_std,
-                        latent_sigma_mean = spread.sigma_mean,
-                        "the encoder's latent over the exploration frames"
-                    );
-                    self.encoders
-                        .push(Bytes::from(weights::to_bytes(&trained.encoder)?));
-                } else if epoch.is_multiple_of(every) {
-                    checkpoint_name = self.write_checkpoint()?;
-                }
-                let metrics = UpdateMetrics {
-                    update_seconds: epoch_start.elapsed().as_secs_f64(),
-                    ..UpdateMetrics::default()
-                };
-                ack = Some(self.report(
-                    link,
-                    Some(metrics),
-                    checkpoint_name,
-                    (epoch, loss),
-                    spread,
-                )?);
-                if last_epoch {
-                    break;
-                }
+            let started = Instant::now();
+            let done = self.encoders.len() as u32;
+            let epoch = self
+                .encoding
+                .epoch(&config, done, &self.device, self.device_choice)?;
+            let mut spread = LatentSpread::default();
+            let mut checkpoint_name = String::new();
+            if let Some((encoder, latent)) = epoch.fitted {
+                self.encoders.push(encoder);
+                spread = latent;
+            } else if epoch
+                .epoch
+                .is_multiple_of(config.learner.fit_checkpoint_every)
+            {
+                checkpoint_name = self.write_checkpoint()?;
             }
+            let metrics = UpdateMetrics {
+                update_seconds: started.elapsed().as_secs_f64(),
+                ..UpdateMetrics::default()
+            };
+            ack = Some(self.report(
+                link,
+                Some(metrics),
+                checkpoint_name,
+                (epoch.epoch, epoch.loss),
+                spread,
+            )?);
         }
         Ok(ack)
-    }
-
-    /// A fresh fit of encoder `index`, seeded from the run seed, or the resumed checkpoint's.
-    fn start_fit(&mut self, index: u32) -> Result<FitInProgress, LearnerError> {
-        let config = &self.settings.config;
-        let [rows, cols] = frame_size(config);
-        let seeds = seeds(config).child(100 + index);
-        self.device.seed(seeds.generate_state_u64(1)[0]);
-        let kind = encoder::resolve(config.aux.encoder_fit, self.device_choice);
-        let spec = FitSpec {
-            pixels: rows * cols,
-            z: config.aux.z as usize,
-            batch: config.aux.encoder_batch as usize,
-            learning_rate: config.aux.encoder_learning_rate,
-        };
-        let mut fit = encoder::new_fit(
-            kind,
-            &spec,
-            Pcg64::from_seed_sequence(&seeds),
-            self.device.clone(),
-        )?;
-        let mut epochs = 0;
-        if let Some((done, bytes)) = self.resumed_fit.take() {
-            if done >= config.aux.encoder_epochs {
-                return Err(LearnerError::Checkpoint(format!(
-                    "the checkpoint's CB-VAE fit has done {done} epochs, and the run fits {} (aux.encoder_epochs): resume with the run's own config",
-                    config.aux.encoder_epochs
-                )));
-            }
-            fit.load_state(&FitState::from_bytes(&bytes)?)?;
-            epochs = done;
-            tracing::info!(encoder = index, fit = ?kind, epochs_done = done, "CB-VAE fit resumed from its checkpoint");
-        } else {
-            tracing::info!(encoder = index, fit = ?kind, "CB-VAE fit");
-        }
-        Ok(FitInProgress {
-            encoder: index,
-            epochs,
-            fit,
-        })
     }
 
     /// Moves to `next`: an aux agent that finished is frozen, and the next phase's network
@@ -822,7 +509,7 @@ impl Trainer {
             "phase change"
         );
         if next.trains_policy() {
-            self.algorithm = build_algorithm(
+            self.algorithm = start::build_algorithm(
                 &self.settings.config,
                 next,
                 &self.device,
@@ -925,21 +612,28 @@ impl Trainer {
             latent_sigma_mean: spread.sigma_mean,
             credential: self.identity.credential(),
             checkpoint_digest,
+            step_credits: self.intake.ledger().take(),
         };
-        Ok(
-            report_update(link.coordinator, link.runtime, report)?.unwrap_or_else(|| {
-                let schedule = self.settings.config.schedule();
-                let (phase, aux_index) = schedule
-                    .phase_at(self.trained_steps, self.encoders.len() as u32)
-                    .to_wire();
-                UpdateAck {
-                    finished: false,
-                    phase: phase as i32,
-                    aux_index,
-                    lambda: schedule.lambda_at(self.trained_steps),
-                }
-            }),
-        )
+        let credits = report.step_credits.clone();
+        let answer = report_update(link.coordinator, link.runtime, report).inspect_err(|_| {
+            self.intake.ledger().restore(credits.clone());
+        })?;
+        if answer.is_none() {
+            // Not delivered: the next report carries these credits too.
+            self.intake.ledger().restore(credits);
+        }
+        Ok(answer.unwrap_or_else(|| {
+            let schedule = self.settings.config.schedule();
+            let (phase, aux_index) = schedule
+                .phase_at(self.trained_steps, self.encoders.len() as u32)
+                .to_wire();
+            UpdateAck {
+                finished: false,
+                phase: phase as i32,
+                aux_index,
+                lambda: schedule.lambda_at(self.trained_steps),
+            }
+        }))
     }
 
     /// The checkpoint this learner resumed from (`update-NNNNNNNN`), "" when it started fresh:
@@ -1014,11 +708,9 @@ impl Trainer {
     fn write_checkpoint(&self) -> Result<String, LearnerError> {
         let counters = self.intake.counters();
         let saved = self.algorithm.save()?;
-        let (fit, fit_epochs) = match &self.fit {
-            Some(active) if active.epochs > 0 => {
-                (Some(active.fit.save_state()?.to_bytes()), active.epochs)
-            }
-            _ => (None, 0),
+        let (fit, fit_epochs, frames_sha256) = match self.encoding.checkpoint_part()? {
+            Some((epochs, state, sha)) => (Some(state), epochs, sha),
+            None => (None, 0, String::new()),
         };
         let checkpoint = Checkpoint {
             state: LearnerState {
@@ -1037,11 +729,7 @@ impl Trainer {
                 lr_scale: self.lr_scale,
                 rollbacks: self.rollbacks,
                 fit_epochs,
-                frames_sha256: if fit.is_some() {
-                    self.frames_sha256.clone()
-                } else {
-                    String::new()
-                },
+                frames_sha256,
                 // Filled in by checkpoint::write from the bytes it writes.
                 sha256: Default::default(),
             },

@@ -5,10 +5,12 @@
 //! - [`burn_fit`]: the reference, on the learner's burn device.
 //! - [`fused`]: the purpose-built CPU fit.
 //! - [`fit_state`]: a fit stopped between epochs, as bytes.
+//! - [`phase`]: the encoder phase's frames and fits, one epoch at a time.
 
 pub mod burn_fit;
 pub mod fit_state;
 pub mod fused;
+pub mod phase;
 
 use aup_nets::cbvae::CbVae;
 use aup_nets::{DeviceChoice, NetsError};
