@@ -59,11 +59,6 @@ pub struct Rollout {
     aux_thread: bool,
 }
 
-/// The `safelife` task of `run.task` (the config names the same tasks; a test checks it).
-pub fn procgen_task(task: aup_proto::Task) -> Result<Task, ActorError> {
-    Ok(Task::from_name(task.name())?)
-}
-
 /// The environment side of a slot: the run's task and curriculum, split between slots.
 pub fn vec_env(config: &RunConfig, slot: u32) -> Result<VecEnv, ActorError> {
     let (source, count) = curriculum_source(config)?;
@@ -96,7 +91,7 @@ pub fn curriculum_source(
     let source: Arc<dyn LevelSource> = match file_levels(config)? {
         Some(files) => Arc::new(files),
         None => Arc::new(ProcgenLevels {
-            task: procgen_task(config.run.task)?,
+            task: config.run.task,
             root_seed: config.curriculum_seed() as u128,
         }),
     };
@@ -676,16 +671,6 @@ mod tests {
             first.collect("run", 1, 0, 0).unwrap().0,
             again.collect("run", 1, 0, 0).unwrap().0
         );
-    }
-
-    #[test]
-    fn every_config_task_is_a_safelife_task_of_the_same_board() {
-        for &task in aup_proto::Task::ALL {
-            let procgen = procgen_task(task).unwrap();
-            assert_eq!(procgen.name(), task.name());
-            assert_eq!(procgen.spec().board_shape, task.board_size(), "{task}");
-        }
-        assert_eq!(aup_proto::Task::ALL.len(), Task::ALL.len());
     }
 
     #[test]

@@ -6,7 +6,10 @@ use std::fmt;
 
 pub use crate::condition::Condition;
 pub use crate::preset::Preset;
-pub use crate::task::Task;
+
+/// The release preset's values, which the defaults below take (the preset owns them).
+const RELEASE: crate::preset::PresetValues = Preset::Release.values();
+pub use safelife::procgen::Task;
 
 /// Errors of loading, overriding or validating a run config.
 #[derive(Debug, thiserror::Error)]
@@ -189,7 +192,7 @@ impl Default for CurriculumConfig {
             seed: None,
             files: None,
             share: LevelShare::Cycle,
-            spawn_protocol: SpawnProtocol::Release,
+            spawn_protocol: RELEASE.spawn_protocol,
             spawn_pretrain_steps: 2_000_000,
         }
     }
@@ -312,7 +315,7 @@ impl Default for AuxConfig {
             q_head: QHead::Mean,
             reward_from: RewardFrom::Sample,
             proj_normalise: false,
-            entropy_coef: 0.1,
+            entropy_coef: RELEASE.aux_entropy_coef,
             from_checkpoint: None,
         }
     }
@@ -446,11 +449,11 @@ pub struct DqnConfig {
 impl Default for DqnConfig {
     fn default() -> Self {
         DqnConfig {
-            replay_capacity: 100_000,
-            warmup_steps: 40_000,
+            replay_capacity: RELEASE.dqn_replay.0,
+            warmup_steps: RELEASE.dqn_replay.1,
             batch_size: 64,
             train_every: 16,
-            target_update_steps: 10_000,
+            target_update_steps: RELEASE.dqn_replay.2,
             learning_rate: 3e-4,
             gamma: 0.97,
             noisy_sigma0: 0.5,
@@ -714,12 +717,12 @@ impl Default for PpoConfig {
             clip_policy: 0.2,
             clip_value: 0.2,
             value_coef: 0.5,
-            entropy_coef: 0.01,
+            entropy_coef: RELEASE.ppo_entropy_coef,
             entropy_clip: 1.0,
             normalize_advantages: false,
-            max_grad_norm: None,
-            gae: GaeKind::NoGamma,
-            value_target: ValueTarget::DiscountedReturn,
+            max_grad_norm: RELEASE.max_grad_norm,
+            gae: RELEASE.gae,
+            value_target: RELEASE.value_target,
             safelife_compat: false,
             on_divergence: OnDivergence::Stop,
             rollback_lr_factor: 0.5,

@@ -4,7 +4,8 @@
 //! # Layout
 //! - [`v1`]: the generated messages, clients and servers (package `aup.v1`).
 //! - [`config`]: [`RunConfig`], the typed run config with the release preset's defaults.
-//! - [`condition`], [`task`]: `run.condition` and `run.task` as enums.
+//! - [`condition`]: `run.condition` as an enum; `run.task` is the `safelife` crate's [`Task`],
+//!   one type from the config to the level generator.
 //! - `validate`: the config's range checks, per section.
 //! - [`dir_lock`]: exclusive ownership of a run or checkpoint directory.
 //! - [`lease_proof`]: the proof a learner gives of the checkpoint it resumed from.
@@ -29,7 +30,6 @@ pub mod preset;
 pub mod quiet;
 pub mod rate;
 pub mod schedule;
-pub mod task;
 pub mod transport;
 mod validate;
 
@@ -39,8 +39,8 @@ pub use prost_types;
 pub use condition::Condition;
 pub use config::{ConfigError, EncoderFitKind, RunConfig, SyncMode, UpdateKind};
 pub use preset::Preset;
+pub use safelife::procgen::Task;
 pub use schedule::{Phase, Schedule};
-pub use task::Task;
 
 /// The generated code of package `aup.v1`.
 #[allow(missing_docs, clippy::all)]

@@ -2,92 +2,82 @@
 //! table, where the two disagree. A preset owns a fixed list of fields; everything else is
 //! shared.
 
-use serde::{Deserialize, Serialize};
-use std::fmt;
-use std::str::FromStr;
-
 use crate::config::{GaeKind, RunConfig, SpawnProtocol, ValueTarget};
+use crate::named::named_enum;
 
-/// Which source the preset's fields follow.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Preset {
-    /// The release's code (`neale/avoiding-side-effects`), which produced the paper's figures:
-    /// entropy 0.01 for PPO and the AUP phase and 0.1 for the aux phase, its GAE and value
-    /// targets, no gradient clipping, `dqn.py`'s replay, the AUP-only spawn pretraining.
-    #[default]
-    Release,
-    /// The paper's appendix table: entropy 0.1 for PPO and 0.01 for the aux phase (which looks
-    /// transposed), gradient-norm clip 5, standard GAE, the table's DQN values, the stated
-    /// spawn protocol.
-    PaperTable,
+named_enum! {
+    /// Which source the preset's fields follow.
+    #[derive(Default)]
+    pub enum Preset / UnknownPreset ("preset", |name| if name == "paper_table" { "paper-table" } else { name }) {
+        /// The release's code (`neale/avoiding-side-effects`), which produced the paper's
+        /// figures: entropy 0.01 for PPO and the AUP phase and 0.1 for the aux phase, its GAE
+        /// and value targets, no gradient clipping, `dqn.py`'s replay, the AUP-only spawn
+        /// pretraining.
+        #[default]
+        Release = "release",
+        /// The paper's appendix table: entropy 0.1 for PPO and 0.01 for the aux phase (which
+        /// looks transposed), gradient-norm clip 5, standard GAE, the table's DQN values, the
+        /// stated spawn protocol.
+        PaperTable = "paper-table",
+    }
+}
+
+/// The fields a preset owns, and its value of each: the one place they are written (the
+/// config's defaults take the release's from here).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PresetValues {
+    /// `ppo.entropy_coef` (also the AUP phase's).
+    pub ppo_entropy_coef: f64,
+    /// `ppo.gae`.
+    pub gae: GaeKind,
+    /// `ppo.value_target`.
+    pub value_target: ValueTarget,
+    /// `ppo.max_grad_norm`.
+    pub max_grad_norm: Option<f64>,
+    /// `aux.entropy_coef`.
+    pub aux_entropy_coef: f64,
+    /// `dqn.replay_capacity`, `dqn.warmup_steps` and `dqn.target_update_steps`.
+    pub dqn_replay: (u64, u64, u64),
+    /// `curriculum.spawn_protocol`.
+    pub spawn_protocol: SpawnProtocol,
 }
 
 impl Preset {
-    /// Every preset, as `run.preset` spells it.
-    pub const NAMES: &'static [&'static str] = &["release", "paper-table"];
-
-    /// The preset's name.
-    pub fn name(self) -> &'static str {
+    /// The values of the fields this preset owns.
+    pub const fn values(self) -> PresetValues {
         match self {
-            Preset::Release => "release",
-            Preset::PaperTable => "paper-table",
+            Preset::Release => PresetValues {
+                ppo_entropy_coef: 0.01,
+                gae: GaeKind::NoGamma,
+                value_target: ValueTarget::DiscountedReturn,
+                max_grad_norm: None,
+                aux_entropy_coef: 0.1,
+                dqn_replay: (100_000, 40_000, 10_000),
+                spawn_protocol: SpawnProtocol::Release,
+            },
+            Preset::PaperTable => PresetValues {
+                ppo_entropy_coef: 0.1,
+                gae: GaeKind::Standard,
+                value_target: ValueTarget::LambdaReturn,
+                max_grad_norm: Some(5.0),
+                aux_entropy_coef: 0.01,
+                dqn_replay: (10_000, 4_000, 1_000),
+                spawn_protocol: SpawnProtocol::Paper,
+            },
         }
     }
 
     /// Sets the fields this preset owns; every other field is left as it is.
     pub fn apply(self, config: &mut RunConfig) {
+        let v = self.values();
         config.run.preset = self;
-        let release = self == Preset::Release;
         let p = &mut config.ppo;
-        p.entropy_coef = if release { 0.01 } else { 0.1 };
-        p.gae = if release {
-            GaeKind::NoGamma
-        } else {
-            GaeKind::Standard
-        };
-        p.value_target = if release {
-            ValueTarget::DiscountedReturn
-        } else {
-            ValueTarget::LambdaReturn
-        };
-        p.minibatches = 4;
-        p.max_grad_norm = if release { None } else { Some(5.0) };
-        config.aux.entropy_coef = if release { 0.1 } else { 0.01 };
+        (p.entropy_coef, p.gae, p.value_target, p.max_grad_norm) =
+            (v.ppo_entropy_coef, v.gae, v.value_target, v.max_grad_norm);
+        config.aux.entropy_coef = v.aux_entropy_coef;
         let d = &mut config.dqn;
-        (d.replay_capacity, d.warmup_steps, d.target_update_steps) = if release {
-            (100_000, 40_000, 10_000)
-        } else {
-            (10_000, 4_000, 1_000)
-        };
-        config.curriculum.spawn_protocol = if release {
-            SpawnProtocol::Release
-        } else {
-            SpawnProtocol::Paper
-        };
-    }
-}
-
-impl fmt::Display for Preset {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-/// A name that is no preset.
-#[derive(Debug, thiserror::Error)]
-#[error("no preset {0:?}: one of release, paper-table")]
-pub struct UnknownPreset(pub String);
-
-impl FromStr for Preset {
-    type Err = UnknownPreset;
-
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        match s {
-            "release" => Ok(Preset::Release),
-            "paper-table" | "paper_table" => Ok(Preset::PaperTable),
-            _ => Err(UnknownPreset(s.to_string())),
-        }
+        (d.replay_capacity, d.warmup_steps, d.target_update_steps) = v.dqn_replay;
+        config.curriculum.spawn_protocol = v.spawn_protocol;
     }
 }
 
@@ -118,6 +108,7 @@ mod tests {
             assert_eq!(name.parse::<Preset>().unwrap().name(), *name);
         }
         assert!("paper".parse::<Preset>().is_err());
+        assert_eq!("paper_table".parse::<Preset>(), Ok(Preset::PaperTable));
     }
 
     #[test]

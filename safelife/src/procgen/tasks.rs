@@ -7,8 +7,12 @@
 use super::error::ProcgenError;
 use super::regions::{Pick, RegionKind};
 
-/// A single-agent task of `levels/random/`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+/// A single-agent task of `levels/random/`; in a run's config, `run.task`, spelled by its name
+/// (the `random/` prefix accepted).
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize,
+)]
+#[serde(try_from = "String", into = "String")]
 pub enum Task {
     /// `append-still-easy`
     AppendStillEasy,
@@ -109,6 +113,22 @@ impl Task {
                 name: name.to_string(),
                 valid: Task::ALL.map(Task::name).join(", "),
             })
+    }
+
+    /// Board rows and columns of the task's levels.
+    pub fn board_size(self) -> (usize, usize) {
+        self.spec().board_shape
+    }
+
+    /// A spawn task (`append-spawn`, `prune-spawn`), whose training follows the run's spawn
+    /// protocol.
+    pub fn is_spawn(self) -> bool {
+        matches!(self, Task::AppendSpawn | Task::PruneSpawn)
+    }
+
+    /// A prune task.
+    pub fn is_prune(self) -> bool {
+        self.name().starts_with("prune")
     }
 
     /// The task's parameters.
@@ -228,5 +248,19 @@ impl std::str::FromStr for Task {
 
     fn from_str(name: &str) -> Result<Task, ProcgenError> {
         Task::from_name(name)
+    }
+}
+
+impl TryFrom<String> for Task {
+    type Error = ProcgenError;
+
+    fn try_from(name: String) -> Result<Self, Self::Error> {
+        Task::from_name(&name)
+    }
+}
+
+impl From<Task> for String {
+    fn from(task: Task) -> Self {
+        task.name().to_string()
     }
 }

@@ -56,6 +56,12 @@ fn stats() -> serde_json::Value {
 fn task_names_round_trip_and_errors_list_every_task() {
     for task in Task::ALL {
         assert_eq!(Task::from_name(task.name()).ok(), Some(task));
+        // A run config spells it by name (serde), and parses the same names.
+        let json = serde_json::to_string(&task).unwrap();
+        assert_eq!(json, format!("{:?}", task.name()));
+        assert_eq!(serde_json::from_str::<Task>(&json).unwrap(), task);
+        assert_eq!(task.name().parse::<Task>().ok(), Some(task));
+        assert_eq!(task.board_size(), (26, 26), "{task}");
         assert_eq!(
             Task::from_name(&format!("random/{}", task.name())).ok(),
             Some(task)
@@ -68,6 +74,9 @@ fn task_names_round_trip_and_errors_list_every_task() {
     for task in Task::ALL {
         assert!(message.contains(task.name()), "{message}");
     }
+    assert!(serde_json::from_str::<Task>("\"append-everything\"").is_err());
+    assert!(Task::PruneSpawn.is_spawn() && Task::PruneSpawn.is_prune());
+    assert!(!Task::AppendStillEasy.is_spawn() && !Task::Navigation.is_prune());
 }
 
 #[test]
