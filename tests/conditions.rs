@@ -229,7 +229,8 @@ fn naive_and_dqn_train_on_the_task_reward() {
         &["dqn.warmup_steps=640", "dqn.target_update_steps=320"],
     );
     let (header, rows) = read_csv(&dqn.join("metrics.csv"));
-    let loss = header.iter().position(|h| h == "policy_loss").unwrap();
+    // DQN's own figure, not PPO's column.
+    let loss = header.iter().position(|h| h == "td_loss").unwrap();
     let losses: Vec<f64> = rows.iter().map(|r| r[loss].parse().unwrap()).collect();
     // Warm-up first (no gradient steps), then TD losses.
     assert_eq!(losses[0], 0.0, "{losses:?}");

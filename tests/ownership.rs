@@ -67,7 +67,17 @@ fn killing_aup_train_takes_its_roles_with_it_and_the_run_resumes() {
     let mut resumed = spawn_aup(&args, &log);
     let status = wait_child(&mut resumed, Duration::from_secs(300));
     let text = std::fs::read_to_string(&log).unwrap();
-    assert!(status.success(), "{text}");
+    let learner = std::fs::read_to_string(dir.join("logs/learner.log")).unwrap_or_default();
+    let tail: String = learner
+        .lines()
+        .rev()
+        .take(40)
+        .collect::<Vec<_>>()
+        .into_iter()
+        .rev()
+        .collect::<Vec<_>>()
+        .join("\n");
+    assert!(status.success(), "{text}\nthe learner's log ends:\n{tail}");
     check_run(&dir, &Expect::steps(3840));
 }
 

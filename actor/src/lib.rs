@@ -618,11 +618,13 @@ impl Link {
         let mut backoff = Backoff::default();
         for _ in 0..attempts {
             let mut client = self.coordinator.clone();
+            // The oldest first, at most a report's worth; the rest go with the next report.
+            let sent = pending.len().min(aup_proto::MAX_EPISODES_PER_REPORT);
             let report = EpisodeReport {
                 header: Some(aup_proto::header(&self.session.run_id)),
                 actor_slot: self.options.slot,
                 incarnation: self.session.incarnation,
-                episodes: pending.clone(),
+                episodes: pending[..sent].to_vec(),
                 last,
                 credential: self.session.credential.clone(),
             };
@@ -635,10 +637,18 @@ impl Link {
                     // Held episodes wait for a learner to report their steps: they stay
                     // pending and go again with the next report.
                     let held: std::collections::HashSet<u64> = ack.held.into_iter().collect();
-                    let before = pending.len();
-                    pending.retain(|e| held.contains(&e.episode_index));
-                    summary.episodes += (before - pending.len()) as u64;
+                    let mut kept: Vec<Episode> = pending
+                        .drain(..sent)
+                        .filter(|e| held.contains(&e.episode_index))
+                        .collect();
+                    summary.episodes += (sent - kept.len()) as u64;
+                    let unsent = pending.len();
+                    kept.append(pending);
+                    *pending = kept;
                     self.last_report.set(std::time::Instant::now());
+                    if last && unsent > 0 {
+                        continue;
+                    }
                     if last && !pending.is_empty() {
                         tracing::warn!(
                             slot = self.options.slot,

@@ -7,8 +7,7 @@ use aup_proto::env_bounds::EnvBounds;
 use aup_proto::v1::Episode;
 use aup_proto::Rejection;
 
-/// Most episodes in one report: an actor reports every few seconds, a few per env at most.
-pub const MAX_EPISODES_PER_REPORT: usize = 4096;
+pub use aup_proto::MAX_EPISODES_PER_REPORT;
 
 /// The largest magnitude of its lambda, penalty and aux return (an untrained CB-VAE's latent
 /// can make the aux return large, legitimately).

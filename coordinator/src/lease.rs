@@ -109,9 +109,11 @@ pub fn keep_digest(digests: &mut BTreeMap<String, String>, name: &str, digest: &
 
 /// Checks the lease proof of a learner asking for the lease with `request` (it resumed from
 /// `request.resumed_from`): signed over `challenge`, the one its first registration drew,
-/// with the checkpoint's digest as the learner reported it (`reported`) or, for a checkpoint
-/// written before its report, as the run directory's copy (`checkpoints/NAME/state.json`)
-/// gives it.
+/// with the checkpoint's digest as the learner reported it (`reported`), or as the run
+/// directory's copy (`checkpoints/NAME/state.json`) gives it. The copy covers a checkpoint
+/// written before its report, and one written again under its name after it (a learner
+/// stopped between two updates keeps its newest counters in the checkpoint of its version):
+/// either way only a process holding that checkpoint can make the proof.
 pub fn check_proof(
     request: &RegisterRequest,
     challenge: Option<&str>,
@@ -124,27 +126,24 @@ pub fn check_proof(
             "a learner resuming from {name} proves it over the challenge of its first registration (without an address, then renewing it); this incarnation drew none"
         )));
     };
-    let digest = match reported {
-        Some(digest) => digest,
-        None => {
-            let state = checkpoints.join(name).join("state.json");
-            match std::fs::read(&state) {
-                Ok(bytes) => lease_proof::digest(&bytes),
-                Err(_) => {
-                    return Err(Rejection::NotPermitted(format!(
-                        "the run has no record of what checkpoint {name} holds (no report gave its digest, and {} is not readable here): resume from a checkpoint the run heard of",
-                        state.display()
-                    )))
-                }
-            }
-        }
+    let on_disk = std::fs::read(checkpoints.join(name).join("state.json"))
+        .ok()
+        .map(|bytes| lease_proof::digest(&bytes));
+    if reported.is_none() && on_disk.is_none() {
+        return Err(Rejection::NotPermitted(format!(
+            "the run has no record of what checkpoint {name} holds (no report gave its digest, and {} is not readable here): resume from a checkpoint the run heard of",
+            checkpoints.join(name).join("state.json").display()
+        )));
+    }
+    let proves = |digest: &String| {
+        lease_proof::verify(
+            digest,
+            challenge,
+            &request.learner_address,
+            &request.lease_proof,
+        )
     };
-    if lease_proof::verify(
-        &digest,
-        challenge,
-        &request.learner_address,
-        &request.lease_proof,
-    ) {
+    if reported.iter().chain(on_disk.iter()).any(proves) {
         Ok(())
     } else {
         Err(Rejection::NotPermitted(format!(
@@ -192,6 +191,32 @@ mod tests {
         std::fs::create_dir_all(checkpoints.join("update-00000008")).unwrap();
         std::fs::write(checkpoints.join("update-00000008/state.json"), state).unwrap();
         check_proof(&request, Some(&challenge), None, &checkpoints).unwrap();
+        // Written again after its report (a learner stopped before its next update): the
+        // copy's digest proves it, and the reported one still does too.
+        let rewritten = br#"{"policy_version": 8, "accepted_steps": 960}"#;
+        std::fs::write(checkpoints.join("update-00000008/state.json"), rewritten).unwrap();
+        let mut again = request.clone();
+        again.lease_proof = lease_proof::prove(
+            &lease_proof::digest(rewritten),
+            &challenge,
+            &request.learner_address,
+        );
+        check_proof(&again, Some(&challenge), Some(digest.clone()), &checkpoints).unwrap();
+        check_proof(
+            &request,
+            Some(&challenge),
+            Some(digest.clone()),
+            &checkpoints,
+        )
+        .unwrap();
+        let e = check_proof(
+            &again,
+            Some(&challenge),
+            Some(digest),
+            &dir.path().join("elsewhere"),
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains("does not match"), "{e}");
     }
 
     #[test]

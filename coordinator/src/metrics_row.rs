@@ -59,7 +59,14 @@ pub const COLUMNS: &[Column<MetricsRow>] = &[
     col!(penalty_p95, r => r.metrics.penalty_p95),
     col!(latent_mean_std, r => r.report.latent_mean_std),
     col!(latent_sigma_mean, r => r.report.latent_sigma_mean),
+    col!(td_loss, r => optional(r.metrics.td_loss)),
+    col!(q_mean, r => optional(r.metrics.q_mean)),
 ];
+
+/// An algorithm's own figure: empty where the update has none (DQN's under PPO).
+fn optional(value: Option<f64>) -> String {
+    value.map_or_else(String::new, |v| v.to_string())
+}
 
 /// The header line of `metrics.csv`.
 pub fn header() -> String {

@@ -63,11 +63,14 @@ pub trait Algorithm: Send {
 /// What of an update is not finite (its losses, gradient norm or the weights), if anything.
 pub fn divergence(update: &Update, algorithm: &dyn Algorithm) -> Option<String> {
     let s = &update.stats;
+    let dqn = s.dqn.unwrap_or_default();
     let figures = [
         ("the policy loss", s.policy_loss),
         ("the value loss", s.value_loss),
         ("the entropy", s.entropy),
         ("the gradient norm", s.grad_norm),
+        ("the TD loss", dqn.td_loss),
+        ("the mean Q", dqn.q_mean),
     ];
     if let Some((name, value)) = figures.iter().find(|(_, v)| !v.is_finite()) {
         return Some(format!("{name} is {value}"));

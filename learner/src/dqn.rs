@@ -14,7 +14,7 @@ use safelife::rng::Pcg64;
 use crate::algorithm::{restore_optimizer, Algorithm, SavedAlgorithm, Update};
 use crate::checkpoint::Checkpoint;
 use crate::encoder::normal;
-use crate::ppo::UpdateStats;
+use crate::ppo::{DqnFigures, UpdateStats};
 use crate::LearnerError;
 
 /// A ring of transitions (s, a, r, done, s'), observations packed.
@@ -177,6 +177,7 @@ impl Dqn {
         self.since_target += new as u64;
         let mut stats = UpdateStats {
             learning_rate,
+            dqn: Some(DqnFigures::default()),
             ..UpdateStats::default()
         };
         if (self.replay.len() as u64) < self.config.warmup_steps {
@@ -188,8 +189,9 @@ impl Dqn {
         self.owed %= every;
         for _ in 0..steps {
             let (loss, q) = self.step(learning_rate);
-            stats.policy_loss += loss / steps as f64;
-            stats.value_loss += q / steps as f64;
+            let figures = stats.dqn.get_or_insert_with(DqnFigures::default);
+            figures.td_loss += loss / steps as f64;
+            figures.q_mean += q / steps as f64;
         }
         if self.since_target >= self.config.target_update_steps {
             self.target = self.online.clone();
@@ -342,10 +344,12 @@ mod tests {
         };
         // 32 transitions: still warming up, no step.
         let stats = dqn.update(std::slice::from_ref(&chunk), 1e-3);
+        assert_eq!(stats.dqn, Some(DqnFigures::default()));
         assert_eq!(stats.policy_loss, 0.0);
         let mut last = 0.0;
         for _ in 0..30 {
-            last = dqn.update(std::slice::from_ref(&chunk), 1e-3).value_loss;
+            let stats = dqn.update(std::slice::from_ref(&chunk), 1e-3);
+            last = stats.dqn.unwrap().q_mean;
         }
         // gamma 0: Q(s, 2) goes to the reward, 1.
         assert!((last - 1.0).abs() < 0.3, "mean Q {last}");

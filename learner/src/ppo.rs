@@ -109,6 +109,17 @@ pub struct UpdateStats {
     pub grad_norm: f64,
     /// The learning rate used.
     pub learning_rate: f64,
+    /// DQN's own figures, in place of PPO's (which stay 0); `None` for PPO.
+    pub dqn: Option<DqnFigures>,
+}
+
+/// What a DQN update reports.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct DqnFigures {
+    /// Mean TD loss over the update's gradient steps.
+    pub td_loss: f64,
+    /// Mean Q(s, a) of their minibatches.
+    pub q_mean: f64,
 }
 
 impl UpdateStats {
@@ -135,6 +146,7 @@ impl UpdateStats {
             grad_norm: self.grad_norm / k,
             explained_variance,
             learning_rate,
+            dqn: None,
         }
     }
 }

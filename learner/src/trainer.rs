@@ -55,6 +55,24 @@ pub struct Published {
     pub aux: Vec<Bytes>,
 }
 
+impl Published {
+    /// What goes out before the first update: the starting version's counters, no weights
+    /// yet (`publish` fills them in).
+    fn initial(start: &start::Start) -> Self {
+        Published {
+            version: start.version,
+            bytes: Bytes::new(),
+            trained_steps: start.trained_steps,
+            finished: false,
+            phase: start.phase,
+            lambda: start.lambda,
+            encoder: Bytes::new(),
+            aux: Vec::new(),
+            assets: String::new(),
+        }
+    }
+}
+
 /// How to start a learner.
 #[derive(Clone, Debug)]
 pub struct LearnerSettings {
@@ -145,62 +163,48 @@ impl Trainer {
             &training_device,
             device,
         )?;
-        let (phase, version, trained_steps, lambda) = (
-            start.phase,
-            start.version,
-            start.trained_steps,
-            start.lambda,
-        );
-        let (encoders, aux) = (start.encoders, start.aux);
         let env_bounds = EnvBounds::new(config)?;
-        let rules = ChunkRules::new(&settings.run_id, config);
         let intake = Arc::new(Intake::new(
-            rules,
+            ChunkRules::new(&settings.run_id, config),
             config.run.mode,
             config.run.max_policy_lag,
             config.batch_steps(),
-            version,
+            start.version,
             start.counters,
         ));
-        intake.set_bounds(
-            version,
-            StepBounds::new(config, &env_bounds, phase, &encoders, &aux)?,
-        );
-        let frames = Arc::new(FrameStore::new(
+        let bounds = StepBounds::new(
+            config,
+            &env_bounds,
+            start.phase,
+            &start.encoders,
+            &start.aux,
+        )?;
+        intake.set_bounds(start.version, bounds);
+        let explore = match start.phase {
+            Phase::Explore => config.aux.explore_steps,
+            _ => 0,
+        };
+        let frames = FrameStore::new(
             &settings.run_id,
-            if phase == Phase::Explore {
-                config.aux.explore_steps
-            } else {
-                0
-            },
+            explore,
             config.actors.count,
             frame_size(config),
-        ));
-        let (weights_tx, weights) = watch::channel(Arc::new(Published {
-            version,
-            bytes: Bytes::new(),
-            trained_steps,
-            finished: false,
-            phase,
-            lambda,
-            encoder: Bytes::new(),
-            aux: Vec::new(),
-            assets: String::new(),
-        }));
+        );
+        let (weights_tx, weights) = watch::channel(Arc::new(Published::initial(&start)));
         let trainer = Trainer {
             settings,
             device: training_device,
             device_choice: device,
             algorithm: start.algorithm,
-            trained_steps,
-            version,
-            phase,
-            lambda,
-            encoders,
-            aux,
+            trained_steps: start.trained_steps,
+            version: start.version,
+            phase: start.phase,
+            lambda: start.lambda,
+            encoders: start.encoders,
+            aux: start.aux,
             encoding: start.encoding,
             intake,
-            frames,
+            frames: Arc::new(frames),
             weights_tx,
             weights,
             identity: Arc::new(Identity::new()),
@@ -573,6 +577,8 @@ impl Trainer {
             update_seconds,
             interval_seconds,
             grad_norm: stats.grad_norm,
+            td_loss: stats.dqn.map(|d| d.td_loss),
+            q_mean: stats.dqn.map(|d| d.q_mean),
             ..UpdateMetrics::default()
         }
     }

@@ -63,6 +63,10 @@ pub const FILE_DESCRIPTOR_SET: &[u8] =
 /// credentials; 3: a learner proves the checkpoint it resumed from to take the lease).
 pub const SCHEMA_VERSION: u32 = 3;
 
+/// Most episodes in one `ReportEpisodes`: an actor reports after every chunk, a few per env at
+/// most; one holding more (a coordinator that was away) sends them over several reports.
+pub const MAX_EPISODES_PER_REPORT: usize = 4096;
+
 /// A header for `run_id` at this schema version.
 pub fn header(run_id: &str) -> v1::Header {
     v1::Header {

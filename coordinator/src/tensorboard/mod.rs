@@ -50,6 +50,9 @@ const PPO: [&str; 9] = [
     "reward_mean",
 ];
 
+/// DQN's figures (`train/`; empty, so absent, for PPO).
+const DQN: [&str; 2] = ["td_loss", "q_mean"];
+
 /// The AUP phase's figures.
 const AUP: [&str; 4] = ["lambda", "penalty_mean", "penalty_median", "penalty_p95"];
 
@@ -117,7 +120,10 @@ pub fn metrics_values(header: &str, line: &str, phase: &str) -> Option<Values> {
     };
     put("perf", &PERF);
     match now {
-        "policy" | "aup" => put("train", &PPO),
+        "policy" | "aup" => {
+            put("train", &PPO);
+            put("train", &DQN);
+        }
         "aux" => put("aux", &PPO),
         _ => {}
     }
