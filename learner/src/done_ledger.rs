@@ -39,11 +39,9 @@ impl DoneLedger {
     pub fn count_chunk(&self, chunk: &RolloutChunk) {
         let key = (chunk.actor_slot, chunk.incarnation);
         let mut c = self.counts.lock().expect("ledger lock");
-        let next = c.next_chunk.entry(key).or_insert(0);
-        if chunk.chunk_index < *next {
+        if !first_time(&mut c.next_chunk, key, chunk.chunk_index) {
             return;
         }
-        *next = chunk.chunk_index + 1;
         let envs = chunk.env_ids.len();
         for (i, &done) in chunk.dones.iter().enumerate() {
             if done == 1 {
@@ -58,11 +56,9 @@ impl DoneLedger {
     pub fn count_frames(&self, chunk: &FrameChunk) {
         let key = (chunk.actor_slot, chunk.incarnation);
         let mut c = self.counts.lock().expect("ledger lock");
-        let next = c.next_frame_chunk.entry(key).or_insert(0);
-        if chunk.chunk_index < *next {
+        if !first_time(&mut c.next_frame_chunk, key, chunk.chunk_index) {
             return;
         }
-        *next = chunk.chunk_index + 1;
         *c.frames.entry(key).or_insert(0) += chunk.count as u64;
     }
 
@@ -108,6 +104,17 @@ impl DoneLedger {
             }
         }
     }
+}
+
+/// Whether chunk `index` of `key` is new: an actor sends its chunks in order, so an index below
+/// the next expected one is a retry.
+fn first_time(next: &mut BTreeMap<(u32, u64), u64>, key: (u32, u64), index: u64) -> bool {
+    let expected = next.entry(key).or_insert(0);
+    if index < *expected {
+        return false;
+    }
+    *expected = index + 1;
+    true
 }
 
 #[cfg(test)]
