@@ -50,11 +50,13 @@ impl EpisodeCredit {
     }
 
     /// Adds a learner's credits; those of an incarnation that no longer holds its slot
-    /// (`current[slot]`) are dropped, as that incarnation's episodes are refused anyway.
+    /// (`current[slot]`) are dropped, as that incarnation's episodes are refused anyway. A
+    /// slot a restarted coordinator has not heard from yet (0) keeps them.
     pub fn add(&mut self, credits: &[StepCredit], current: &[u64]) {
         for c in credits {
-            if current.get(c.actor_slot as usize) != Some(&c.incarnation) {
-                continue;
+            match current.get(c.actor_slot as usize) {
+                Some(&now) if now == 0 || now == c.incarnation => {}
+                _ => continue,
             }
             if c.dones > 0 {
                 *self
@@ -169,6 +171,12 @@ mod tests {
             ledger.spend(1, 2, &explore(10)),
             Spent::Held,
             "slot 1 is incarnation 3 now"
+        );
+        // A restarted coordinator that has not heard from slot 0 yet keeps its credits.
+        ledger.add(&[credit(0, 7, 2, 1, 0)], &[0, 3]);
+        assert_eq!(
+            ledger.spend(0, 7, &episode(2, RunPhase::Policy, 9)),
+            Spent::Confirmed
         );
         ledger.add(&[credit(1, 3, 5, 1, 0)], &[1, 3]);
         ledger.slot_taken(1, 4);

@@ -2,12 +2,12 @@
 //! update, gives the weights actors act with, and saves and restores what it owns. PPO and DQN
 //! implement it in their own files.
 
-use aup_proto::v1::RolloutChunk;
 use burn::optim::ModuleOptimizer;
 use safelife::rng::Pcg64;
 
 use crate::checkpoint::{Checkpoint, LearnerState};
 use crate::ppo::UpdateStats;
+use crate::validate::ValidChunk;
 use crate::LearnerError;
 
 /// What one update did.
@@ -36,7 +36,7 @@ pub struct SavedAlgorithm {
 /// A learning algorithm on the learner's device.
 pub trait Algorithm: Send {
     /// One update on `chunks`, a full batch accepted at learner `version`.
-    fn update(&mut self, chunks: &[RolloutChunk], version: u64, learning_rate: f64) -> Update;
+    fn update(&mut self, chunks: &[ValidChunk], version: u64, learning_rate: f64) -> Update;
 
     /// The step size its schedule gives the update after `trained_steps` of a run of
     /// `total_steps` (before any rollback's factor).

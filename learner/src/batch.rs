@@ -1,7 +1,7 @@
 //! A training batch: the validated chunks of one update, unpacked env-major for PPO, or their
 //! sizes and policy lags alone for an algorithm that keeps the chunks packed (DQN).
 
-use aup_proto::v1::RolloutChunk;
+use crate::validate::ValidChunk;
 use safelife::observation::ObservationSpec;
 
 /// One PPO batch, env-major: sample `env * num_steps + t` is step `t` of env `env`.
@@ -44,7 +44,7 @@ impl Batch {
 }
 
 /// A batch's sizes and lags alone, for a learner that uses the chunks as they are (DQN).
-pub fn append_lags(batch: &mut Batch, chunks: &[RolloutChunk], learner_version: u64) {
+pub fn append_lags(batch: &mut Batch, chunks: &[ValidChunk], learner_version: u64) {
     for chunk in chunks {
         batch.num_steps = chunk.num_steps as usize;
         batch.num_envs += chunk.num_envs as usize;
@@ -58,7 +58,7 @@ pub fn append_lags(batch: &mut Batch, chunks: &[RolloutChunk], learner_version: 
 /// Appends validated chunks (time-major) to an env-major batch, unpacking observations.
 pub fn append_chunks(
     batch: &mut Batch,
-    chunks: &[RolloutChunk],
+    chunks: &[ValidChunk],
     learner_version: u64,
     spec: &ObservationSpec,
 ) {

@@ -2,9 +2,9 @@
 //! frozen encoder's latent varies over the exploration frames. They tell a collapsed aux agent,
 //! a latent without spread or a penalty that is only noise from a working run.
 
+use crate::validate::ValidChunk;
 use aup_nets::cbvae_cpu::CpuEncoder;
 use aup_nets::NetsError;
-use aup_proto::v1::RolloutChunk;
 
 /// Reward and penalty figures of one batch.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -20,7 +20,7 @@ pub struct BatchDiagnostics {
 }
 
 /// The figures of the chunks of one update.
-pub fn batch(chunks: &[RolloutChunk]) -> BatchDiagnostics {
+pub fn batch(chunks: &[ValidChunk]) -> BatchDiagnostics {
     let steps: usize = chunks.iter().map(|c| c.rewards.len()).sum();
     let reward_sum: f64 = chunks
         .iter()
@@ -103,12 +103,12 @@ pub fn latent_spread(encoder: &mut CpuEncoder, frames: &[u8]) -> Result<LatentSp
 mod tests {
     use super::*;
 
-    fn chunk(rewards: Vec<f32>, penalties: Vec<f32>) -> RolloutChunk {
-        RolloutChunk {
+    fn chunk(rewards: Vec<f32>, penalties: Vec<f32>) -> ValidChunk {
+        ValidChunk::assume(aup_proto::v1::RolloutChunk {
             rewards,
             penalties,
-            ..RolloutChunk::default()
-        }
+            ..Default::default()
+        })
     }
 
     #[test]

@@ -6,6 +6,8 @@
 use aup_nets::{Centring, DqnNet, DqnNoise};
 use aup_proto::config::{DqnConfig, DuelingMean};
 use aup_proto::v1::RolloutChunk;
+
+use crate::validate::ValidChunk;
 use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
 use burn::tensor::{Device, Int, Tensor, TensorData};
 use safelife::observation::{Layout, ObservationBuilder, ObservationSpec};
@@ -168,7 +170,7 @@ impl Dqn {
     /// Stores the chunks' transitions and takes the gradient steps they pay for, each with
     /// step size `learning_rate`; the figures are averaged over those steps (all zero while
     /// warming up).
-    pub fn update(&mut self, chunks: &[RolloutChunk], learning_rate: f64) -> UpdateStats {
+    pub fn update(&mut self, chunks: &[ValidChunk], learning_rate: f64) -> UpdateStats {
         let mut new = 0;
         for chunk in chunks {
             new += self.replay.push_chunk(chunk);
@@ -264,7 +266,7 @@ impl Algorithm for Dqn {
         self.config.learning_rate
     }
 
-    fn update(&mut self, chunks: &[RolloutChunk], version: u64, learning_rate: f64) -> Update {
+    fn update(&mut self, chunks: &[ValidChunk], version: u64, learning_rate: f64) -> Update {
         // DQN keeps the chunks packed in its replay memory; only their sizes and lags count.
         let mut batch = crate::batch::Batch::default();
         crate::batch::append_lags(&mut batch, chunks, version);
@@ -342,6 +344,7 @@ mod tests {
             dones: vec![0u8; n].into(),
             ..RolloutChunk::default()
         };
+        let chunk = ValidChunk::assume(chunk);
         // 32 transitions: still warming up, no step.
         let stats = dqn.update(std::slice::from_ref(&chunk), 1e-3);
         assert_eq!(stats.dqn, Some(DqnFigures::default()));

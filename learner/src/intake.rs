@@ -9,7 +9,7 @@ use aup_proto::{Rejection, SyncMode};
 
 use crate::bounds::StepBounds;
 use crate::done_ledger::DoneLedger;
-use crate::validate::ChunkRules;
+use crate::validate::{ChunkRules, ValidChunk};
 
 /// Counts of what came in (cumulative over the run, checkpointed).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -39,7 +39,7 @@ pub enum Admission {
 
 struct Pending {
     version: u64,
-    chunks: Vec<RolloutChunk>,
+    chunks: Vec<ValidChunk>,
     slots_delivered: Vec<bool>,
     steps: u64,
     counters: IntakeCounters,
@@ -116,10 +116,13 @@ impl Intake {
     pub fn submit(&self, chunk: RolloutChunk) -> Result<(Admission, u64), Rejection> {
         let mut p = self.pending.lock().expect("intake lock");
         let version = p.version;
-        if let Err(rejection) = self.rules.check(&chunk) {
-            p.counters.rejected_chunks += 1;
-            return Err(rejection);
-        }
+        let chunk = match self.rules.validate(chunk) {
+            Ok(chunk) => chunk,
+            Err(rejection) => {
+                p.counters.rejected_chunks += 1;
+                return Err(rejection);
+            }
+        };
         // Held to the bounds of the phase its version belongs to, whether it is current or
         // not: out of them it is refused, never taken into a batch in its slot's place.
         let bounds = p
@@ -193,7 +196,7 @@ impl Intake {
 
     /// Waits up to `timeout` for a full batch and takes it, in slot order (sync mode's order is
     /// fixed, so a seed gives one result).
-    pub fn take_batch(&self, timeout: Duration) -> Option<(Vec<RolloutChunk>, u64)> {
+    pub fn take_batch(&self, timeout: Duration) -> Option<(Vec<ValidChunk>, u64)> {
         let p = self.pending.lock().expect("intake lock");
         let (mut p, _) = self
             .ready

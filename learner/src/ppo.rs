@@ -2,9 +2,9 @@
 //! debug figures. Defaults follow SafeLife's `training/ppo.py` and the paper; each deviation is
 //! a named field of [`PpoConfig`], so this file can be read next to SafeLife's and CleanRL's.
 
+use crate::validate::ValidChunk;
 use aup_nets::PolicyNet;
 use aup_proto::config::{GaeKind, PpoConfig, ValueTarget};
-use aup_proto::v1::RolloutChunk;
 use burn::module::{Module, ModuleVisitor, Param};
 use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
 use burn::tensor::activation::log_softmax;
@@ -446,7 +446,7 @@ impl Algorithm for Ppo {
         scheduled_learning_rate(&self.config, trained_steps, total_steps)
     }
 
-    fn update(&mut self, chunks: &[RolloutChunk], version: u64, learning_rate: f64) -> Update {
+    fn update(&mut self, chunks: &[ValidChunk], version: u64, learning_rate: f64) -> Update {
         let mut batch = Batch::default();
         crate::batch::append_chunks(&mut batch, chunks, version, &self.spec);
         let stats = Ppo::update(self, &batch, learning_rate);

@@ -10,6 +10,33 @@ use safelife::observation::ObservationSpec;
 /// `crate::bounds`).
 pub const MAX_ABS_LOG_PROB: f32 = 1e6;
 
+/// A chunk that passed [`ChunkRules::validate`]: its arrays have the lengths its shape names
+/// and its values are finite and in range, so what reads it (the batch, the algorithms) may
+/// rely on that. Only validation makes one.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ValidChunk(RolloutChunk);
+
+impl std::ops::Deref for ValidChunk {
+    type Target = RolloutChunk;
+
+    fn deref(&self) -> &RolloutChunk {
+        &self.0
+    }
+}
+
+impl ValidChunk {
+    /// The chunk itself.
+    pub fn into_inner(self) -> RolloutChunk {
+        self.0
+    }
+
+    /// A chunk a test builds by hand, taken as valid.
+    #[cfg(test)]
+    pub(crate) fn assume(chunk: RolloutChunk) -> Self {
+        ValidChunk(chunk)
+    }
+}
+
 /// What the learner expects of every chunk, from the run config.
 #[derive(Clone, Debug)]
 pub struct ChunkRules {
@@ -39,6 +66,12 @@ impl ChunkRules {
             spec: config.env.observation.spec(),
             max_ahead: config.learner.checkpoint_every + config.run.max_policy_lag + 1,
         }
+    }
+
+    /// Checks a chunk's form and vouches for it: the only way to a [`ValidChunk`].
+    pub fn validate(&self, chunk: RolloutChunk) -> Result<ValidChunk, Rejection> {
+        self.check(&chunk)?;
+        Ok(ValidChunk(chunk))
     }
 
     /// Checks a chunk's form (its version is the intake's business).
@@ -288,6 +321,7 @@ mod tests {
         }
         chunk.rewards = rewards;
         let mut batch = crate::batch::Batch::default();
+        let chunk = rules.validate(chunk).unwrap();
         crate::batch::append_chunks(&mut batch, &[chunk], 0, &rules.spec);
         assert_eq!((batch.num_envs, batch.num_steps), (8, 20));
         // Env 1, step 2 was element 2 * 8 + 1 of the time-major chunk.

@@ -60,8 +60,10 @@ pub const FILE_DESCRIPTOR_SET: &[u8] =
     include_bytes!(concat!(env!("OUT_DIR"), "/aup_descriptor.bin"));
 
 /// The version of these messages; a role rejects messages written with another (2: roles carry
-/// credentials; 3: a learner proves the checkpoint it resumed from to take the lease).
-pub const SCHEMA_VERSION: u32 = 3;
+/// credentials; 3: a learner proves the checkpoint it resumed from to take the lease; 4: the
+/// learner reports the steps it received and the coordinator holds episodes without them, so
+/// an older actor would drop held episodes and an older learner would have every one held).
+pub const SCHEMA_VERSION: u32 = 4;
 
 /// Most episodes in one `ReportEpisodes`: an actor reports after every chunk, a few per env at
 /// most; one holding more (a coordinator that was away) sends them over several reports.

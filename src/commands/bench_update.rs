@@ -10,6 +10,7 @@ use aup_actor::Rollout;
 use aup_learner::batch::{append_chunks, Batch};
 use aup_learner::ppo::Ppo;
 use aup_learner::ppo_fused::{FusedPpo, ValueHead};
+use aup_learner::validate::ChunkRules;
 use aup_nets::{weights, DeviceChoice, PolicyNet, NUM_ACTIONS};
 use aup_proto::v1::Weights;
 use aup_proto::RunConfig;
@@ -94,6 +95,12 @@ fn batch(config: &RunConfig, policy: &[u8], density: Option<f64>) -> Result<Batc
         }
         chunks.extend(chunk);
     }
+    let rules = ChunkRules::new("bench", config);
+    let chunks = chunks
+        .into_iter()
+        .map(|c| rules.validate(c))
+        .collect::<Result<Vec<_>, _>>()
+        .context("a rollout's chunk fails the learner's checks")?;
     let mut batch = Batch::default();
     append_chunks(&mut batch, &chunks, 1, &spec);
     if let Some(d) = density {

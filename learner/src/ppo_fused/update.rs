@@ -3,11 +3,11 @@
 //! forward and backward passes of [`FusedPolicy`] (each minibatch cut in two halves, one per
 //! core) instead of burn's autodiff. Its checkpoints are burn's (network burnpack, optimiser record), so a run moves between the two.
 
+use crate::validate::ValidChunk;
 use aup_nets::policy_cpu::{Cells, FusedParams, FusedPolicy};
 use aup_nets::policy_params::PolicyParams;
 use aup_nets::{weights, PolicyNet};
 use aup_proto::config::PpoConfig;
-use aup_proto::v1::RolloutChunk;
 use burn::tensor::Device;
 use safelife::observation::ObservationSpec;
 use safelife::rng::Pcg64;
@@ -282,7 +282,7 @@ impl Algorithm for FusedPpo {
         crate::ppo::scheduled_learning_rate(&self.config, trained_steps, total_steps)
     }
 
-    fn update(&mut self, chunks: &[RolloutChunk], version: u64, learning_rate: f64) -> Update {
+    fn update(&mut self, chunks: &[ValidChunk], version: u64, learning_rate: f64) -> Update {
         let mut batch = Batch::default();
         crate::batch::append_chunks(&mut batch, chunks, version, &self.spec);
         let stats = FusedPpo::update(self, &batch, learning_rate)
