@@ -63,6 +63,14 @@ impl Out {
         self.family(name, kind, help);
         self.sample(name, &[], value);
     }
+
+    /// A counter family with one sample per `kind` label.
+    fn by_kind(&mut self, name: &str, help: &str, counts: &[(&str, u64)]) {
+        self.family(name, "counter", help);
+        for &(kind, n) in counts {
+            self.sample(name, &[("kind", kind.into())], n as f64);
+        }
+    }
 }
 
 /// A label value with `\`, `"` and newlines escaped.
@@ -209,33 +217,23 @@ pub fn render(status: &RunStatus, extra: &Extra) -> String {
         let slot = [("slot", a.slot.to_string())];
         out.sample("aup_actor_episodes_total", &slot, a.episodes as f64);
     }
-    out.family(
+    out.by_kind(
         "aup_rejected_total",
-        "counter",
         "What the run refused or dropped, by kind: chunks the learner found invalid, episodes the coordinator refused, episodes reported twice.",
+        &[
+            ("invalid_chunk", status.rejected_chunks),
+            ("refused_episode", extra.refused_episodes),
+            ("duplicate_episode", status.duplicate_episodes),
+        ],
     );
-    for (kind, n) in [
-        ("invalid_chunk", status.rejected_chunks),
-        ("refused_episode", extra.refused_episodes),
-        ("duplicate_episode", status.duplicate_episodes),
-    ] {
-        out.sample("aup_rejected_total", &[("kind", kind.into())], n as f64);
-    }
-    out.family(
+    out.by_kind(
         "aup_uncredited_episodes_total",
-        "counter",
         "Episodes reported before a learner reported their steps, by what became of them: held back (sent again by the actor), or logged on the slot's allowance after a restart.",
+        &[
+            ("held", extra.held_episodes),
+            ("allowed", extra.allowed_episodes),
+        ],
     );
-    for (kind, n) in [
-        ("held", extra.held_episodes),
-        ("allowed", extra.allowed_episodes),
-    ] {
-        out.sample(
-            "aup_uncredited_episodes_total",
-            &[("kind", kind.into())],
-            n as f64,
-        );
-    }
     out.one(
         "aup_stale_steps_total",
         "counter",

@@ -621,14 +621,12 @@ impl Trainer {
             step_credits: self.intake.ledger().take(),
         };
         let credits = report.step_credits.clone();
-        let answer = report_update(link.coordinator, link.runtime, report).inspect_err(|_| {
-            self.intake.ledger().restore(credits.clone());
-        })?;
-        if answer.is_none() {
+        let answer = report_update(link.coordinator, link.runtime, report);
+        if !matches!(answer, Ok(Some(_))) {
             // Not delivered: the next report carries these credits too.
             self.intake.ledger().restore(credits);
         }
-        Ok(answer.unwrap_or_else(|| {
+        Ok(answer?.unwrap_or_else(|| {
             let schedule = self.settings.config.schedule();
             let (phase, aux_index) = schedule
                 .phase_at(self.trained_steps, self.encoders.len() as u32)
