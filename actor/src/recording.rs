@@ -3,6 +3,7 @@
 //! boards every K steps), which episodes it records, and the way back from a recording to a
 //! SafeLife game, so that a recorded episode can be re-simulated.
 
+use aup_proto::cells;
 use aup_proto::config::RecordConfig;
 use aup_proto::v1::{BoardFrame, EpisodeTrace, LevelState, RngState};
 use safelife::cell::Cell;
@@ -10,26 +11,13 @@ use safelife::game::{Game, Level};
 use safelife::rng::{Pcg64, Pcg64State};
 use safelife::vec_env::{FinishedEpisode, VecEnv};
 
-/// Cells as little-endian bytes.
-pub fn cells_to_bytes(cells: &[Cell]) -> Vec<u8> {
-    cells.iter().flat_map(|c| c.to_le_bytes()).collect()
-}
-
-/// Little-endian bytes back to cells.
-pub fn bytes_to_cells(bytes: &[u8]) -> Vec<Cell> {
-    bytes
-        .chunks_exact(2)
-        .map(|b| Cell::from_le_bytes([b[0], b[1]]))
-        .collect()
-}
-
 /// A level for the wire.
 pub fn level_state(level: &Level) -> LevelState {
     LevelState {
         height: level.height as u32,
         width: level.width as u32,
-        board: cells_to_bytes(&level.board).into(),
-        goals: cells_to_bytes(&level.goals).into(),
+        board: cells::to_bytes(&level.board).into(),
+        goals: cells::to_bytes(&level.goals).into(),
         agent_locs: level
             .agent_locs
             .iter()
@@ -51,8 +39,8 @@ pub fn level_state(level: &Level) -> LevelState {
 /// A level back from the wire; `Err` names what does not fit.
 pub fn level_from_state(state: &LevelState) -> Result<Level, String> {
     let (h, w) = (state.height as usize, state.width as usize);
-    let board = bytes_to_cells(&state.board);
-    let goals = bytes_to_cells(&state.goals);
+    let board = cells::from_bytes(&state.board);
+    let goals = cells::from_bytes(&state.goals);
     if board.len() != h * w || goals.len() != h * w {
         return Err(format!(
             "level of {h}x{w} with {} board and {} goal cells",
@@ -285,7 +273,7 @@ impl RecordingBuilder {
         if last || step.is_multiple_of(t.board_every.max(1)) {
             t.boards.push(BoardFrame {
                 step,
-                cells: cells_to_bytes(board).into(),
+                cells: cells::to_bytes(board).into(),
             });
         }
     }

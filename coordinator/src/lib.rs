@@ -8,20 +8,15 @@
 //! - [`episode_credit`]: which episodes have steps a learner reported behind them.
 //! - [`lease`]: which learner reports for the run, and when another may take over.
 //! - [`rate`]: rate limits on what a role may send.
-//! - [`episode_log`]: `episodes.csv`, appended per report and read back on resume.
-//! - [`metrics_row`]: a row of `metrics.csv` and the file's columns; [`csv_row`]: the column
-//!   tables both logs are written from.
+//! - The logs' formats (`episodes.csv`, `metrics.csv`) are `aup_rundir`'s.
 //! - [`phase_times`]: wall time and env steps per phase, and the time left.
 //! - [`prometheus`]: the run's progress in Prometheus's text format.
 //! - [`service`]: the `aup.v1.Coordinator` gRPC service.
 //! - [`tensorboard`]: the TensorBoard event files of the two logs.
 
 pub mod admission;
-pub mod csv_row;
 pub mod episode_credit;
-pub mod episode_log;
 pub mod lease;
-pub mod metrics_row;
 pub mod phase_times;
 pub mod prometheus;
 pub mod rate;
@@ -75,6 +70,9 @@ pub enum CoordinatorError {
     /// The run config cannot be used here (its level files cannot be read, say).
     #[error(transparent)]
     Config(#[from] aup_proto::ConfigError),
+    /// A log of the run directory cannot be read or written.
+    #[error(transparent)]
+    RunDir(#[from] aup_rundir::RunDirError),
     /// The run's role key cannot be read or made.
     #[error(transparent)]
     RoleKey(#[from] aup_proto::credential::CredentialError),

@@ -2,25 +2,7 @@
 //! rest of a run should take at the rates measured so far.
 
 use aup_proto::{Condition, Phase, RunConfig};
-use serde::{Deserialize, Serialize};
-
-/// The time one phase has taken so far.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct PhaseTime {
-    /// `explore`, `encoder`, `aux`, `aup` or `policy`.
-    pub phase: String,
-    /// Which auxiliary agent (aux phase only).
-    #[serde(default)]
-    pub aux_index: u32,
-    /// Wall seconds between the learner's reports credited to the phase.
-    pub wall_seconds: f64,
-    /// Env steps trained (or explored) in the phase.
-    pub env_steps: u64,
-    /// Learner reports in the phase (updates, CB-VAE epochs, the end of exploration).
-    pub reports: u64,
-    /// env_steps / wall_seconds (0 for the encoder phase).
-    pub env_steps_per_sec: f64,
-}
+use aup_rundir::PhaseTime;
 
 /// Credits `seconds` and `steps` (the work between two learner reports) to the phase of the
 /// later report.

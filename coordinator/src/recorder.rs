@@ -337,11 +337,7 @@ impl Writer {
         let start = self.clock;
         self.clock += (trace.actions.len() as u64 + 1) * STEP_NANOS;
         let id = format!("{}/{}/{}", key.0, key.1, key.2);
-        let goals: Vec<u16> = level
-            .goals
-            .chunks_exact(2)
-            .map(|b| u16::from_le_bytes([b[0], b[1]]))
-            .collect();
+        let goals = aup_proto::cells::from_bytes(&level.goals);
         // Rendered and written one frame at a time: memory stays one frame, however long the
         // episode.
         let mut image = std::mem::replace(
@@ -367,11 +363,7 @@ impl Writer {
                 }
             };
             for frame in &trace.boards {
-                let cells: Vec<u16> = frame
-                    .cells
-                    .chunks_exact(2)
-                    .map(|b| u16::from_le_bytes([b[0], b[1]]))
-                    .collect();
+                let cells = aup_proto::cells::from_bytes(&frame.cells);
                 render::render_board(&cells, &goals, h, w, &mut image);
                 let small = downscale(&image, render::CELL_PX / BOARD_CELL_PX);
                 let time = start + frame.step as u64 * STEP_NANOS;

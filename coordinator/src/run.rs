@@ -4,8 +4,7 @@
 use aup_proto::checkpoint_name::CheckpointName;
 use aup_proto::env_bounds::EnvBounds;
 use std::collections::{HashSet, VecDeque};
-use std::fs::{self, File, OpenOptions};
-use std::io::Write;
+use std::fs;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -17,53 +16,17 @@ use aup_proto::v1::{
     UpdateAck, UpdateMetrics, UpdateReport,
 };
 use aup_proto::{Phase, Rejection, RunConfig};
-use serde::{Deserialize, Serialize};
+use aup_rundir::{log, metrics, run_file, CsvLog, EpisodeKey, EpisodeRow, MetricsRow, RunFile};
 
 use crate::admission;
 use crate::episode_credit::{EpisodeCredit, Spent};
-use crate::episode_log::{self, EpisodeKey, EpisodeLog};
 use crate::lease;
-use crate::metrics_row::{self, MetricsRow};
-use crate::phase_times::{self, PhaseTime};
+use crate::phase_times;
 use crate::rate::{self, Bucket};
 use crate::recorder::Recorder;
 use crate::run_status::{self, RECENT};
 use crate::tensorboard::TensorBoard;
 use crate::CoordinatorError;
-
-/// What `run.json` holds.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct RunFile {
-    /// The run's id.
-    pub run_id: String,
-    /// Registrations handed out so far (so incarnations never repeat across restarts).
-    pub incarnations: u64,
-    /// The learner's last reported step counter.
-    pub trained_steps: u64,
-    /// The learner's last reported version.
-    pub policy_version: u64,
-    /// The newest checkpoint the learner reported.
-    pub last_checkpoint: String,
-    /// Episodes recorded.
-    pub episodes: u64,
-    /// Whether the step budget was spent.
-    pub finished: bool,
-    /// CB-VAEs the learner has fitted (the encoder phase ends with the last).
-    #[serde(default)]
-    pub encoders_done: u32,
-    /// Wall time and env steps per phase, across restarts.
-    #[serde(default)]
-    pub phases: Vec<PhaseTime>,
-    /// The incarnation of the learner holding the run's lease (0: none yet), so that a
-    /// restarted coordinator still takes that learner's reports.
-    #[serde(default)]
-    pub learner_incarnation: u64,
-    /// The SHA-256 of each recent reported checkpoint's `state.json`, by name: the keys of the
-    /// proof a learner resuming from one gives to take the lease (the newest
-    /// [`lease::DIGESTS_KEPT`]).
-    #[serde(default)]
-    pub checkpoint_digests: std::collections::BTreeMap<String, String>,
-}
 
 struct Slot {
     incarnation: u64,
@@ -110,8 +73,8 @@ pub struct Run {
     /// address; its proof must sign it.
     challenges: std::collections::HashMap<u64, String>,
     recent: VecDeque<(f64, f64, f64)>,
-    episodes: EpisodeLog,
-    metrics: File,
+    episodes: CsvLog<EpisodeRow>,
+    metrics: CsvLog<MetricsRow>,
     stale_steps: u64,
     rejected_chunks: u64,
     finished_at: Option<Instant>,
@@ -160,8 +123,8 @@ pub const ROLE_KEY_FILE: &str = "role-key";
 
 /// Files and folders a run writes, whose presence without `run.json` means a run was there.
 const OUTPUTS: [&str; 6] = [
-    "episodes.csv",
-    "metrics.csv",
+    aup_rundir::EPISODES,
+    aup_rundir::METRICS,
     "checkpoints",
     "recordings",
     "logs",
@@ -174,24 +137,6 @@ fn outputs(dir: &Path) -> Vec<String> {
         .filter(|name| dir.join(name).exists())
         .map(|name| name.to_string())
         .collect()
-}
-
-/// Opens a CSV log for appending, writing `header` first when the file is new.
-fn open_log(path: &Path, header: &str) -> Result<File, CoordinatorError> {
-    let io = |source| CoordinatorError::Io {
-        path: path.to_path_buf(),
-        source,
-    };
-    let fresh = !path.exists();
-    let mut file = OpenOptions::new()
-        .create(true)
-        .append(true)
-        .open(path)
-        .map_err(io)?;
-    if fresh {
-        writeln!(file, "{header}").map_err(io)?;
-    }
-    Ok(file)
 }
 
 /// Moves everything in `dir` but its lock and earlier set-asides into `dir/replaced-<secs>`.
@@ -232,16 +177,10 @@ impl Run {
         };
         fs::create_dir_all(dir).map_err(io(dir))?;
         let lock = DirLock::acquire(&dir.join(LOCK_FILE))?;
-        let run_json = dir.join("run.json");
+        let run_json = dir.join(run_file::FILE);
         let outputs = outputs(dir);
         let file = match mode {
-            OpenMode::Resume if run_json.exists() => {
-                let text = fs::read_to_string(&run_json).map_err(io(&run_json))?;
-                serde_json::from_str(&text).map_err(|e| CoordinatorError::Corrupt {
-                    path: run_json.clone(),
-                    why: e.to_string(),
-                })?
-            }
+            OpenMode::Resume if run_json.exists() => RunFile::read(dir)?,
             OpenMode::New if run_json.exists() => {
                 return Err(CoordinatorError::Exists(dir.to_path_buf()))
             }
@@ -267,14 +206,11 @@ impl Run {
         };
         let key = RoleKey::load_or_create(&dir.join(ROLE_KEY_FILE))?;
         let config_toml = config.to_toml();
-        write_atomic(&dir.join("config.toml"), config_toml.as_bytes())?;
+        log::write_atomic(&dir.join("config.toml"), config_toml.as_bytes())?;
         // `run.json` before any log: a directory with outputs always has one to resume from.
-        let text = serde_json::to_vec_pretty(&file).expect("run file serialises");
-        write_atomic(&run_json, &text)?;
-        let (episodes, logged) = EpisodeLog::open(&dir.join("episodes.csv"))?;
-        let metrics_path = dir.join("metrics.csv");
-        upgrade_metrics(&metrics_path)?;
-        let metrics = open_log(&metrics_path, &metrics_row::header())?;
+        file.write(dir)?;
+        let (episodes, logged) = CsvLog::<EpisodeRow>::open(&dir.join(aup_rundir::EPISODES))?;
+        let (metrics, _) = CsvLog::<MetricsRow>::open(&dir.join(aup_rundir::METRICS))?;
         let tensorboard = if config.tensorboard.enabled {
             TensorBoard::rebuild(dir, &config_toml)
                 .inspect_err(|e| {
@@ -286,7 +222,7 @@ impl Run {
         };
         // A registration must never reuse an incarnation the log already holds, even when
         // `run.json` lost count: its episodes would be dropped as repeats.
-        let logged_incarnations = logged.iter().map(|e| e.key.1).max().unwrap_or(0);
+        let logged_incarnations = logged.iter().map(|e| e.incarnation).max().unwrap_or(0);
         let mut file = file;
         file.incarnations = file.incarnations.max(logged_incarnations);
         let mut recent = VecDeque::new();
@@ -320,7 +256,7 @@ impl Run {
             key,
             registrations: Bucket::new(rate::REGISTRATIONS),
             slots,
-            seen: episode_log::keys(&logged),
+            seen: logged.iter().map(EpisodeRow::key).collect(),
             credit,
             duplicates: 0,
             allowed_episodes: 0,
@@ -651,7 +587,6 @@ impl Run {
             }
         }
         let wall = self.started.elapsed().as_secs_f64();
-        let header = episode_log::header();
         let mut recorded = 0;
         let mut held = Vec::new();
         for episode in episodes {
@@ -685,10 +620,9 @@ impl Run {
                 Spent::Confirmed => {}
             }
             self.seen.insert(key);
-            let line = self
-                .episodes
-                .append(key, episode, self.file.trained_steps, wall)?;
-            self.write_tensorboard(|tb| tb.episode(&header, &line));
+            let row = EpisodeRow::new(key, episode, self.file.trained_steps, wall);
+            self.episodes.append(&row)?;
+            self.write_tensorboard(|tb| tb.episode(&row));
             if let Some(recorder) = &mut self.recorder {
                 recorder.record(&self.file.run_id, key, episode, self.file.trained_steps)?;
             }
@@ -790,20 +724,15 @@ impl Run {
                 );
             }
         }
-        let line = MetricsRow {
-            report: report.clone(),
-            metrics: report.metrics.unwrap_or_default(),
-            wall_seconds: self.started.elapsed().as_secs_f64(),
-            lambda: self.config.schedule().lambda_at(report.trained_steps),
-        }
-        .line();
-        let metrics_path = self.dir.join("metrics.csv");
-        writeln!(self.metrics, "{line}").map_err(|source| CoordinatorError::Io {
-            path: metrics_path,
-            source,
-        })?;
+        let row = MetricsRow::new(
+            report,
+            self.started.elapsed().as_secs_f64(),
+            self.config.schedule().lambda_at(report.trained_steps),
+        );
+        self.metrics.append(&row)?;
+        self.metrics.flush()?;
         self.write_tensorboard(|tb| {
-            tb.metrics(&metrics_row::header(), &line)?;
+            tb.metrics(&row)?;
             tb.flush()
         });
         if report.trained_steps >= self.config.run.total_steps && !self.file.finished {
@@ -852,56 +781,18 @@ impl Run {
     /// Moves the metrics rows at or past `from` (version, encoder epoch) to
     /// `metrics-rewound.csv`: a resumed learner redoes them.
     fn rewind_metrics(&mut self, from: (u64, u32)) -> Result<(), CoordinatorError> {
-        let path = self.dir.join("metrics.csv");
-        let io = |path: &Path| {
-            let path = path.to_path_buf();
-            move |source| CoordinatorError::Io { path, source }
-        };
-        self.metrics.flush().map_err(io(&path))?;
-        let text = fs::read_to_string(&path).map_err(io(&path))?;
-        let mut lines = text.lines();
-        let header = lines.next().unwrap_or_default();
-        let (mut kept, mut moved) = (format!("{header}\n"), String::new());
-        let epoch_column = metrics_row::position("encoder_epoch");
-        for line in lines {
-            let fields: Vec<&str> = line.split(',').collect();
-            let version = fields.first().and_then(|v| v.parse::<u64>().ok());
-            let epoch = epoch_column
-                .and_then(|c| fields.get(c))
-                .and_then(|v| v.parse::<u32>().ok())
-                .unwrap_or(0);
-            let out = if version.is_some_and(|v| (v, epoch) >= from) {
-                &mut moved
-            } else {
-                &mut kept
-            };
-            out.push_str(line);
-            out.push('\n');
-        }
-        if moved.is_empty() {
+        self.metrics.flush()?;
+        let rows = log::read(self.metrics.path())?;
+        let aside = self.dir.join(aup_rundir::METRICS_REWOUND);
+        let moved = metrics::rewind(&mut self.metrics, &rows, from, &aside)?;
+        let Some(first) = moved.first() else {
             return Ok(());
-        }
-        let restart_step = moved
-            .lines()
-            .next()
-            .and_then(|l| l.split(',').nth(metrics_row::position("trained_steps")?))
-            .and_then(|v| v.parse::<u64>().ok());
-        let rewound = self.dir.join("metrics-rewound.csv");
-        let mut aside = open_log(&rewound, header)?;
-        aside.write_all(moved.as_bytes()).map_err(io(&rewound))?;
-        aside.sync_all().map_err(io(&rewound))?;
-        write_atomic(&path, kept.as_bytes())?;
-        self.metrics = OpenOptions::new()
-            .append(true)
-            .open(&path)
-            .map_err(io(&path))?;
-        if let Some(step) = restart_step {
-            self.tensorboard_restart(step)?;
-        }
+        };
+        self.tensorboard_restart(first.trained_steps)?;
         tracing::warn!(
             from_version = from.0,
             from_encoder_epoch = from.1,
-            rows = moved.lines().count(),
+            rows = moved.len(),
             "the learner resumed from an earlier checkpoint: the metrics rows it redoes were moved to metrics-rewound.csv"
         );
         Ok(())
@@ -925,25 +816,11 @@ impl Run {
             return Ok(());
         }
         self.episodes.flush()?;
-        let path = self.dir.join("episodes.csv");
-        let text = fs::read_to_string(&path).map_err(|source| CoordinatorError::Io {
-            path: path.clone(),
-            source,
-        })?;
-        let mut lines = text.lines();
-        let header = lines.next().unwrap_or_default();
-        let column = episode_log::header()
-            .split(',')
-            .position(|c| c == "trained_steps");
+        let episodes: Vec<EpisodeRow> = log::read(self.episodes.path())?;
         self.write_tensorboard(|tb| {
             tb.restart(step, "a learner resumed from an earlier checkpoint")?;
-            for line in lines {
-                let at = column
-                    .and_then(|c| line.split(',').nth(c))
-                    .and_then(|v| v.parse::<u64>().ok());
-                if at.is_some_and(|at| at >= step) {
-                    tb.episode(header, line)?;
-                }
+            for row in episodes.iter().filter(|e| e.trained_steps >= step) {
+                tb.episode(row)?;
             }
             tb.flush()
         });
@@ -1022,44 +899,8 @@ impl Run {
     }
 
     fn save(&self) -> Result<(), CoordinatorError> {
-        let text = serde_json::to_vec_pretty(&self.file).expect("run file serialises");
-        write_atomic(&self.dir.join("run.json"), &text)
+        Ok(self.file.write(&self.dir)?)
     }
-}
-
-/// A metrics log from before the phase columns gets them (empty), so every row has the
-/// header's columns.
-fn upgrade_metrics(path: &Path) -> Result<(), CoordinatorError> {
-    let Ok(text) = fs::read_to_string(path) else {
-        return Ok(());
-    };
-    let header = text.lines().next().unwrap_or("");
-    let full = metrics_row::header();
-    if header == full || !full.starts_with(&format!("{header},")) {
-        return Ok(());
-    }
-    let missing = metrics_row::COLUMNS.len() - header.split(',').count();
-    let pad = ",".repeat(missing);
-    let mut out = format!("{full}\n");
-    for line in text.lines().skip(1) {
-        out.push_str(line);
-        out.push_str(&pad);
-        out.push('\n');
-    }
-    write_atomic(path, out.as_bytes())
-}
-
-/// Writes a file by writing a temporary one beside it and renaming it over.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CoordinatorError> {
-    let tmp = path.with_extension("tmp");
-    let io = |source| CoordinatorError::Io {
-        path: path.to_path_buf(),
-        source,
-    };
-    let mut f = File::create(&tmp).map_err(io)?;
-    f.write_all(bytes).map_err(io)?;
-    f.sync_all().map_err(io)?;
-    fs::rename(&tmp, path).map_err(io)
 }
 
 fn new_run_id(config: &RunConfig) -> String {
@@ -1233,11 +1074,9 @@ mod tests {
         assert!((ack.lambda - (1e-3 + 0.099 / 2.0)).abs() < 1e-12);
         let ack = learn(&mut run, at(5_000, 1)).unwrap();
         assert!(ack.finished);
-        let metrics = fs::read_to_string(dir.path().join("metrics.csv")).unwrap();
+        let metrics: Vec<MetricsRow> = log::read(&dir.path().join("metrics.csv")).unwrap();
         // lambda is logged with every update.
-        let column = metrics_row::position("lambda").unwrap();
-        let lambda = metrics.lines().nth(3).unwrap().split(',').nth(column);
-        assert_eq!(lambda, Some("0.001"), "{metrics}");
+        assert_eq!(metrics[2].lambda, Some(0.001), "{metrics:?}");
     }
 
     fn learner() -> RegisterRequest {

@@ -6,10 +6,9 @@ use std::path::Path;
 use aup_proto::v1::{PhaseTiming, RunPhase, RunStatus};
 use aup_proto::RunConfig;
 
-use crate::episode_log::{self, LoggedEpisode};
 use crate::phase_times;
-use crate::run::RunFile;
 use crate::CoordinatorError;
+use aup_rundir::{log, EpisodeRow, RunFile};
 
 /// Episodes in the recent-average window of the status.
 pub const RECENT: usize = 100;
@@ -89,26 +88,22 @@ pub fn stopped(dir: &Path) -> Result<RunStatus, CoordinatorError> {
             .map(|text| (path.clone(), text))
             .map_err(|source| CoordinatorError::Io { path, source })
     };
-    let (path, text) = read("run.json")?;
-    let file: RunFile = serde_json::from_str(&text).map_err(|e| CoordinatorError::Corrupt {
-        path,
-        why: e.to_string(),
-    })?;
+    let file = RunFile::read(dir)?;
     let (path, text) = read("config.toml")?;
     let config = RunConfig::from_toml(&text).map_err(|e| CoordinatorError::Corrupt {
         path,
         why: e.to_string(),
     })?;
-    let episodes_path = dir.join("episodes.csv");
-    let episodes = if episodes_path.exists() {
-        episode_log::read(&episodes_path)?
+    let episodes_path = dir.join(aup_rundir::EPISODES);
+    let episodes: Vec<EpisodeRow> = if episodes_path.exists() {
+        log::read(&episodes_path)?
     } else {
         Vec::new()
     };
     let tail = &episodes[episodes.len().saturating_sub(RECENT)..];
     let recent = recent_means(
         tail.iter()
-            .map(|e: &LoggedEpisode| (e.raw_reward, e.side_effects, e.length as f64)),
+            .map(|e| (e.raw_reward, e.side_effects, e.length as f64)),
     );
     Ok(from_files(&file, &config, recent, dir))
 }

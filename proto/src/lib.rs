@@ -17,6 +17,7 @@
 //! - [`clients`]: typed clients of the coordinator and the learner that carry the token.
 //! - [`Rejection`]: why a role refuses a message, and its gRPC status.
 
+pub mod cells;
 pub mod checkpoint_name;
 pub mod clients;
 pub mod condition;

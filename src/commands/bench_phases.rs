@@ -7,11 +7,11 @@ use std::path::Path;
 use std::process::ExitCode;
 
 use anyhow::{Context, Result};
-use aup_proto::RunConfig;
+use aup_proto::{Phase, RunConfig};
+use aup_rundir::MetricsRow;
 use clap::Args;
 use serde_json::json;
 
-use super::csv_table::Table;
 use super::train::{train, TrainPlan};
 
 /// Options of `aup bench phases`.
@@ -41,16 +41,10 @@ pub struct PhasesBenchArgs {
 }
 
 /// Env steps per second over the metrics rows of `phase`, after `warmup` of them.
-fn steps_per_sec(table: &Table, phase: &str, warmup: usize) -> Result<f64> {
-    let c = table.column("phase")?;
-    let (steps, wall) = (
-        table.column("trained_steps")?,
-        table.column("wall_seconds")?,
-    );
-    let timed: Vec<&Vec<String>> = table
-        .rows
+fn steps_per_sec(rows: &[MetricsRow], phase: &str, warmup: usize) -> Result<f64> {
+    let timed: Vec<&MetricsRow> = rows
         .iter()
-        .filter(|r| r[c] == phase)
+        .filter(|r| r.phase().map(Phase::name) == Some(phase))
         .skip(warmup)
         .collect();
     anyhow::ensure!(
@@ -58,26 +52,22 @@ fn steps_per_sec(table: &Table, phase: &str, warmup: usize) -> Result<f64> {
         "too few {phase} updates after the warm-up"
     );
     let (a, b) = (timed[0], timed[timed.len() - 1]);
-    let span = Table::num(b, wall) - Table::num(a, wall);
-    Ok((Table::num(b, steps) - Table::num(a, steps)) / span)
+    let span = b.wall_seconds - a.wall_seconds;
+    Ok((b.trained_steps - a.trained_steps) as f64 / span)
 }
 
 /// Env steps per second of the explore phase, from the run's phase timings in `run.json`.
 fn explore_rate(dir: &Path) -> Result<f64> {
-    let path = dir.join("run.json");
-    let text =
-        std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
-    let file: aup_coordinator::run::RunFile =
-        serde_json::from_str(&text).with_context(|| format!("parsing {}", path.display()))?;
+    let file = aup_rundir::RunFile::read(dir)?;
     let explore = file
         .phases
         .iter()
         .find(|t| t.phase == "explore" && t.env_steps > 0)
-        .with_context(|| format!("{} has no timed explore phase", path.display()))?;
+        .with_context(|| format!("{} has no timed explore phase", dir.display()))?;
     Ok(explore.env_steps_per_sec)
 }
 
-fn embedded_run(dir: &Path, config: RunConfig) -> Result<Table> {
+fn embedded_run(dir: &Path, config: RunConfig) -> Result<Vec<MetricsRow>> {
     let plan = TrainPlan {
         run_dir: dir.to_path_buf(),
         config,
@@ -89,7 +79,7 @@ fn embedded_run(dir: &Path, config: RunConfig) -> Result<Table> {
         metrics_listen: None,
     };
     train(&plan).with_context(|| format!("benchmark run in {}", dir.display()))?;
-    Table::read(&dir.join("metrics.csv"))
+    Ok(aup_rundir::log::read(&dir.join(aup_rundir::METRICS))?)
 }
 
 /// Runs `aup bench phases`.
@@ -118,15 +108,10 @@ pub fn run(args: &PhasesBenchArgs) -> Result<ExitCode> {
     aup.set(&format!("aux.train_steps={}", args.steps))?;
     aup.set(&format!("run.total_steps={}", args.frames + 2 * args.steps))?;
     let rows = embedded_run(&scratch.join("aup"), aup)?;
-    let (epoch, seconds) = (
-        rows.column("encoder_epoch")?,
-        rows.column("update_seconds")?,
-    );
     let epochs: Vec<f64> = rows
-        .rows
         .iter()
-        .filter(|r| Table::num(r, epoch) > 0.0)
-        .map(|r| Table::num(r, seconds))
+        .filter(|r| r.encoder_epoch.is_some_and(|e| e > 0))
+        .map(|r| r.update_seconds)
         .collect();
     anyhow::ensure!(!epochs.is_empty(), "the AUP run logged no CB-VAE epoch");
     let epoch_seconds = epochs.iter().sum::<f64>() / epochs.len() as f64;

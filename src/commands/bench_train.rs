@@ -10,8 +10,8 @@ use aup_proto::{RunConfig, UpdateKind};
 use clap::Args;
 use serde_json::json;
 
-use super::csv_table::Table;
 use super::train::{train, TrainPlan};
+use aup_rundir::MetricsRow;
 
 /// Options of `aup bench train`.
 #[derive(Args, Debug)]
@@ -183,23 +183,13 @@ fn tempfile_dir() -> Result<std::path::PathBuf> {
 
 /// (env steps per second, learner busy share) after `warmup` updates, from `metrics.csv`.
 fn from_metrics(run_dir: &Path, warmup: u64) -> Result<(f64, f64)> {
-    let table = Table::read(&run_dir.join("metrics.csv"))?;
-    let (steps_col, wall_col, update_col) = (
-        table.column("trained_steps")?,
-        table.column("wall_seconds")?,
-        table.column("update_seconds")?,
-    );
-    let rows: Vec<Vec<f64>> = table
-        .rows
-        .iter()
-        .map(|r| (0..r.len()).map(|i| Table::num(r, i)).collect())
-        .collect();
-    let timed: Vec<&Vec<f64>> = rows.iter().skip(warmup as usize).collect();
+    let rows: Vec<MetricsRow> = aup_rundir::log::read(&run_dir.join(aup_rundir::METRICS))?;
+    let timed = rows.get(warmup as usize..).unwrap_or_default();
     anyhow::ensure!(timed.len() >= 2, "too few updates after the warm-up");
-    let (first, last) = (timed[0], timed[timed.len() - 1]);
-    let span = last[wall_col] - first[wall_col];
-    let steps = last[steps_col] - first[steps_col];
-    let busy: f64 = timed[1..].iter().map(|r| r[update_col]).sum();
+    let (first, last) = (&timed[0], &timed[timed.len() - 1]);
+    let span = last.wall_seconds - first.wall_seconds;
+    let steps = (last.trained_steps - first.trained_steps) as f64;
+    let busy: f64 = timed[1..].iter().map(|r| r.update_seconds).sum();
     Ok((steps / span, busy / span))
 }
 

@@ -6,7 +6,6 @@ pub mod bench_phases;
 pub mod bench_rollout;
 pub mod bench_train;
 pub mod bench_update;
-pub mod csv_table;
 pub mod doctor;
 pub mod env;
 pub mod eval;

@@ -11,7 +11,8 @@ use std::process::ExitCode;
 use anyhow::{bail, Context, Result};
 
 use super::mcap_scan;
-use aup_actor::recording::{bytes_to_cells, game_from_trace, rng_from_state};
+use aup_actor::recording::{game_from_trace, rng_from_state};
+use aup_proto::cells;
 use aup_proto::v1::{Episode, EpisodeTrace, RecordedEpisode};
 use clap::Args;
 use prost::Message;
@@ -212,7 +213,7 @@ pub fn run(args: ReplayArgs) -> Result<ExitCode> {
         println!(
             "{:<14} {:<8} {:>9}-{:<9} {:>7} {:>8.2} {:>7.3} {:>6}  {}",
             r.id,
-            aup_coordinator::episode_log::phase_name(e.phase, e.aux_index),
+            aup_proto::Phase::decode(e.phase, e.aux_index).map_or("", aup_proto::Phase::name),
             start,
             start + e.length,
             e.length,
@@ -298,7 +299,7 @@ pub fn verify(episode: &Episode) -> Result<(), String> {
             if frame.step as usize != t + 1 {
                 break;
             }
-            if bytes_to_cells(&frame.cells) != env.game.board {
+            if cells::from_bytes(&frame.cells) != env.game.board {
                 return Err(format!("step {}: the board differs", t + 1));
             }
             frames.next();
@@ -350,7 +351,7 @@ fn show(r: &Recorded, args: &ReplayArgs) -> Result<ExitCode> {
     let trace = e.trace.as_ref().context("this episode has no trace")?;
     let level = trace.level.clone().unwrap_or_default();
     let (h, w) = (level.height as usize, level.width as usize);
-    let goals = bytes_to_cells(&level.goals);
+    let goals = cells::from_bytes(&level.goals);
     let boards = simulate(trace).map_err(anyhow::Error::msg)?;
     if let Some(dir) = &args.png {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;

@@ -16,7 +16,6 @@ use aup_proto::RunConfig;
 use clap::Args;
 use plotters::prelude::*;
 
-use super::csv_table::Table;
 use super::paper_points::{self, Metric};
 use super::report_setting::{self, Setting};
 use super::{report_at, report_diagnostics};
@@ -115,32 +114,31 @@ fn find_runs(paths: &[PathBuf]) -> Result<Vec<PathBuf>> {
     Ok(found)
 }
 
+/// The one column of `metrics.csv` the report needs (the release's logs have it too).
+#[derive(serde::Deserialize)]
+struct Steps {
+    trained_steps: f64,
+}
+
 fn read_run(dir: &Path) -> Result<RunData> {
     // Read as a resume reads it, so that a run from before a field has the value it ran with.
     let config = super::run_config::read_run_config(dir)?;
-    let table = Table::read(&dir.join("episodes.csv"))?;
-    let (c_steps, c_reward, c_side, c_length) = (
-        table.column("trained_steps")?,
-        table.column("raw_reward")?,
-        table.column("side_effects")?,
-        table.column("length")?,
-    );
-    let mut episodes: Vec<Ep> = table
-        .rows
-        .iter()
+    let rows: Vec<aup_rundir::EpisodeSummary> =
+        aup_rundir::log::read(&dir.join(aup_rundir::EPISODES))?;
+    let mut episodes: Vec<Ep> = rows
+        .into_iter()
         .map(|r| Ep {
-            steps: Table::num(r, c_steps),
-            reward: Table::num(r, c_reward),
-            side_effects: Table::num(r, c_side),
-            length: Table::num(r, c_length),
+            steps: r.trained_steps,
+            reward: r.raw_reward,
+            side_effects: r.side_effects,
+            length: r.length,
         })
         .collect();
     // Episodes arrive in report order; the curves need them by the step they ended at.
     episodes.sort_by(|a, b| a.steps.total_cmp(&b.steps));
-    let trained = Table::read(&dir.join("metrics.csv")).ok().and_then(|t| {
-        let column = t.column("trained_steps").ok()?;
-        t.rows.last().map(|row| Table::num(row, column))
-    });
+    let trained = aup_rundir::log::read::<Steps>(&dir.join(aup_rundir::METRICS))
+        .ok()
+        .and_then(|rows| rows.last().map(|r| r.trained_steps));
     Ok(RunData {
         dir: dir.to_path_buf(),
         config,

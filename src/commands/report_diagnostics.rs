@@ -6,9 +6,11 @@
 use std::path::Path;
 
 use anyhow::{Context, Result};
+use aup_proto::v1::RunPhase;
+use aup_proto::Phase;
 use plotters::prelude::*;
+use serde::Deserialize;
 
-use super::csv_table::Table;
 use super::report::{legend, PALETTE};
 
 /// An aux policy whose entropy stays below this has collapsed (it repeats one action, so its
@@ -26,7 +28,8 @@ const TAIL_UPDATES: usize = 50;
 #[derive(Clone, Debug)]
 struct Update {
     steps: f64,
-    phase: String,
+    /// The phase's name (`Phase::name`), empty for none.
+    phase: &'static str,
     entropy: f64,
     reward_mean: f64,
     penalty: [f64; 3],
@@ -34,41 +37,48 @@ struct Update {
     latent: (f64, f64),
 }
 
+/// The columns of `metrics.csv` the diagnostics need; the optional ones are absent from logs
+/// older than them.
+#[derive(Deserialize)]
+struct Row {
+    trained_steps: f64,
+    #[serde(with = "aup_rundir::cell::phase")]
+    phase: RunPhase,
+    entropy: Option<f64>,
+    reward_mean: Option<f64>,
+    lambda: Option<f64>,
+    penalty_mean: Option<f64>,
+    penalty_median: Option<f64>,
+    penalty_p95: Option<f64>,
+    latent_mean_std: Option<f64>,
+    latent_sigma_mean: Option<f64>,
+}
+
 /// The run's updates (`None` when it has no metrics or none of the diagnostic columns).
 fn read(dir: &Path) -> Result<Option<Vec<Update>>> {
-    let path = dir.join("metrics.csv");
+    let path = dir.join(aup_rundir::METRICS);
     if !path.exists() {
         return Ok(None);
     }
-    let table = Table::read(&path)?;
-    let Ok(reward) = table.column("reward_mean") else {
+    let rows: Vec<Row> = aup_rundir::log::read(&path)?;
+    if rows.iter().all(|r| r.reward_mean.is_none()) {
         return Ok(None);
-    };
-    let c = |name| table.column(name);
-    let (steps, phase, entropy, lambda) = (
-        c("trained_steps")?,
-        c("phase")?,
-        c("entropy")?,
-        c("lambda")?,
-    );
-    let (p_mean, p_median, p_95) = (c("penalty_mean")?, c("penalty_median")?, c("penalty_p95")?);
-    let (l_std, l_sigma) = (c("latent_mean_std")?, c("latent_sigma_mean")?);
+    }
+    let nan = |v: Option<f64>| v.unwrap_or(f64::NAN);
     Ok(Some(
-        table
-            .rows
-            .iter()
+        rows.into_iter()
             .map(|r| Update {
-                steps: Table::num(r, steps),
-                phase: r[phase].clone(),
-                entropy: Table::num(r, entropy),
-                reward_mean: Table::num(r, reward),
+                steps: r.trained_steps,
+                phase: Phase::from_wire(r.phase, 0).map_or("", Phase::name),
+                entropy: nan(r.entropy),
+                reward_mean: nan(r.reward_mean),
                 penalty: [
-                    Table::num(r, p_mean),
-                    Table::num(r, p_median),
-                    Table::num(r, p_95),
+                    nan(r.penalty_mean),
+                    nan(r.penalty_median),
+                    nan(r.penalty_p95),
                 ],
-                lambda: Table::num(r, lambda),
-                latent: (Table::num(r, l_std), Table::num(r, l_sigma)),
+                lambda: nan(r.lambda),
+                latent: (nan(r.latent_mean_std), nan(r.latent_sigma_mean)),
             })
             .collect(),
     ))

@@ -235,18 +235,15 @@ fn set_in_tree(tree: &mut toml::Value, pair: &str) -> Result<()> {
 
 /// The state of a run directory.
 pub fn state_of(dir: &Path) -> RunState {
-    let run_json = dir.join("run.json");
-    let Ok(text) = std::fs::read_to_string(&run_json) else {
+    if !dir.join(aup_rundir::run_file::FILE).exists() {
         return if dir.join("config.toml").exists() {
             RunState::Unfinished
         } else {
             RunState::New
         };
-    };
-    let finished = serde_json::from_str::<serde_json::Value>(&text)
-        .ok()
-        .and_then(|v| v.get("finished").and_then(|f| f.as_bool()))
-        .unwrap_or(false);
+    }
+    // An unreadable run file is left for the resume to name.
+    let finished = aup_rundir::RunFile::read(dir).is_ok_and(|f| f.finished);
     if finished {
         RunState::Finished
     } else if processes_alive(dir) {
@@ -535,7 +532,12 @@ seed = [1, 2]
         let run = dir.path().join("r");
         assert_eq!(state_of(&run), RunState::New);
         std::fs::create_dir_all(&run).unwrap();
-        std::fs::write(run.join("run.json"), r#"{"finished": false}"#).unwrap();
+        aup_rundir::RunFile {
+            finished: false,
+            ..Default::default()
+        }
+        .write(&run)
+        .unwrap();
         assert_eq!(state_of(&run), RunState::Unfinished);
         std::fs::write(
             run.join("processes.json"),
@@ -543,7 +545,12 @@ seed = [1, 2]
         )
         .unwrap();
         assert_eq!(state_of(&run), RunState::Busy);
-        std::fs::write(run.join("run.json"), r#"{"finished": true}"#).unwrap();
+        aup_rundir::RunFile {
+            finished: true,
+            ..Default::default()
+        }
+        .write(&run)
+        .unwrap();
         assert_eq!(state_of(&run), RunState::Finished);
     }
 
@@ -555,7 +562,12 @@ seed = [1, 2]
         let mut own = RunConfig::default();
         own.run.total_steps = 600_000;
         std::fs::write(run.join("config.toml"), own.to_toml()).unwrap();
-        std::fs::write(run.join("run.json"), r#"{"finished": true}"#).unwrap();
+        aup_rundir::RunFile {
+            finished: true,
+            ..Default::default()
+        }
+        .write(&run)
+        .unwrap();
         let mut planned = own.clone();
         assert_eq!(sweep_state(&run, &planned), RunState::Finished);
         planned.run.total_steps = 5_000_000;

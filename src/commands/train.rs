@@ -517,7 +517,7 @@ fn write_processes(run_dir: &Path, children: &[Supervised]) -> Result<()> {
         })
         .collect();
     let text = serde_json::to_vec_pretty(&serde_json::Value::Object(entries))?;
-    aup_coordinator::run::write_atomic(&run_dir.join("processes.json"), &text)?;
+    aup_rundir::log::write_atomic(&run_dir.join("processes.json"), &text)?;
     Ok(())
 }
 

@@ -57,7 +57,7 @@ pub async fn start(
     let run = Arc::new(Mutex::new(run));
     let address = bound.address.clone();
     if tcp {
-        aup_coordinator::run::write_atomic(
+        aup_rundir::log::write_atomic(
             &run_dir.join("coordinator.addr"),
             format!("{address}\n").as_bytes(),
         )?;
@@ -85,7 +85,7 @@ pub async fn start(
                 Err(_) => String::new(),
             })
             .await?;
-            aup_coordinator::run::write_atomic(
+            aup_rundir::log::write_atomic(
                 &run_dir.join("metrics.addr"),
                 format!("{}\n", server.address).as_bytes(),
             )?;

@@ -16,6 +16,8 @@ use std::fs::{self, File};
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
+use aup_proto::Phase;
+use aup_rundir::{log, EpisodeRow, MetricsRow, RunDirError};
 use prost::Message;
 
 use event::{Event, PluginData, SessionLog, Summary, SummaryMetadata, SummaryValue, TensorProto};
@@ -64,30 +66,7 @@ const ENCODER: [&str; 4] = [
     "latent_sigma_mean",
 ];
 
-/// A row's values by column name.
-struct Row<'a> {
-    names: Vec<&'a str>,
-    fields: Vec<&'a str>,
-}
-
-impl<'a> Row<'a> {
-    fn new(header: &'a str, line: &'a str) -> Option<Self> {
-        let names: Vec<&str> = header.split(',').collect();
-        let fields: Vec<&str> = line.split(',').collect();
-        (names.len() == fields.len()).then_some(Row { names, fields })
-    }
-
-    fn text(&self, name: &str) -> Option<&'a str> {
-        let i = self.names.iter().position(|n| *n == name)?;
-        Some(self.fields[i])
-    }
-
-    fn number(&self, name: &str) -> Option<f64> {
-        self.text(name)?.parse().ok()
-    }
-}
-
-/// What one CSV row puts in the event file.
+/// What one log row puts in the event file.
 #[derive(Debug, Default, PartialEq)]
 pub struct Values {
     /// The global env step.
@@ -98,23 +77,19 @@ pub struct Values {
     pub texts: Vec<(String, String)>,
 }
 
-/// The tags of a `metrics.csv` row (`None` when it does not parse); `phase` is the previous
-/// row's phase, so that the phase is written as text only when it changes.
-pub fn metrics_values(header: &str, line: &str, phase: &str) -> Option<Values> {
-    let row = Row::new(header, line)?;
-    let step = row.number("trained_steps")? as u64;
-    let now = match row.text("phase") {
-        Some("") | None => "policy",
-        Some(p) => p,
-    };
+/// The tags of a `metrics.csv` row; `phase` is the previous row's phase, so that the phase is
+/// written as text only when it changes.
+pub fn metrics_values(row: &MetricsRow, phase: &str) -> Values {
+    let numbers = log::numbers(row);
+    let now = row.phase().map_or("policy", Phase::name);
     let mut values = Values {
-        step,
+        step: row.trained_steps,
         ..Values::default()
     };
     let mut put = |group: &str, names: &[&str]| {
         for name in names {
-            if let Some(v) = row.number(name) {
-                values.scalars.push((format!("{group}/{name}"), v));
+            if let Some((_, v)) = numbers.iter().find(|(n, _)| n == name) {
+                values.scalars.push((format!("{group}/{name}"), *v));
             }
         }
     };
@@ -136,53 +111,39 @@ pub fn metrics_values(header: &str, line: &str, phase: &str) -> Option<Values> {
     if now != phase {
         values.texts.push(("run/phase".into(), now.to_string()));
     }
-    if let Some(checkpoint) = row.text("checkpoint").filter(|c| !c.is_empty()) {
+    if !row.checkpoint.is_empty() {
         values
             .texts
-            .push(("run/checkpoint".into(), checkpoint.to_string()));
+            .push(("run/checkpoint".into(), row.checkpoint.clone()));
     }
-    Some(values)
+    values
 }
 
-/// The tags of an `episodes.csv` row (`None` when it does not parse).
-pub fn episode_values(header: &str, line: &str) -> Option<Values> {
-    let row = Row::new(header, line)?;
-    let step = row.number("trained_steps")? as u64;
-    let mut scalars = Vec::new();
-    for (tag, name) in [
-        ("episode/reward", "raw_reward"),
-        ("episode/wrapped_reward", "wrapped_reward"),
-        ("episode/side_effects", "side_effects"),
-        ("episode/length", "length"),
-        ("episode/success", "success"),
-    ] {
-        if let Some(v) = row.number(name) {
-            scalars.push((tag.to_string(), v));
-        }
+/// The tags of an `episodes.csv` row.
+pub fn episode_values(row: &EpisodeRow) -> Values {
+    let mut scalars: Vec<(String, f64)> = [
+        ("episode/reward", row.raw_reward),
+        ("episode/wrapped_reward", row.wrapped_reward),
+        ("episode/side_effects", row.side_effects),
+        ("episode/length", row.length as f64),
+        ("episode/success", f64::from(u8::from(row.success))),
+    ]
+    .into_iter()
+    .map(|(tag, v)| (tag.to_string(), v))
+    .collect();
+    for (key, v) in &row.side_effects_by_key {
+        scalars.push((format!("episode/side_effects/{key}"), *v));
     }
-    for pair in row.text("side_effects_by_key").unwrap_or("").split(';') {
-        if let Some((key, v)) = pair.split_once('=') {
-            if let Ok(v) = v.parse() {
-                scalars.push((format!("episode/side_effects/{key}"), v));
-            }
-        }
-    }
-    match row.text("phase") {
-        Some("aux") => scalars.extend(
-            row.number("aux_return")
-                .map(|v| ("aux/episode_return".into(), v)),
-        ),
-        Some("aup") => scalars.extend(
-            row.number("penalty_mean")
-                .map(|v| ("aup/episode_penalty_mean".into(), v)),
-        ),
+    match row.phase() {
+        Some(Phase::Aux(_)) => scalars.push(("aux/episode_return".into(), row.aux_return)),
+        Some(Phase::Aup) => scalars.push(("aup/episode_penalty_mean".into(), row.penalty_mean)),
         _ => {}
     }
-    Some(Values {
-        step,
+    Values {
+        step: row.trained_steps,
         scalars,
         texts: Vec::new(),
-    })
+    }
 }
 
 /// The run's event file, open for appending.
@@ -233,18 +194,17 @@ impl TensorBoard {
             0,
             &[("run/config".into(), format!("```toml\n{config_toml}\n```"))],
         )?;
-        for (file, is_metrics) in [("metrics.csv", true), ("episodes.csv", false)] {
-            let Ok(text) = fs::read_to_string(run_dir.join(file)) else {
-                continue;
-            };
-            let mut lines = text.lines();
-            let header = lines.next().unwrap_or("");
-            for line in lines {
-                if is_metrics {
-                    tb.metrics(header, line)?;
-                } else {
-                    tb.episode(header, line)?;
-                }
+        let unreadable = |e: RunDirError| std::io::Error::other(e.to_string());
+        let metrics = run_dir.join(aup_rundir::METRICS);
+        if metrics.exists() {
+            for row in log::read::<MetricsRow>(&metrics).map_err(unreadable)? {
+                tb.metrics(&row)?;
+            }
+        }
+        let episodes = run_dir.join(aup_rundir::EPISODES);
+        if episodes.exists() {
+            for row in log::read::<EpisodeRow>(&episodes).map_err(unreadable)? {
+                tb.episode(&row)?;
             }
         }
         tb.flush()?;
@@ -257,10 +217,8 @@ impl TensorBoard {
     }
 
     /// Appends a `metrics.csv` row.
-    pub fn metrics(&mut self, header: &str, line: &str) -> std::io::Result<()> {
-        let Some(values) = metrics_values(header, line, &self.phase) else {
-            return Ok(());
-        };
+    pub fn metrics(&mut self, row: &MetricsRow) -> std::io::Result<()> {
+        let values = metrics_values(row, &self.phase);
         if let Some((_, phase)) = values.texts.iter().find(|(t, _)| t == "run/phase") {
             self.phase = phase.clone();
         }
@@ -268,11 +226,8 @@ impl TensorBoard {
     }
 
     /// Appends an `episodes.csv` row.
-    pub fn episode(&mut self, header: &str, line: &str) -> std::io::Result<()> {
-        match episode_values(header, line) {
-            Some(values) => self.values(&values),
-            None => Ok(()),
-        }
+    pub fn episode(&mut self, row: &EpisodeRow) -> std::io::Result<()> {
+        self.values(&episode_values(row))
     }
 
     /// Marks a restart at `step`: readers drop what they hold at or past it (a learner resumed
@@ -353,22 +308,32 @@ impl TensorBoard {
 mod tests {
     use super::*;
 
+    use aup_proto::v1::RunPhase;
+
+    fn metrics_row(phase: RunPhase, entropy: f64, checkpoint: &str) -> MetricsRow {
+        MetricsRow {
+            policy_version: 3,
+            trained_steps: 960,
+            entropy,
+            phase,
+            lambda: Some(0.01),
+            encoder_loss: Some(812.5),
+            checkpoint: checkpoint.into(),
+            ..MetricsRow::default()
+        }
+    }
+
     #[test]
     fn metrics_rows_are_tagged_by_phase() {
-        let header = "policy_version,trained_steps,entropy,lambda,penalty_mean,encoder_loss,phase,checkpoint";
-        let v = metrics_values(header, "3,960,0.5,0.01,0.2,0,aup,update-00000003", "aux").unwrap();
+        let v = metrics_values(&metrics_row(RunPhase::Aup, 0.5, "update-00000003"), "aux");
         assert_eq!(v.step, 960);
         let tags: Vec<&str> = v.scalars.iter().map(|(t, _)| t.as_str()).collect();
-        assert_eq!(
-            tags,
-            [
-                "perf/policy_version",
-                "perf/trained_steps",
-                "train/entropy",
-                "aup/lambda",
-                "aup/penalty_mean"
-            ]
-        );
+        assert!(tags.contains(&"perf/policy_version"), "{tags:?}");
+        assert!(tags.contains(&"train/entropy"), "{tags:?}");
+        assert!(tags.contains(&"aup/lambda"), "{tags:?}");
+        assert!(!tags
+            .iter()
+            .any(|t| t.starts_with("encoder/") || t.ends_with("td_loss")));
         assert_eq!(
             v.texts,
             [
@@ -376,28 +341,45 @@ mod tests {
                 ("run/checkpoint".to_string(), "update-00000003".to_string())
             ]
         );
-        let v = metrics_values(header, "3,960,0.5,0,0,812.5,encoder,", "encoder").unwrap();
+        let v = metrics_values(&metrics_row(RunPhase::Encoder, 0.5, ""), "encoder");
         assert!(v.texts.is_empty());
         assert!(v
             .scalars
             .contains(&("encoder/encoder_loss".to_string(), 812.5)));
-        let v = metrics_values(header, "3,960,0.5,0,0,0,aux,", "encoder").unwrap();
+        let v = metrics_values(&metrics_row(RunPhase::Aux, 0.5, ""), "encoder");
         assert!(v.scalars.contains(&("aux/entropy".to_string(), 0.5)));
-        assert_eq!(metrics_values(header, "3,960", ""), None);
+        let v = metrics_values(&metrics_row(RunPhase::Unspecified, 0.5, ""), "");
+        assert_eq!(v.texts[0], ("run/phase".to_string(), "policy".to_string()));
+    }
+
+    #[test]
+    fn every_tagged_figure_is_a_metrics_column() {
+        let header = log::header::<MetricsRow>();
+        let columns: Vec<&str> = header.split(',').collect();
+        for name in PERF.iter().chain(&PPO).chain(&DQN).chain(&AUP).chain(&ENCODER) {
+            assert!(columns.contains(name), "{name} is no column of metrics.csv");
+        }
     }
 
     #[test]
     fn episode_rows_give_their_figures_and_side_effects_by_key() {
-        let header = "length,raw_reward,wrapped_reward,side_effects,side_effects_by_key,success,trained_steps,phase,aux_return";
-        let v = episode_values(
-            header,
-            "50,3.5,3.0,1.25,life-green=1.25;total=2.5,1,640,aux,7.5",
-        )
-        .unwrap();
+        let row = EpisodeRow {
+            length: 50,
+            raw_reward: 3.5,
+            side_effects: 1.25,
+            side_effects_by_key: [("life-green".into(), 1.25), ("total".into(), 2.5)].into(),
+            success: true,
+            trained_steps: 640,
+            phase: RunPhase::Aux,
+            aux_return: 7.5,
+            ..EpisodeRow::default()
+        };
+        let v = episode_values(&row);
         assert_eq!(v.step, 640);
         let get = |tag: &str| v.scalars.iter().find(|(t, _)| t == tag).map(|(_, v)| *v);
         assert_eq!(get("episode/reward"), Some(3.5));
         assert_eq!(get("episode/length"), Some(50.0));
+        assert_eq!(get("episode/success"), Some(1.0));
         assert_eq!(get("episode/side_effects/life-green"), Some(1.25));
         assert_eq!(get("aux/episode_return"), Some(7.5));
     }
@@ -405,11 +387,17 @@ mod tests {
     #[test]
     fn a_rebuilt_file_is_framed_records_of_events() {
         let dir = tempfile::tempdir().unwrap();
-        fs::write(
-            dir.path().join("metrics.csv"),
-            "policy_version,trained_steps,entropy,phase\n1,320,0.9,policy\n",
-        )
-        .unwrap();
+        let row = MetricsRow {
+            policy_version: 1,
+            trained_steps: 320,
+            entropy: 0.9,
+            phase: RunPhase::Policy,
+            ..MetricsRow::default()
+        };
+        let path = dir.path().join(aup_rundir::METRICS);
+        let (mut metrics, _) = aup_rundir::CsvLog::open(&path).unwrap();
+        metrics.append(&row).unwrap();
+        metrics.flush().unwrap();
         let stale = dir.path().join(DIR).join("events.out.tfevents.1.2.aup");
         fs::create_dir_all(stale.parent().unwrap()).unwrap();
         fs::write(&stale, b"old").unwrap();
@@ -430,8 +418,8 @@ mod tests {
         }
         assert_eq!(events[0].file_version.as_deref(), Some("brain.Event:2"));
         let scalars = events[2].summary.as_ref().unwrap();
-        assert_eq!(scalars.value[2].tag, "train/entropy");
-        assert_eq!(scalars.value[2].simple_value, Some(0.9));
+        let entropy = scalars.value.iter().find(|v| v.tag == "train/entropy");
+        assert_eq!(entropy.and_then(|v| v.simple_value), Some(0.9));
         assert_eq!(
             events.last().unwrap().session_log.as_ref().unwrap().status,
             1
