@@ -42,7 +42,7 @@ struct Update {
 #[derive(Deserialize)]
 struct Row {
     trained_steps: f64,
-    #[serde(with = "aup_rundir::cell::phase")]
+    #[serde(default, with = "aup_rundir::cell::phase")]
     phase: RunPhase,
     entropy: Option<f64>,
     reward_mean: Option<f64>,
@@ -342,6 +342,15 @@ mod tests {
         std::fs::write(
             old.path().join("metrics.csv"),
             "trained_steps,phase\n1,aux\n",
+        )
+        .unwrap();
+        assert!(diagnose(old.path(), "x", &old.path().join("d.png"))
+            .unwrap()
+            .is_none());
+        // A log from before the phase column.
+        std::fs::write(
+            old.path().join("metrics.csv"),
+            "policy_version,trained_steps,entropy,checkpoint\n1,320,2.19,\n",
         )
         .unwrap();
         assert!(diagnose(old.path(), "x", &old.path().join("d.png"))
