@@ -27,10 +27,21 @@ impl CoordinatorService {
         CoordinatorService { run, probe }
     }
 
-    fn lock(&self) -> Result<std::sync::MutexGuard<'_, Run>, Status> {
-        self.run
-            .lock()
-            .map_err(|_| Status::internal("the coordinator's state is poisoned"))
+    /// Runs `work` on the run under its lock on tokio's blocking pool: the run appends and
+    /// syncs its logs, and that must not stall the async threads serving the other calls.
+    async fn with_run<T: Send + 'static>(
+        &self,
+        work: impl FnOnce(&mut Run) -> Result<T, Status> + Send + 'static,
+    ) -> Result<T, Status> {
+        let run = Arc::clone(&self.run);
+        tokio::task::spawn_blocking(move || {
+            let mut run = run
+                .lock()
+                .map_err(|_| Status::internal("the coordinator's state is poisoned"))?;
+            work(&mut run)
+        })
+        .await
+        .map_err(|e| Status::internal(format!("the coordinator's work on a call failed: {e}")))?
     }
 }
 
@@ -40,23 +51,32 @@ impl Coordinator for CoordinatorService {
         &self,
         request: Request<RegisterRequest>,
     ) -> Result<Response<RegisterReply>, Status> {
-        let request = request.into_inner();
+        let request = Arc::new(request.into_inner());
         // The probe is a call to the holder: made without holding the run's lock.
-        let probe = {
-            let run = self.lock()?;
-            run.lease_to_probe(&request)
-                .map(|holder| (holder, run.run_id().to_string()))
-        };
+        let asked = Arc::clone(&request);
+        let probe = self
+            .with_run(move |run| {
+                Ok(run
+                    .lease_to_probe(&asked)
+                    .map(|holder| (holder, run.run_id().to_string())))
+            })
+            .await?;
         if let Some(((address, incarnation), run_id)) = probe {
             if !self
                 .probe
                 .holder_alive(&address, incarnation, &run_id)
                 .await
             {
-                self.lock()?.holder_gone(incarnation);
+                self.with_run(move |run| {
+                    run.holder_gone(incarnation);
+                    Ok(())
+                })
+                .await?;
             }
         }
-        let reply = self.lock()?.register(&request)?;
+        let reply = self
+            .with_run(move |run| Ok(run.register(&request)?))
+            .await?;
         Ok(Response::new(reply))
     }
 
@@ -65,15 +85,16 @@ impl Coordinator for CoordinatorService {
         request: Request<EpisodeReport>,
     ) -> Result<Response<EpisodeAck>, Status> {
         let report = request.into_inner();
-        let mut run = self.lock()?;
-        Rejection::check_header(report.header.as_ref(), run.run_id())?;
-        let outcome = run.record_episodes(&report).map_err(status_of)?;
-        let phase = run.status().phase;
-        Ok(Response::new(EpisodeAck {
-            recorded: outcome.recorded,
-            phase,
-            held: outcome.held,
-        }))
+        self.with_run(move |run| {
+            Rejection::check_header(report.header.as_ref(), run.run_id())?;
+            let outcome = run.record_episodes(&report).map_err(status_of)?;
+            Ok(Response::new(EpisodeAck {
+                recorded: outcome.recorded,
+                phase: run.status().phase,
+                held: outcome.held,
+            }))
+        })
+        .await
     }
 
     async fn report_update(
@@ -81,17 +102,20 @@ impl Coordinator for CoordinatorService {
         request: Request<UpdateReport>,
     ) -> Result<Response<UpdateAck>, Status> {
         let report = request.into_inner();
-        let mut run = self.lock()?;
-        Rejection::check_header(report.header.as_ref(), run.run_id())?;
-        let ack = run.record_update(&report).map_err(status_of)?;
-        Ok(Response::new(ack))
+        self.with_run(move |run| {
+            Rejection::check_header(report.header.as_ref(), run.run_id())?;
+            Ok(Response::new(
+                run.record_update(&report).map_err(status_of)?,
+            ))
+        })
+        .await
     }
 
     async fn status(
         &self,
         _request: Request<StatusRequest>,
     ) -> Result<Response<RunStatus>, Status> {
-        Ok(Response::new(self.lock()?.status()))
+        self.with_run(|run| Ok(Response::new(run.status()))).await
     }
 }
 

@@ -356,7 +356,13 @@ mod tests {
     fn every_tagged_figure_is_a_metrics_column() {
         let header = log::header::<MetricsRow>();
         let columns: Vec<&str> = header.split(',').collect();
-        for name in PERF.iter().chain(&PPO).chain(&DQN).chain(&AUP).chain(&ENCODER) {
+        for name in PERF
+            .iter()
+            .chain(&PPO)
+            .chain(&DQN)
+            .chain(&AUP)
+            .chain(&ENCODER)
+        {
             assert!(columns.contains(name), "{name} is no column of metrics.csv");
         }
     }
