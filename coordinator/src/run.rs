@@ -16,7 +16,9 @@ use aup_proto::v1::{
     UpdateAck, UpdateMetrics, UpdateReport,
 };
 use aup_proto::{Phase, Rejection, RunConfig};
-use aup_rundir::{log, metrics, run_file, CsvLog, EpisodeKey, EpisodeRow, MetricsRow, RunFile};
+use aup_rundir::{
+    log, metrics, run_config, run_file, CsvLog, EpisodeKey, EpisodeRow, MetricsRow, RunFile,
+};
 
 use crate::admission;
 use crate::episode_credit::{EpisodeCredit, Spent};
@@ -206,7 +208,7 @@ impl Run {
         };
         let key = RoleKey::load_or_create(&dir.join(ROLE_KEY_FILE))?;
         let config_toml = config.to_toml();
-        log::write_atomic(&dir.join("config.toml"), config_toml.as_bytes())?;
+        log::write_atomic(&dir.join(run_config::FILE), config_toml.as_bytes())?;
         // `run.json` before any log: a directory with outputs always has one to resume from.
         file.write(dir)?;
         let (episodes, logged) = CsvLog::<EpisodeRow>::open(&dir.join(aup_rundir::EPISODES))?;

@@ -82,18 +82,8 @@ pub fn from_files(
 /// The status of the run in `dir` read from its files alone, touching nothing: for a run
 /// whose coordinator is not running.
 pub fn stopped(dir: &Path) -> Result<RunStatus, CoordinatorError> {
-    let read = |name: &str| {
-        let path = dir.join(name);
-        std::fs::read_to_string(&path)
-            .map(|text| (path.clone(), text))
-            .map_err(|source| CoordinatorError::Io { path, source })
-    };
     let file = RunFile::read(dir)?;
-    let (path, text) = read("config.toml")?;
-    let config = RunConfig::from_toml(&text).map_err(|e| CoordinatorError::Corrupt {
-        path,
-        why: e.to_string(),
-    })?;
+    let config = aup_rundir::run_config::read(dir)?;
     let episodes_path = dir.join(aup_rundir::EPISODES);
     let episodes: Vec<EpisodeRow> = if episodes_path.exists() {
         log::read(&episodes_path)?

@@ -1,5 +1,5 @@
 //! aup's run directory formats: `episodes.csv` and `metrics.csv` as typed rows, written and
-//! read through the `csv` crate, and `run.json`, so that the coordinator, TensorBoard, the report and the
+//! read through the `csv` crate, `run.json` and `config.toml`, so that the coordinator, TensorBoard, the report and the
 //! benches share one reading of every column and no part hands another CSV text.
 //!
 //! # Layout
@@ -8,11 +8,13 @@
 //! - [`episodes`]: a row of `episodes.csv`.
 //! - [`metrics`]: a row of `metrics.csv`, and moving the rows a resumed learner redoes aside.
 //! - [`run_file`]: `run.json`, the coordinator's counters.
+//! - [`run_config`]: `config.toml`, read back as the run trained (older configs upgraded).
 
 pub mod cell;
 pub mod episodes;
 pub mod log;
 pub mod metrics;
+pub mod run_config;
 pub mod run_file;
 
 pub use episodes::{EpisodeKey, EpisodeRow, EpisodeSummary};
@@ -48,6 +50,17 @@ pub enum RunDirError {
         /// The line's number (1 is the header).
         line: u64,
         /// The parser's complaint.
+        why: String,
+    },
+    /// The directory has no `config.toml`.
+    #[error("{0} has no config.toml: is it a run directory written by `aup train`?")]
+    NoConfig(PathBuf),
+    /// `config.toml` does not parse or does not fit the config's fields.
+    #[error("{path}: {why}")]
+    Config {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong.
         why: String,
     },
     /// The header is not this format's, nor an older one's (a prefix of it).

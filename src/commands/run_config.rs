@@ -162,75 +162,9 @@ fn read_config_with_preset(path: &Path, preset: Option<aup_proto::Preset>) -> Re
         .with_context(|| format!("in {}", path.display()))
 }
 
-/// The config of an existing run directory.
+/// The config of an existing run directory, as it trained.
 pub fn read_run_config(run_dir: &Path) -> Result<RunConfig> {
-    let path = run_dir.join("config.toml");
-    if !path.exists() {
-        anyhow::bail!(
-            "{} has no config.toml: is it a run directory written by `aup train`?",
-            run_dir.display()
-        );
-    }
-    let text = std::fs::read_to_string(&path)
-        .with_context(|| format!("reading the run config {}", path.display()))?;
-    RunConfig::from_toml(&predating_update(&predating_level_share(
-        &predating_presets(&text)?,
-    )?)?)
-    .with_context(|| format!("in {}", path.display()))
-}
-
-/// A run's config.toml names every field; one without `curriculum.share` was written before
-/// the field existed, when every actor cycled its own share of the levels, and it keeps
-/// doing so on resume (the default, `cycle`, would hand its actors other levels mid-run).
-fn predating_level_share(text: &str) -> Result<String> {
-    let mut table: toml::Table = toml::from_str(text).context("run config")?;
-    let Some(toml::Value::Table(curriculum)) = table.get_mut("curriculum") else {
-        return Ok(text.to_string());
-    };
-    if curriculum.contains_key("share") {
-        return Ok(text.to_string());
-    }
-    curriculum.insert("share".into(), toml::Value::String("split".into()));
-    tracing::info!(
-        "config.toml predates curriculum.share: its actors keep their split of the levels"
-    );
-    Ok(toml::to_string(&table)?)
-}
-
-/// A run's config.toml written before `ppo.update` existed trained on burn's update, which it
-/// keeps on resume (`auto` now means the fused one on the CPU).
-fn predating_update(text: &str) -> Result<String> {
-    let mut table: toml::Table = toml::from_str(text).context("run config")?;
-    let Some(toml::Value::Table(ppo)) = table.get_mut("ppo") else {
-        return Ok(text.to_string());
-    };
-    if ppo.contains_key("update") {
-        return Ok(text.to_string());
-    }
-    ppo.insert("update".into(), toml::Value::String("burn".into()));
-    tracing::info!("config.toml predates ppo.update: its PPO keeps burn's update");
-    Ok(toml::to_string(&table)?)
-}
-
-/// A run's config.toml written before presets existed names every field but `run.preset`,
-/// `ppo.gae` and `ppo.value_target`; it trained with standard GAE and lambda-return targets,
-/// which it keeps on resume (the release preset would change its maths mid-run).
-fn predating_presets(text: &str) -> Result<String> {
-    let mut table: toml::Table = toml::from_str(text).context("run config")?;
-    let has_preset = table.get("run").and_then(|run| run.get("preset")).is_some();
-    if has_preset {
-        return Ok(text.to_string());
-    }
-    if let Some(toml::Value::Table(ppo)) = table.get_mut("ppo") {
-        for (key, old) in [("gae", "standard"), ("value_target", "lambda_return")] {
-            ppo.entry(key)
-                .or_insert_with(|| toml::Value::String(old.into()));
-        }
-        tracing::info!(
-            "config.toml predates presets: its PPO keeps standard GAE and lambda-return targets"
-        );
-    }
-    Ok(toml::to_string(&table)?)
+    Ok(aup_rundir::run_config::read(run_dir)?)
 }
 
 /// A device must be known and compiled into this binary before any role starts.
@@ -313,50 +247,8 @@ mod tests {
     }
 
     #[test]
-    fn a_run_from_before_presets_keeps_its_ppo_maths() {
+    fn a_new_run_from_a_file_without_the_level_share_takes_a_single_cycle() {
         let dir = tempfile::tempdir().unwrap();
-        let mut old = toml::Value::try_from(RunConfig::default()).unwrap();
-        let t = old.as_table_mut().unwrap();
-        t["run"].as_table_mut().unwrap().remove("preset");
-        let ppo = t["ppo"].as_table_mut().unwrap();
-        ppo.remove("gae");
-        ppo.remove("value_target");
-        std::fs::write(
-            dir.path().join("config.toml"),
-            toml::to_string(&old).unwrap(),
-        )
-        .unwrap();
-        let config = read_run_config(dir.path()).unwrap();
-        assert_eq!(config.ppo.gae, aup_proto::config::GaeKind::Standard);
-        assert_eq!(
-            config.ppo.value_target,
-            aup_proto::config::ValueTarget::LambdaReturn
-        );
-        // A run with a preset reads as written.
-        std::fs::write(
-            dir.path().join("config.toml"),
-            RunConfig::default().to_toml(),
-        )
-        .unwrap();
-        assert_eq!(read_run_config(dir.path()).unwrap(), RunConfig::default());
-    }
-
-    #[test]
-    fn a_run_from_before_the_level_share_keeps_its_actors_split() {
-        let dir = tempfile::tempdir().unwrap();
-        let mut old = toml::Value::try_from(RunConfig::default()).unwrap();
-        old["curriculum"].as_table_mut().unwrap().remove("share");
-        std::fs::write(
-            dir.path().join("config.toml"),
-            toml::to_string(&old).unwrap(),
-        )
-        .unwrap();
-        let config = read_run_config(dir.path()).unwrap();
-        assert_eq!(
-            config.curriculum.share,
-            aup_proto::config::LevelShare::Split
-        );
-        // A new run, from a file without the field, takes the release's single cycle.
         let file = dir.path().join("new.toml");
         std::fs::write(&file, "[curriculum]\nlevels = 8\n").unwrap();
         let new = ConfigArgs {
@@ -366,32 +258,6 @@ mod tests {
         .resolve(None)
         .unwrap();
         assert_eq!(new.curriculum.share, aup_proto::config::LevelShare::Cycle);
-    }
-
-    #[test]
-    fn a_run_from_before_the_update_choice_keeps_burns_update() {
-        let dir = tempfile::tempdir().unwrap();
-        let mut old = toml::Value::try_from(RunConfig::default()).unwrap();
-        old["ppo"].as_table_mut().unwrap().remove("update");
-        std::fs::write(
-            dir.path().join("config.toml"),
-            toml::to_string(&old).unwrap(),
-        )
-        .unwrap();
-        let config = read_run_config(dir.path()).unwrap();
-        assert_eq!(config.ppo.update, aup_proto::UpdateKind::Burn);
-        // A run that named its update keeps it.
-        old["ppo"]
-            .as_table_mut()
-            .unwrap()
-            .insert("update".into(), toml::Value::String("fused".into()));
-        std::fs::write(
-            dir.path().join("config.toml"),
-            toml::to_string(&old).unwrap(),
-        )
-        .unwrap();
-        let config = read_run_config(dir.path()).unwrap();
-        assert_eq!(config.ppo.update, aup_proto::UpdateKind::Fused);
     }
 
     #[test]
