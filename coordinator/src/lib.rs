@@ -2,7 +2,8 @@
 //! metrics log and the run file) and answers the other roles and `aup status`.
 //!
 //! # Layout
-//! - [`run`]: the run's state and its files in the run directory.
+//! - [`run`]: the run's state: counters, registrations, admission, the lease, `run.json`.
+//! - [`run_logs`]: the logs the run writes: the two CSVs, TensorBoard, the MCAP recording.
 //! - [`run_status`]: the status from the run's files, and the whole status of a stopped run.
 //! - [`admission`]: which episode reports the run accepts.
 //! - [`episode_credit`]: which episodes have steps a learner reported behind them.
@@ -22,6 +23,7 @@ pub mod prometheus;
 pub mod rate;
 pub mod recorder;
 pub mod run;
+pub mod run_logs;
 pub mod run_status;
 pub mod service;
 pub mod tensorboard;

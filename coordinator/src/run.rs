@@ -16,18 +16,15 @@ use aup_proto::v1::{
     UpdateAck, UpdateMetrics, UpdateReport,
 };
 use aup_proto::{Phase, Rejection, RunConfig};
-use aup_rundir::{
-    log, metrics, run_config, run_file, CsvLog, EpisodeKey, EpisodeRow, MetricsRow, RunFile,
-};
+use aup_rundir::{log, run_config, run_file, EpisodeKey, EpisodeRow, MetricsRow, RunFile};
 
 use crate::admission;
 use crate::episode_credit::{EpisodeCredit, Spent};
 use crate::lease;
 use crate::phase_times;
 use crate::rate::{self, Bucket};
-use crate::recorder::Recorder;
+use crate::run_logs::RunLogs;
 use crate::run_status::{self, RECENT};
-use crate::tensorboard::TensorBoard;
 use crate::CoordinatorError;
 
 struct Slot {
@@ -75,18 +72,14 @@ pub struct Run {
     /// address; its proof must sign it.
     challenges: std::collections::HashMap<u64, String>,
     recent: VecDeque<(f64, f64, f64)>,
-    episodes: CsvLog<EpisodeRow>,
-    metrics: CsvLog<MetricsRow>,
+    /// The logs the run writes.
+    logs: RunLogs,
     stale_steps: u64,
     rejected_chunks: u64,
     finished_at: Option<Instant>,
     /// When the learner last reported (the start of this process before its first report),
     /// and its step counter then: the work between two reports is credited to a phase.
     last_report: (Instant, u64),
-    /// MCAP recording of the episodes that carry a trace.
-    recorder: Option<Recorder>,
-    /// TensorBoard's view of the two logs (`None` when off, or after a write failed).
-    tensorboard: Option<TensorBoard>,
     /// The last update's PPO figures (for the metrics endpoint).
     last_metrics: UpdateMetrics,
     /// Held while the run is open: one owner per run directory.
@@ -211,17 +204,7 @@ impl Run {
         log::write_atomic(&dir.join(run_config::FILE), config_toml.as_bytes())?;
         // `run.json` before any log: a directory with outputs always has one to resume from.
         file.write(dir)?;
-        let (episodes, logged) = CsvLog::<EpisodeRow>::open(&dir.join(aup_rundir::EPISODES))?;
-        let (metrics, _) = CsvLog::<MetricsRow>::open(&dir.join(aup_rundir::METRICS))?;
-        let tensorboard = if config.tensorboard.enabled {
-            TensorBoard::rebuild(dir, &config_toml)
-                .inspect_err(|e| {
-                    tracing::warn!(dir = %dir.display(), error = %e, "no TensorBoard events for this run (the CSVs are complete)");
-                })
-                .ok()
-        } else {
-            None
-        };
+        let (logs, logged) = RunLogs::open(dir, config.tensorboard.enabled, &config_toml)?;
         // A registration must never reuse an incarnation the log already holds, even when
         // `run.json` lost count: its episodes would be dropped as repeats.
         let logged_incarnations = logged.iter().map(|e| e.incarnation).max().unwrap_or(0);
@@ -267,14 +250,11 @@ impl Run {
             refused_quiet: Quiet::default(),
             challenges: std::collections::HashMap::new(),
             recent,
-            episodes,
-            metrics,
+            logs,
             stale_steps: 0,
             rejected_chunks: 0,
             finished_at: None,
             last_report: (Instant::now(), 0),
-            recorder: None,
-            tensorboard,
             last_metrics: UpdateMetrics::default(),
             _lock: lock,
         };
@@ -291,7 +271,7 @@ impl Run {
             .into_iter()
             .map(|(k, v)| (k.to_string(), v))
             .collect();
-            run.recorder = Some(Recorder::new(dir, run.config.record.clone(), metadata));
+            run.logs.record(run.config.record.clone(), metadata);
         }
         run.file.episodes = logged.len() as u64;
         run.file.finished = run.file.trained_steps >= run.config.run.total_steps;
@@ -622,12 +602,13 @@ impl Run {
                 Spent::Confirmed => {}
             }
             self.seen.insert(key);
-            let row = EpisodeRow::new(key, episode, self.file.trained_steps, wall);
-            self.episodes.append(&row)?;
-            self.write_tensorboard(|tb| tb.episode(&row));
-            if let Some(recorder) = &mut self.recorder {
-                recorder.record(&self.file.run_id, key, episode, self.file.trained_steps)?;
-            }
+            self.logs.episode(
+                &self.file.run_id,
+                key,
+                episode,
+                self.file.trained_steps,
+                wall,
+            )?;
             self.recent.push_back((
                 episode.raw_reward,
                 episode.side_effects,
@@ -638,8 +619,7 @@ impl Run {
             }
             recorded += 1;
         }
-        self.episodes.flush()?;
-        self.write_tensorboard(TensorBoard::flush);
+        self.logs.flush_episodes()?;
         self.file.episodes += recorded as u64;
         if recorded > 0 || last {
             self.save()?;
@@ -695,7 +675,8 @@ impl Run {
         self.credit.add(&report.step_credits, &current);
         self.resumed_from = None;
         if resumed.is_some() {
-            self.rewind_metrics((report.policy_version, report.encoder_epoch))?;
+            self.logs
+                .rewind((report.policy_version, report.encoder_epoch))?;
         }
         let phase = Phase::decode(report.phase, report.aux_index);
         if let Some(phase) = phase {
@@ -731,12 +712,7 @@ impl Run {
             self.started.elapsed().as_secs_f64(),
             self.config.schedule().lambda_at(report.trained_steps),
         );
-        self.metrics.append(&row)?;
-        self.metrics.flush()?;
-        self.write_tensorboard(|tb| {
-            tb.metrics(&row)?;
-            tb.flush()
-        });
+        self.logs.update(&row)?;
         if report.trained_steps >= self.config.run.total_steps && !self.file.finished {
             self.file.finished = true;
             self.finished_at = Some(Instant::now());
@@ -780,61 +756,9 @@ impl Run {
         Ok(())
     }
 
-    /// Moves the metrics rows at or past `from` (version, encoder epoch) to
-    /// `metrics-rewound.csv`: a resumed learner redoes them.
-    fn rewind_metrics(&mut self, from: (u64, u32)) -> Result<(), CoordinatorError> {
-        self.metrics.flush()?;
-        let rows = log::read(self.metrics.path())?;
-        let aside = self.dir.join(aup_rundir::METRICS_REWOUND);
-        let moved = metrics::rewind(&mut self.metrics, &rows, from, &aside)?;
-        let Some(first) = moved.first() else {
-            return Ok(());
-        };
-        self.tensorboard_restart(first.trained_steps)?;
-        tracing::warn!(
-            from_version = from.0,
-            from_encoder_epoch = from.1,
-            rows = moved.len(),
-            "the learner resumed from an earlier checkpoint: the metrics rows it redoes were moved to metrics-rewound.csv"
-        );
-        Ok(())
-    }
-
-    /// Writes to the TensorBoard file; a failure ends TensorBoard logging for this process
-    /// (with a warning), never the run: the CSVs are the record.
-    fn write_tensorboard(&mut self, write: impl FnOnce(&mut TensorBoard) -> std::io::Result<()>) {
-        if let Some(tb) = &mut self.tensorboard {
-            if let Err(e) = write(tb) {
-                tracing::warn!(path = %tb.path().display(), error = %e, "TensorBoard events stop here (the CSVs are complete)");
-                self.tensorboard = None;
-            }
-        }
-    }
-
-    /// A learner redoes the steps from `step` on: TensorBoard drops what it holds there (all
-    /// tags), so the episodes logged since, which `episodes.csv` keeps, are written again.
-    fn tensorboard_restart(&mut self, step: u64) -> Result<(), CoordinatorError> {
-        if self.tensorboard.is_none() {
-            return Ok(());
-        }
-        self.episodes.flush()?;
-        let episodes: Vec<EpisodeRow> = log::read(self.episodes.path())?;
-        self.write_tensorboard(|tb| {
-            tb.restart(step, "a learner resumed from an earlier checkpoint")?;
-            for row in episodes.iter().filter(|e| e.trained_steps >= step) {
-                tb.episode(row)?;
-            }
-            tb.flush()
-        });
-        Ok(())
-    }
-
     /// Finishes the recording's open file (the run is shutting down).
     pub fn close(&mut self) -> Result<(), CoordinatorError> {
-        match &mut self.recorder {
-            Some(recorder) => recorder.finish(),
-            None => Ok(()),
-        }
+        self.logs.close()
     }
 
     /// Whether the run is over and every actor has said goodbye (or `grace` has passed).
