@@ -44,7 +44,7 @@ impl<T: Serialize + DeserializeOwned + Default> CsvLog<T> {
                         });
                     }
                     rows = parse(path, complete)?;
-                    write_atomic(path, &render(&rows))?;
+                    write_atomic(path, render(&rows))?;
                     tracing::info!(path = %path.display(), columns = full.split(',').count() - have.split(',').count(), "added the new columns to an older log");
                 } else {
                     rows = parse(path, complete)?;
@@ -88,7 +88,7 @@ impl<T: Serialize + DeserializeOwned + Default> CsvLog<T> {
     /// Replaces the whole log with `rows`, atomically, and goes on appending after them.
     pub fn replace(&mut self, rows: &[T]) -> Result<(), RunDirError> {
         self.flush()?;
-        write_atomic(&self.path, &render(rows))?;
+        write_atomic(&self.path, render(rows))?;
         let file = OpenOptions::new()
             .append(true)
             .open(&self.path)
