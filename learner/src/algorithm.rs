@@ -112,7 +112,7 @@ pub(crate) fn restore_optimizer(
 }
 
 fn optimizer_error(e: impl std::fmt::Debug) -> LearnerError {
-    LearnerError::Checkpoint(format!("optimizer state: {e:?}"))
+    LearnerError::OptimizerState(format!("{e:?}"))
 }
 
 #[cfg(test)]

@@ -66,9 +66,33 @@ pub enum LearnerError {
     /// A checkpoint could not be written or read.
     #[error(transparent)]
     CheckpointFile(#[from] checkpoint::CheckpointError),
-    /// A checkpoint's content does not fit.
+    /// A checkpoint does not fit this run (its phase, its fit's epochs).
     #[error("checkpoint: {0}")]
     Checkpoint(String),
+    /// A checkpoint's optimiser state does not fit the network.
+    #[error("checkpoint's optimizer state: {0}")]
+    OptimizerState(String),
+    /// A checkpoint holds non-finite weights.
+    #[error("{0} holds non-finite weights (a diverged update, or damaged bytes)")]
+    NonFiniteWeights(std::path::PathBuf),
+    /// No checkpoint of the directory could be resumed from.
+    #[error("no usable checkpoint in {dir} ({tried} tried); the newest: {newest}")]
+    NoUsableCheckpoint {
+        /// The checkpoint directory.
+        dir: std::path::PathBuf,
+        /// How many were tried.
+        tried: usize,
+        /// Why the newest failed.
+        newest: Box<LearnerError>,
+    },
+    /// The exploration frames (`frames.u8`) cannot be written, read, or are not the fit's.
+    #[error("{path}: {why}")]
+    Frames {
+        /// The frames file.
+        path: std::path::PathBuf,
+        /// What is wrong.
+        why: String,
+    },
     /// A batch does not fit the network it is to train.
     #[error("batch: {0}")]
     Batch(String),

@@ -237,10 +237,7 @@ pub(crate) fn newest_good(
             let mut algorithm = build_algorithm(config, phase, device, choice)?;
             algorithm.restore(&mut saved)?;
             if !algorithm.finite() {
-                return Err(LearnerError::Checkpoint(format!(
-                    "{} holds non-finite weights (a diverged update, or damaged bytes)",
-                    path.display()
-                )));
+                return Err(LearnerError::NonFiniteWeights(path.clone()));
             }
             Ok((saved, phase, algorithm))
         })();
@@ -259,10 +256,10 @@ pub(crate) fn newest_good(
     }
     match newest_problem {
         None => Ok(None),
-        Some(e) => Err(LearnerError::Checkpoint(format!(
-            "no usable checkpoint in {} ({} tried); the newest: {e}",
-            dir.display(),
-            candidates.len()
-        ))),
+        Some(e) => Err(LearnerError::NoUsableCheckpoint {
+            dir: dir.to_path_buf(),
+            tried: candidates.len(),
+            newest: Box::new(e),
+        }),
     }
 }

@@ -318,7 +318,10 @@ impl Trainer {
         let path = self.settings.checkpoint_dir.join("frames.u8");
         std::fs::create_dir_all(&self.settings.checkpoint_dir)
             .and_then(|_| frames::save(&path, &data))
-            .map_err(|e| LearnerError::Checkpoint(format!("{}: {e}", path.display())))?;
+            .map_err(|e| LearnerError::Frames {
+                path: path.clone(),
+                why: e.to_string(),
+            })?;
         self.trained_steps += self.frames.stored();
         tracing::info!(frames = self.frames.stored(), "exploration done");
         self.encoding.set_frames(data);

@@ -59,20 +59,18 @@ impl EncoderPhase {
         frame_path: &Path,
         fit: Option<(u32, Vec<u8>, String)>,
     ) -> Result<Self, LearnerError> {
-        let frames = std::fs::read(frame_path).map_err(|e| {
-            LearnerError::Checkpoint(format!(
-                "{}: {e}; the encoder phase needs the explore phase's frames",
-                frame_path.display()
-            ))
+        let frames = std::fs::read(frame_path).map_err(|e| LearnerError::Frames {
+            path: frame_path.to_path_buf(),
+            why: format!("{e}; the encoder phase needs the explore phase's frames"),
         })?;
         let mut phase = EncoderPhase::empty();
         if let Some((epochs, bytes, fit_frames)) = fit {
             let sha = checkpoint::sha256_hex(&frames);
             if sha != fit_frames {
-                return Err(LearnerError::Checkpoint(format!(
-                    "{} has SHA-256 {sha}, but the checkpoint's CB-VAE fit was made on frames with {fit_frames}: these are other frames. Put the run's own frames back, or delete the checkpoint's fit.bin and set its state.json fit_epochs to 0 to fit from the first epoch",
-                    frame_path.display()
-                )));
+                return Err(LearnerError::Frames {
+                    path: frame_path.to_path_buf(),
+                    why: format!("SHA-256 {sha}, but the checkpoint's CB-VAE fit was made on frames with {fit_frames}: these are other frames. Put the run's own frames back, or delete the checkpoint's fit.bin and set its state.json fit_epochs to 0 to fit from the first epoch"),
+                });
             }
             phase.frames_sha256 = sha;
             phase.resumed = Some((epochs, bytes));

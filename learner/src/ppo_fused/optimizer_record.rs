@@ -38,8 +38,8 @@ pub fn to_bytes(
                 (MOMENT_2, &state.moment_2[i]),
             ] {
                 if values.len() != shape.iter().product::<usize>() {
-                    return Err(LearnerError::Checkpoint(format!(
-                        "optimizer state: parameter {i} has {} moments for shape {shape:?}",
+                    return Err(LearnerError::OptimizerState(format!(
+                        "parameter {i} has {} moments for shape {shape:?}",
                         values.len()
                     )));
                 }
@@ -92,8 +92,8 @@ pub fn from_bytes(
             .and_then(|s| usize::try_from(*s).ok())
             .ok_or_else(|| missing(i, "its step count"))?;
         if i > 0 && time != state.time {
-            return Err(LearnerError::Checkpoint(format!(
-                "optimizer state: parameter {i} has taken {time} steps, parameter 0 {}",
+            return Err(LearnerError::OptimizerState(format!(
+                "parameter {i} has taken {time} steps, parameter 0 {}",
                 state.time
             )));
         }
@@ -106,8 +106,8 @@ pub fn from_bytes(
                 .remove(&format!("{id}.{leaf}"))
                 .ok_or_else(|| missing(i, leaf))?;
             if dtype != DType::F32 || found.as_slice() != shape.as_slice() {
-                return Err(LearnerError::Checkpoint(format!(
-                    "optimizer state: parameter {i}'s {leaf} is {dtype:?} {:?}, the network's is \
+                return Err(LearnerError::OptimizerState(format!(
+                    "parameter {i}'s {leaf} is {dtype:?} {:?}, the network's is \
                      F32 {shape:?}",
                     found.as_slice()
                 )));
@@ -124,12 +124,12 @@ pub fn from_bytes(
 }
 
 fn missing(parameter: usize, what: &str) -> LearnerError {
-    LearnerError::Checkpoint(format!(
-        "optimizer state: parameter {parameter} has no {what} (the checkpoint's optimizer was \
+    LearnerError::OptimizerState(format!(
+        "parameter {parameter} has no {what} (the checkpoint's optimizer was \
          saved for another network)"
     ))
 }
 
 fn record_error(e: impl std::fmt::Debug) -> LearnerError {
-    LearnerError::Checkpoint(format!("optimizer state: {e:?}"))
+    LearnerError::OptimizerState(format!("{e:?}"))
 }
