@@ -1,5 +1,6 @@
-//! The run as the coordinator keeps it: counters, registrations, the episode and metrics logs,
-//! and `run.json`, rewritten atomically after every update so a restart resumes the counters.
+//! The run as the coordinator keeps it: counters, registrations, admission and the lease, and
+//! `run.json`, rewritten atomically after every update so a restart resumes the counters. What
+//! it logs goes through [`RunLogs`].
 
 use aup_proto::checkpoint_name::CheckpointName;
 use aup_proto::env_bounds::EnvBounds;
