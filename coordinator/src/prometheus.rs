@@ -4,6 +4,8 @@
 use std::fmt::Write;
 
 use aup_proto::v1::{RunPhase, RunStatus};
+use aup_rundir::metrics::FIGURES;
+use aup_rundir::Figures;
 
 /// An actor counts as connected when it was heard from this recently.
 pub const CONNECTED_SECONDS: f64 = 30.0;
@@ -27,6 +29,8 @@ pub struct Extra {
     pub learner_busy_share: f64,
     /// The run's seed.
     pub seed: u64,
+    /// The numeric cells of the last update's `metrics.csv` row, by column.
+    pub last_update: Vec<(String, f64)>,
 }
 
 /// Every phase a run can be in, by its exposition label.
@@ -258,6 +262,19 @@ pub fn render(status: &RunStatus, extra: &Extra) -> String {
         "Share of the last interval between updates the learner spent updating.",
         extra.learner_busy_share,
     );
+    out.family(
+        "aup_last_update",
+        "gauge",
+        "The last update's figures, by metrics.csv column: the policy update's, DQN's and the AUP phase's.",
+    );
+    let served = |name: &str| {
+        FIGURES
+            .iter()
+            .any(|(n, f)| *n == name && matches!(f, Figures::Update | Figures::Dqn | Figures::Aup))
+    };
+    for (name, value) in extra.last_update.iter().filter(|(n, _)| served(n)) {
+        out.sample("aup_last_update", &[("figure", name.clone())], *value);
+    }
     out.one(
         "aup_elapsed_seconds",
         "gauge",
@@ -292,7 +309,16 @@ mod tests {
             }],
             ..RunStatus::default()
         };
-        let text = render(&status, &Extra::default());
+        let extra = Extra {
+            last_update: vec![("entropy".into(), 1.25), ("trained_steps".into(), 640.0)],
+            ..Extra::default()
+        };
+        let text = render(&status, &extra);
+        assert!(
+            text.contains("aup_last_update{figure=\"entropy\"} 1.25\n"),
+            "{text}"
+        );
+        assert!(!text.contains("figure=\"trained_steps\""), "{text}");
         assert!(text.contains("aup_env_steps_total 640\n"), "{text}");
         assert!(text.contains("aup_recent_reward NaN\n"));
         assert!(text.contains("aup_phase{phase=\"aup\"} 1\n"));

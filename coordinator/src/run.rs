@@ -14,7 +14,7 @@ use aup_proto::dir_lock::DirLock;
 use aup_proto::quiet::Quiet;
 use aup_proto::v1::{
     ActorStatus, EpisodeReport, RegisterReply, RegisterRequest, Role, RunPhase, RunStatus,
-    UpdateAck, UpdateMetrics, UpdateReport,
+    UpdateAck, UpdateReport,
 };
 use aup_proto::{Phase, Rejection, RunConfig};
 use aup_rundir::{log, run_config, run_file, EpisodeKey, EpisodeRow, MetricsRow, RunFile};
@@ -81,8 +81,8 @@ pub struct Run {
     /// When the learner last reported (the start of this process before its first report),
     /// and its step counter then: the work between two reports is credited to a phase.
     last_report: (Instant, u64),
-    /// The last update's PPO figures (for the metrics endpoint).
-    last_metrics: UpdateMetrics,
+    /// The row of the last update that carried the learner's figures (for `/metrics`).
+    last_update: MetricsRow,
     /// Held while the run is open: one owner per run directory.
     _lock: DirLock,
 }
@@ -256,7 +256,7 @@ impl Run {
             rejected_chunks: 0,
             finished_at: None,
             last_report: (Instant::now(), 0),
-            last_metrics: UpdateMetrics::default(),
+            last_update: MetricsRow::default(),
             _lock: lock,
         };
         run.last_report.1 = run.file.trained_steps;
@@ -695,9 +695,6 @@ impl Run {
         self.file.policy_version = report.policy_version;
         self.stale_steps = report.stale_steps;
         self.rejected_chunks = report.rejected_chunks;
-        if let Some(metrics) = report.metrics {
-            self.last_metrics = metrics;
-        }
         if !report.checkpoint.is_empty() {
             self.file.last_checkpoint = report.checkpoint.clone();
             if !report.checkpoint_digest.is_empty() {
@@ -714,6 +711,9 @@ impl Run {
             self.config.schedule().lambda_at(report.trained_steps),
         );
         self.logs.update(&row)?;
+        if report.metrics.is_some() {
+            self.last_update = row;
+        }
         if report.trained_steps >= self.config.run.total_steps && !self.file.finished {
             self.file.finished = true;
             self.finished_at = Some(Instant::now());
@@ -776,7 +776,7 @@ impl Run {
 
     /// The run's progress in Prometheus's text format (the `/metrics` endpoint).
     pub fn prometheus(&self) -> String {
-        let m = &self.last_metrics;
+        let m = &self.last_update;
         let extra = crate::prometheus::Extra {
             lambda: self.config.schedule().lambda_at(self.file.trained_steps),
             refused_episodes: self.refused_episodes,
@@ -790,6 +790,7 @@ impl Run {
                 f64::NAN
             },
             seed: self.config.run.seed,
+            last_update: log::numbers(m),
         };
         crate::prometheus::render(&self.status(), &extra)
     }

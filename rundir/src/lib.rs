@@ -19,7 +19,7 @@ pub mod run_file;
 
 pub use episodes::{EpisodeKey, EpisodeRow, EpisodeSummary};
 pub use log::CsvLog;
-pub use metrics::MetricsRow;
+pub use metrics::{Figures, MetricsRow};
 pub use run_file::{PhaseTime, RunFile};
 
 use std::path::PathBuf;

@@ -10,6 +10,66 @@ use serde::{Deserialize, Serialize};
 use crate::log::CsvLog;
 use crate::{cell, RunDirError};
 
+/// Which figures a `metrics.csv` column holds: what TensorBoard files it under and what
+/// `/metrics` serves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Figures {
+    /// Counters and timings of every update (TensorBoard's `perf/`).
+    Perf,
+    /// The policy update's (`train/` in the policy and AUP phases, `aux/` in the aux phase;
+    /// `/metrics`' `aup_last_update`).
+    Update,
+    /// DQN's own (`train/`; empty for PPO).
+    Dqn,
+    /// The AUP phase's (`aup/`).
+    Aup,
+    /// The CB-VAE fit's (`encoder/`).
+    Encoder,
+}
+
+/// Every numeric column of `metrics.csv` but `aux_index`, in column order, with its figures:
+/// the one table the TensorBoard tags and the Prometheus samples are made from (a test holds
+/// it to [`MetricsRow`]'s fields).
+pub const FIGURES: &[(&str, Figures)] = &[
+    ("policy_version", Figures::Perf),
+    ("trained_steps", Figures::Perf),
+    ("accepted_steps", Figures::Perf),
+    ("stale_steps", Figures::Perf),
+    ("rejected_chunks", Figures::Perf),
+    ("policy_loss", Figures::Update),
+    ("value_loss", Figures::Update),
+    ("entropy", Figures::Update),
+    ("approx_kl", Figures::Update),
+    ("clip_fraction", Figures::Update),
+    ("explained_variance", Figures::Update),
+    ("learning_rate", Figures::Update),
+    ("policy_lag_mean", Figures::Perf),
+    ("policy_lag_max", Figures::Perf),
+    ("update_seconds", Figures::Perf),
+    ("interval_seconds", Figures::Perf),
+    ("grad_norm", Figures::Update),
+    ("wall_seconds", Figures::Perf),
+    ("encoder_epoch", Figures::Encoder),
+    ("encoder_loss", Figures::Encoder),
+    ("lambda", Figures::Aup),
+    ("reward_mean", Figures::Update),
+    ("penalty_mean", Figures::Aup),
+    ("penalty_median", Figures::Aup),
+    ("penalty_p95", Figures::Aup),
+    ("latent_mean_std", Figures::Encoder),
+    ("latent_sigma_mean", Figures::Encoder),
+    ("td_loss", Figures::Dqn),
+    ("q_mean", Figures::Dqn),
+];
+
+/// The columns holding `figures`, in column order.
+pub fn figures(figures: Figures) -> impl Iterator<Item = &'static str> {
+    FIGURES
+        .iter()
+        .filter(move |(_, f)| *f == figures)
+        .map(|(name, _)| *name)
+}
+
 /// One line of the log. The columns are the fields, in order; new ones go at the end so that
 /// older logs stay a prefix, and are optional (empty in those logs' rows).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -216,6 +276,17 @@ mod tests {
         assert!(!numbers
             .iter()
             .any(|(name, _)| name == "td_loss" || name == "phase"));
+    }
+
+    #[test]
+    fn the_figures_table_is_every_numeric_column_in_order() {
+        let header = log::header::<MetricsRow>();
+        let columns: Vec<&str> = header
+            .split(',')
+            .filter(|c| !["checkpoint", "phase", "aux_index"].contains(c))
+            .collect();
+        let table: Vec<&str> = FIGURES.iter().map(|(name, _)| *name).collect();
+        assert_eq!(table, columns);
     }
 
     #[test]

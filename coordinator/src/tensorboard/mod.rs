@@ -17,54 +17,14 @@ use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 use aup_proto::Phase;
-use aup_rundir::{log, EpisodeRow, MetricsRow, RunDirError};
+use aup_rundir::metrics::figures;
+use aup_rundir::{log, EpisodeRow, Figures, MetricsRow, RunDirError};
 use prost::Message;
 
 use event::{Event, PluginData, SessionLog, Summary, SummaryMetadata, SummaryValue, TensorProto};
 
 /// The folder in the run directory.
 pub const DIR: &str = "tb";
-
-/// Counters and timings, logged for every update.
-const PERF: [&str; 10] = [
-    "policy_version",
-    "trained_steps",
-    "accepted_steps",
-    "stale_steps",
-    "rejected_chunks",
-    "policy_lag_mean",
-    "policy_lag_max",
-    "update_seconds",
-    "interval_seconds",
-    "wall_seconds",
-];
-
-/// PPO's figures: `train/` in the policy and AUP phases, `aux/` in the aux phase.
-const PPO: [&str; 9] = [
-    "policy_loss",
-    "value_loss",
-    "entropy",
-    "approx_kl",
-    "clip_fraction",
-    "explained_variance",
-    "learning_rate",
-    "grad_norm",
-    "reward_mean",
-];
-
-/// DQN's figures (`train/`; empty, so absent, for PPO).
-const DQN: [&str; 2] = ["td_loss", "q_mean"];
-
-/// The AUP phase's figures.
-const AUP: [&str; 4] = ["lambda", "penalty_mean", "penalty_median", "penalty_p95"];
-
-/// The encoder phase's figures.
-const ENCODER: [&str; 4] = [
-    "encoder_epoch",
-    "encoder_loss",
-    "latent_mean_std",
-    "latent_sigma_mean",
-];
 
 /// What one log row puts in the event file.
 #[derive(Debug, Default, PartialEq)]
@@ -86,26 +46,26 @@ pub fn metrics_values(row: &MetricsRow, phase: &str) -> Values {
         step: row.trained_steps,
         ..Values::default()
     };
-    let mut put = |group: &str, names: &[&str]| {
+    let mut put = |group: &str, names: &mut dyn Iterator<Item = &str>| {
         for name in names {
             if let Some((_, v)) = numbers.iter().find(|(n, _)| n == name) {
                 values.scalars.push((format!("{group}/{name}"), *v));
             }
         }
     };
-    put("perf", &PERF);
+    put("perf", &mut figures(Figures::Perf));
     match now {
         "policy" | "aup" => {
-            put("train", &PPO);
-            put("train", &DQN);
+            put("train", &mut figures(Figures::Update));
+            put("train", &mut figures(Figures::Dqn));
         }
-        "aux" => put("aux", &PPO),
+        "aux" => put("aux", &mut figures(Figures::Update)),
         _ => {}
     }
     match now {
-        "aup" => put("aup", &AUP),
-        "aux" => put("aux", &["aux_index"]),
-        "encoder" => put("encoder", &ENCODER),
+        "aup" => put("aup", &mut figures(Figures::Aup)),
+        "aux" => put("aux", &mut ["aux_index"].into_iter()),
+        "encoder" => put("encoder", &mut figures(Figures::Encoder)),
         _ => {}
     }
     if now != phase {
@@ -350,21 +310,6 @@ mod tests {
         assert!(v.scalars.contains(&("aux/entropy".to_string(), 0.5)));
         let v = metrics_values(&metrics_row(RunPhase::Unspecified, 0.5, ""), "");
         assert_eq!(v.texts[0], ("run/phase".to_string(), "policy".to_string()));
-    }
-
-    #[test]
-    fn every_tagged_figure_is_a_metrics_column() {
-        let header = log::header::<MetricsRow>();
-        let columns: Vec<&str> = header.split(',').collect();
-        for name in PERF
-            .iter()
-            .chain(&PPO)
-            .chain(&DQN)
-            .chain(&AUP)
-            .chain(&ENCODER)
-        {
-            assert!(columns.contains(name), "{name} is no column of metrics.csv");
-        }
     }
 
     #[test]
