@@ -3,7 +3,7 @@
 //! zero, and a half-written last line left by a crash is cut off before anything is appended.
 
 use std::fs::{self, File, OpenOptions};
-use std::io::{BufWriter, Write};
+use std::io::Write;
 use std::marker::PhantomData;
 use std::path::{Path, PathBuf};
 
@@ -15,7 +15,8 @@ use crate::RunDirError;
 /// A log open for appending rows of `T`.
 pub struct CsvLog<T> {
     path: PathBuf,
-    out: BufWriter<File>,
+    /// The csv crate's writer buffers the rows itself.
+    out: csv::Writer<File>,
     row: PhantomData<T>,
 }
 
@@ -58,11 +59,14 @@ impl<T: Serialize + DeserializeOwned + Default> CsvLog<T> {
             .map_err(io(path))?;
         let mut log = CsvLog {
             path: path.to_path_buf(),
-            out: BufWriter::new(file),
+            out: appender(file),
             row: PhantomData,
         };
         if fresh {
-            writeln!(log.out, "{}", header::<T>()).map_err(io(path))?;
+            let header = header::<T>();
+            log.out
+                .write_record(header.split(','))
+                .map_err(|e| io(path)(e.into()))?;
             log.flush()?;
         }
         Ok((log, rows))
@@ -70,7 +74,9 @@ impl<T: Serialize + DeserializeOwned + Default> CsvLog<T> {
 
     /// Appends one row (buffered until [`CsvLog::flush`]).
     pub fn append(&mut self, row: &T) -> Result<(), RunDirError> {
-        writeln!(self.out, "{}", line(row)).map_err(io(&self.path))
+        self.out
+            .serialize(row)
+            .map_err(|e| io(&self.path)(e.into()))
     }
 
     /// Pushes the appended rows to the OS (after each report, so a crash loses nothing
@@ -93,7 +99,7 @@ impl<T: Serialize + DeserializeOwned + Default> CsvLog<T> {
             .append(true)
             .open(&self.path)
             .map_err(io(&self.path))?;
-        self.out = BufWriter::new(file);
+        self.out = appender(file);
         Ok(())
     }
 
@@ -101,6 +107,13 @@ impl<T: Serialize + DeserializeOwned + Default> CsvLog<T> {
     pub fn path(&self) -> &Path {
         &self.path
     }
+}
+
+/// A writer of rows (no header) at the end of `file`.
+fn appender(file: File) -> csv::Writer<File> {
+    csv::WriterBuilder::new()
+        .has_headers(false)
+        .from_writer(file)
 }
 
 /// The rows of the log at `path`, read only (an older log is read with the new columns at
