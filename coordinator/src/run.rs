@@ -107,9 +107,6 @@ pub enum OpenMode {
     Resume,
 }
 
-/// The run directory's lock file, held by the process that owns the run.
-pub const LOCK_FILE: &str = "lock";
-
 /// How many checkpoints' worth of updates a learner taking the lease may have made past the
 /// run's last reported version (its reports were lost while the coordinator was away).
 const LEASE_AHEAD_CHECKPOINTS: u64 = 10;
@@ -121,7 +118,7 @@ pub const ROLE_KEY_FILE: &str = "role-key";
 const OUTPUTS: [&str; 6] = [
     aup_rundir::EPISODES,
     aup_rundir::METRICS,
-    "checkpoints",
+    aup_rundir::CHECKPOINTS,
     "recordings",
     "logs",
     crate::tensorboard::DIR,
@@ -155,7 +152,7 @@ fn move_aside(dir: &Path) -> Result<PathBuf, CoordinatorError> {
     for entry in fs::read_dir(dir).map_err(io(dir))? {
         let entry = entry.map_err(io(dir))?;
         let name = entry.file_name().to_string_lossy().into_owned();
-        if name == LOCK_FILE || name.starts_with("replaced-") {
+        if name == aup_rundir::LOCK || name.starts_with("replaced-") {
             continue;
         }
         fs::rename(entry.path(), aside.join(&name)).map_err(io(&entry.path()))?;
@@ -172,7 +169,7 @@ impl Run {
             move |source| CoordinatorError::Io { path, source }
         };
         fs::create_dir_all(dir).map_err(io(dir))?;
-        let lock = DirLock::acquire(&dir.join(LOCK_FILE))?;
+        let lock = DirLock::acquire(&dir.join(aup_rundir::LOCK))?;
         let run_json = dir.join(run_file::FILE);
         let outputs = outputs(dir);
         let file = match mode {
@@ -428,7 +425,7 @@ impl Run {
                 self.file.policy_version,
                 LEASE_AHEAD_CHECKPOINTS * self.config.learner.checkpoint_every,
                 &self.file.last_checkpoint,
-                &self.dir.join("checkpoints"),
+                &aup_rundir::checkpoint_dir(&self.dir),
             )?),
             _ => None,
         };
@@ -442,7 +439,7 @@ impl Run {
                     .checkpoint_digests
                     .get(&request.resumed_from)
                     .cloned(),
-                &self.dir.join("checkpoints"),
+                &aup_rundir::checkpoint_dir(&self.dir),
             )?;
         }
         if role == Role::Actor && renewing {
@@ -746,7 +743,7 @@ impl Run {
                 report.checkpoint, report.policy_version
             ))));
         }
-        let dir = self.dir.join("checkpoints");
+        let dir = aup_rundir::checkpoint_dir(&self.dir);
         if dir.is_dir() && !dir.join(&report.checkpoint).is_dir() {
             return Err(CoordinatorError::Refused(Rejection::Malformed(format!(
                 "checkpoint {} does not exist in {}",

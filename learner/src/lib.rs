@@ -15,6 +15,7 @@
 //!   run's aux phase) and each phase's algorithm.
 //! - [`done_ledger`]: the episode ends and frames received, for the coordinator's episode
 //!   check.
+//! - [`role`]: the learner's lifecycle, [`run`]: bind, register, serve, train, stop.
 //! - [`service`]: the `aup.v1.Learner` gRPC service.
 //! - [`checkpoint`]: atomic checkpoints and resume.
 //! - [`frames`]: the explore phase's frames, by slot.
@@ -37,6 +38,7 @@ pub mod inherit;
 pub mod intake;
 pub mod ppo;
 pub mod ppo_fused;
+pub mod role;
 pub mod service;
 mod start;
 pub mod trainer;
@@ -54,6 +56,7 @@ pub(crate) fn seeded_device() -> std::sync::MutexGuard<'static, ()> {
     SEEDED_DEVICE.lock().unwrap_or_else(|e| e.into_inner())
 }
 
+pub use role::{run, LearnerOptions, LearnerRole, RoleError};
 pub use service::LearnerService;
 pub use trainer::{LearnerSettings, Published, TrainSummary, Trainer};
 

@@ -14,6 +14,7 @@
 //!   warnings summarised.
 //! - [`schedule`]: the phase plan and AUP's lambda ramp.
 //! - [`transport`]: TCP or in-memory channels, and the shared-token interceptors.
+//! - [`server`]: what every role's server carries: binding, health, reflection, serving.
 //! - [`clients`]: typed clients of the coordinator and the learner that carry the token.
 //! - [`Rejection`]: why a role refuses a message, and its gRPC status.
 
@@ -31,6 +32,7 @@ pub mod preset;
 pub mod quiet;
 pub mod rate;
 pub mod schedule;
+pub mod server;
 pub mod transport;
 mod validate;
 

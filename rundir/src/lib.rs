@@ -30,6 +30,15 @@ pub const EPISODES: &str = "episodes.csv";
 pub const METRICS: &str = "metrics.csv";
 /// Where the metrics rows a resumed learner redoes are moved.
 pub const METRICS_REWOUND: &str = "metrics-rewound.csv";
+/// The lock file a run or checkpoint directory's one writer holds.
+pub const LOCK: &str = "lock";
+/// The learner's checkpoint directory in a run directory.
+pub const CHECKPOINTS: &str = "checkpoints";
+
+/// `RUN_DIR/checkpoints`.
+pub fn checkpoint_dir(run_dir: &std::path::Path) -> PathBuf {
+    run_dir.join(CHECKPOINTS)
+}
 
 /// What went wrong with a run directory's file.
 #[derive(Debug, thiserror::Error)]

@@ -17,7 +17,9 @@ use aup_proto::v1::{RunPhase, StatusRequest};
 use clap::Args;
 
 use super::run_config::{read_run_config, ConfigArgs};
-use crate::roles::{self, learner::LearnerOptions, Listen};
+use crate::roles;
+use aup_learner::LearnerOptions;
+use aup_proto::server::Listen;
 
 /// Options of `aup coordinator`.
 #[derive(Args, Debug)]
@@ -181,7 +183,8 @@ pub fn coordinator(args: CoordinatorArgs) -> Result<ExitCode> {
 pub fn learner(args: LearnerArgs) -> Result<ExitCode> {
     let token = roles::load_token(args.token_file.as_deref())?;
     runtime()?.block_on(async move {
-        let role = roles::learner::start(LearnerOptions {
+        // The role finishes by itself when the run ends; SIGTERM makes it checkpoint and stop.
+        let options = LearnerOptions {
             coordinator: args.coordinator,
             transport: Transport::Tcp,
             listen: Listen::Tcp(args.listen),
@@ -190,18 +193,8 @@ pub fn learner(args: LearnerArgs) -> Result<ExitCode> {
             device: args.device,
             run_dir: args.run_dir,
             resume: args.resume,
-        })
-        .await?;
-        // The role finishes by itself when the run ends; SIGTERM makes it checkpoint and stop.
-        let stop = role.stop_handle();
-        let stopper = tokio::spawn(async move {
-            terminated().await;
-            tracing::warn!("terminated: checkpointing and stopping");
-            stop.store(true, Ordering::Relaxed);
-        });
-        let summary = role.finish(Duration::from_secs(2)).await;
-        stopper.abort();
-        let summary = summary?;
+        };
+        let summary = aup_learner::run(options, terminated()).await?;
         tracing::info!(
             version = summary.policy_version,
             trained_steps = summary.trained_steps,
@@ -249,7 +242,7 @@ pub fn status(args: StatusArgs) -> Result<ExitCode> {
     let path = PathBuf::from(&args.target);
     // A run directory that no process holds is a stopped run: its files say where it stopped.
     if path.is_dir()
-        && !DirLock::is_held(&path.join(aup_coordinator::run::LOCK_FILE))
+        && !DirLock::is_held(&path.join(aup_rundir::LOCK))
             .with_context(|| format!("probing whether a process holds {}", path.display()))?
     {
         let status = aup_coordinator::run_status::stopped(&path).with_context(|| {

@@ -20,7 +20,9 @@ use clap::Args;
 use tokio::process::{Child, Command};
 
 use super::run_config::{read_run_config, ConfigArgs};
-use crate::roles::{self, learner::LearnerOptions, Listen};
+use crate::roles;
+use aup_learner::{LearnerOptions, LearnerRole};
+use aup_proto::server::Listen;
 
 /// Options of `aup train`.
 #[derive(Args, Debug, Clone)]
@@ -194,7 +196,7 @@ async fn embedded(plan: &TrainPlan) -> Result<RunStatus> {
         plan.metrics_listen,
     )
     .await?;
-    let learner = roles::learner::start(LearnerOptions {
+    let learner = LearnerRole::start(LearnerOptions {
         coordinator: coordinator.address.clone(),
         transport: Transport::Memory(network.clone()),
         listen: Listen::Memory(network.clone(), "learner".into()),

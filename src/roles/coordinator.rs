@@ -2,14 +2,14 @@
 //! the run is done.
 
 use std::net::SocketAddr;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
 use anyhow::{Context, Result};
 use aup_coordinator::lease::LeaseProbe;
 use aup_coordinator::{CoordinatorService, OpenMode, Run};
-use aup_proto::transport::{Token, Transport, MAX_MESSAGE_BYTES};
+use aup_proto::transport::{Token, MAX_MESSAGE_BYTES};
 use aup_proto::v1::coordinator_server::CoordinatorServer;
 use aup_proto::v1::RunStatus;
 use aup_proto::RunConfig;
@@ -17,7 +17,7 @@ use tokio::sync::oneshot;
 use tokio::task::JoinHandle;
 
 use super::metrics_http::{self, MetricsServer};
-use super::{guarded, serve, server_builder, with_health_and_reflection, Listen};
+use aup_proto::server::{self, guarded, with_health_and_reflection, Listen};
 
 /// How long after the step budget is spent the coordinator waits for actors' last reports.
 pub const FINISH_GRACE: Duration = Duration::from_secs(15);
@@ -28,7 +28,7 @@ pub struct CoordinatorRole {
     pub address: String,
     run: Arc<Mutex<Run>>,
     shutdown: Option<oneshot::Sender<()>>,
-    server: JoinHandle<Result<()>>,
+    server: JoinHandle<Result<(), server::ServerError>>,
     metrics: Option<MetricsServer>,
 }
 
@@ -46,10 +46,7 @@ pub async fn start(
     // Bind first: a refused address must leave no run directory behind.
     let tcp = matches!(listen, Listen::Tcp(_));
     // The learner is dialled over the network the coordinator serves on.
-    let transport = match &listen {
-        Listen::Tcp(_) => Transport::Tcp,
-        Listen::Memory(network, _) => Transport::Memory(network.clone()),
-    };
+    let transport = listen.transport();
     let probe = LeaseProbe::new(transport, token.clone());
     let bound = listen.bind(token.as_ref()).await?;
     let run = Run::open(run_dir, config, mode)
@@ -65,7 +62,7 @@ pub async fn start(
     let service = CoordinatorServer::new(CoordinatorService::new(Arc::clone(&run), probe))
         .max_decoding_message_size(MAX_MESSAGE_BYTES)
         .max_encoding_message_size(MAX_MESSAGE_BYTES);
-    let router = server_builder().add_service(guarded(service, &token));
+    let router = server::builder().add_service(guarded(service, &token));
     let router = with_health_and_reflection::<CoordinatorServer<CoordinatorService>>(
         router,
         "aup.v1.Coordinator",
@@ -73,7 +70,7 @@ pub async fn start(
     )
     .await?;
     let (tx, rx) = oneshot::channel::<()>();
-    let server = tokio::spawn(serve(router, bound, async {
+    let server = tokio::spawn(server::serve(router, bound, async {
         let _ = rx.await;
     }));
     tracing::info!(address = %address, run_dir = %run_dir.display(), "coordinator serving");
@@ -129,9 +126,4 @@ impl CoordinatorRole {
             .close()
             .context("finishing the episode recording")
     }
-}
-
-/// `RUN_DIR/checkpoints`.
-pub fn checkpoint_dir(run_dir: &Path) -> PathBuf {
-    run_dir.join("checkpoints")
 }
