@@ -1,5 +1,5 @@
 //! aup's run directory formats: `episodes.csv` and `metrics.csv` as typed rows, written and
-//! read through the `csv` crate, `run.json` and `config.toml`, so that the coordinator, TensorBoard, the report and the
+//! read through the `csv` crate, `run.json`, `config.toml` and the recordings read back, so that the coordinator, TensorBoard, the report and the
 //! benches share one reading of every column and no part hands another CSV text.
 //!
 //! # Layout
@@ -9,10 +9,12 @@
 //! - [`metrics`]: a row of `metrics.csv`, and moving the rows a resumed learner redoes aside.
 //! - [`run_file`]: `run.json`, the coordinator's counters.
 //! - [`run_config`]: `config.toml`, read back as the run trained (older configs upgraded).
+//! - [`mcap_scan`]: `recordings/*.mcap` read back past damage, each damage named.
 
 pub mod cell;
 pub mod episodes;
 pub mod log;
+pub mod mcap_scan;
 pub mod metrics;
 pub mod run_config;
 pub mod run_file;

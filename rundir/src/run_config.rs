@@ -36,6 +36,21 @@ pub fn read(dir: &Path) -> Result<RunConfig, RunDirError> {
     RunConfig::from_toml(&text).map_err(|e| bad(e.to_string()))
 }
 
+/// A resumed AUP run keeps the lambda ramp it started with: without `aup.lambda_ramp_steps`
+/// the ramp spans the AUP phase, and a larger `--steps` would stretch it and send lambda back
+/// down; so the original span is written into the config first.
+pub fn pin_lambda_ramp(mut config: RunConfig) -> RunConfig {
+    if config.run.condition.is_aup() && config.aup.lambda_ramp_steps.is_none() {
+        let span = config
+            .run
+            .total_steps
+            .saturating_sub(config.schedule().aup_start())
+            .max(1);
+        config.aup.lambda_ramp_steps = Some(span);
+    }
+    config
+}
+
 /// A config written before presets existed names every field but `run.preset`, `ppo.gae` and
 /// `ppo.value_target`; it trained with standard GAE and lambda-return targets, which it keeps
 /// on resume (the release preset would change its maths mid-run).

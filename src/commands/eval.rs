@@ -21,8 +21,8 @@ use aup_proto::{Phase, RunConfig};
 use clap::Args;
 use safelife::curriculum::{FileLevels, LevelCount, ProcgenLevels};
 
-use crate::commands::report::csv_quoted;
 use crate::commands::run_config::read_run_config;
+use aup_report::csv_quoted;
 
 /// `aup eval` flags.
 #[derive(Args, Debug)]

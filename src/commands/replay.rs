@@ -10,10 +10,10 @@ use std::process::ExitCode;
 
 use anyhow::{bail, Context, Result};
 
-use super::mcap_scan;
 use aup_actor::recording::{game_from_trace, rng_from_state};
 use aup_proto::cells;
 use aup_proto::v1::{Episode, EpisodeTrace, RecordedEpisode};
+use aup_rundir::mcap_scan;
 use clap::Args;
 use prost::Message;
 use safelife::cell::Cell;

@@ -142,7 +142,7 @@ async fn terminated() {
 /// Runs `aup coordinator`.
 pub fn coordinator(args: CoordinatorArgs) -> Result<ExitCode> {
     let base = if args.resume {
-        Some(super::train::pin_lambda_ramp(read_run_config(
+        Some(aup_rundir::run_config::pin_lambda_ramp(read_run_config(
             &args.run_dir,
         )?))
     } else {

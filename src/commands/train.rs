@@ -99,7 +99,9 @@ pub fn run(args: TrainArgs) -> Result<ExitCode> {
         Some(dir) => (
             dir.clone(),
             args.config
-                .resolve(Some(pin_lambda_ramp(read_run_config(dir)?)))?,
+                .resolve(Some(aup_rundir::run_config::pin_lambda_ramp(
+                    read_run_config(dir)?,
+                )))?,
             true,
         ),
         None => {
@@ -132,21 +134,6 @@ pub fn run(args: TrainArgs) -> Result<ExitCode> {
     let outcome = train(&plan)?;
     print_summary(&plan, &outcome);
     Ok(ExitCode::SUCCESS)
-}
-
-/// A resumed AUP run keeps the lambda ramp it started with: without `aup.lambda_ramp_steps`
-/// the ramp spans the AUP phase, and a larger `--steps` would stretch it and send lambda back
-/// down; so the original span is written into the config first.
-pub fn pin_lambda_ramp(mut config: RunConfig) -> RunConfig {
-    if config.run.condition.is_aup() && config.aup.lambda_ramp_steps.is_none() {
-        let span = config
-            .run
-            .total_steps
-            .saturating_sub(config.schedule().aup_start())
-            .max(1);
-        config.aup.lambda_ramp_steps = Some(span);
-    }
-    config
 }
 
 fn print_summary(plan: &TrainPlan, outcome: &TrainOutcome) {

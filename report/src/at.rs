@@ -5,11 +5,10 @@
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
-use anyhow::Result;
-
-use super::paper_points::{self, Metric};
-use super::report::{csv_quoted, curriculum_name, mean_sd, Ep, RunData};
-use super::report_setting::Setting;
+use crate::paper_points::{self, Metric};
+use crate::setting::Setting;
+use crate::tables::{csv_quoted, curriculum_name, mean_sd, Ep, RunData};
+use crate::ReportError;
 
 /// One run's figures at one step (`None` when the run has not reached it). `reach` is where
 /// the last episode must have ended for the run to count as there: the step itself, or for a
@@ -50,7 +49,11 @@ fn paper(task: &str, condition: &str, metric: Metric, step: f64) -> String {
 }
 
 /// The Markdown section and the CSV (one row per run and step).
-pub(super) fn tables(runs: &[RunData], steps: &[u64], last: usize) -> Result<(String, String)> {
+pub(crate) fn tables(
+    runs: &[RunData],
+    steps: &[u64],
+    last: usize,
+) -> Result<(String, String), ReportError> {
     let with_setting = runs.iter().any(|r| !r.setting.is_empty());
     let mut csv = String::from(if with_setting {
         "condition,task,curriculum,setting,seed,step,reward_mean,side_effects_mean,length_mean,episodes\n"

@@ -7,7 +7,7 @@ use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 use aup_proto::{Condition, RunConfig};
 
-use super::train::pin_lambda_ramp;
+use aup_rundir::run_config::pin_lambda_ramp;
 
 /// Keys that never split runs: the tables' own columns, the seed and the step budget, and how
 /// a run was carried out rather than what it trained.

@@ -5,13 +5,13 @@
 
 use std::path::Path;
 
-use anyhow::{Context, Result};
 use aup_proto::v1::RunPhase;
 use aup_proto::Phase;
 use plotters::prelude::*;
 use serde::Deserialize;
 
-use super::report::{legend, PALETTE};
+use crate::curves::{legend, register_font, DrawError, PALETTE};
+use crate::ReportError;
 
 /// An aux policy whose entropy stays below this has collapsed (it repeats one action, so its
 /// value head sees only the states that action reaches).
@@ -55,7 +55,7 @@ struct Row {
 }
 
 /// The run's updates (`None` when it has no metrics or none of the diagnostic columns).
-fn read(dir: &Path) -> Result<Option<Vec<Update>>> {
+fn read(dir: &Path) -> Result<Option<Vec<Update>>, ReportError> {
     let path = dir.join(aup_rundir::METRICS);
     if !path.exists() {
         return Ok(None);
@@ -109,7 +109,7 @@ pub struct Findings {
 
 /// Writes `out` (a PNG) for the run in `dir` and returns what it found; `None` when the run
 /// has no diagnostic columns (logs from before them).
-pub fn diagnose(dir: &Path, name: &str, out: &Path) -> Result<Option<Findings>> {
+pub fn diagnose(dir: &Path, name: &str, out: &Path) -> Result<Option<Findings>, ReportError> {
     let Some(updates) = read(dir)? else {
         return Ok(None);
     };
@@ -162,14 +162,17 @@ pub fn diagnose(dir: &Path, name: &str, out: &Path) -> Result<Option<Findings>> 
             last.steps
         ));
     }
-    plot(out, name, &updates)?;
+    plot(out, name, &updates).map_err(|e| ReportError::Plot {
+        path: out.to_path_buf(),
+        why: e.to_string(),
+    })?;
     Ok(Some(findings))
 }
 
 type Series = (&'static str, RGBColor, Vec<(f64, f64)>);
 
-fn plot(path: &Path, name: &str, updates: &[Update]) -> Result<()> {
-    super::report::register_font();
+fn plot(path: &Path, name: &str, updates: &[Update]) -> Result<(), DrawError> {
+    register_font();
     let trained: Vec<&Update> = updates
         .iter()
         .filter(|u| u.phase != "explore" && u.phase != "encoder")
@@ -262,8 +265,7 @@ fn plot(path: &Path, name: &str, updates: &[Update]) -> Result<()> {
             legend(&mut chart, SeriesLabelPosition::UpperRight, 12)?;
         }
     }
-    root.present()
-        .with_context(|| format!("writing {}", path.display()))?;
+    root.present()?;
     Ok(())
 }
 
