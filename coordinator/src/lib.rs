@@ -6,6 +6,7 @@
 //! - [`run_logs`]: the logs the run writes: the two CSVs, TensorBoard, the MCAP recording.
 //! - [`run_status`]: the status from the run's files, and the whole status of a stopped run.
 //! - [`admission`]: which episode reports the run accepts.
+//! - [`episode_book`]: which of their episodes it logs (once, on credit), without I/O.
 //! - [`episode_credit`]: which episodes have steps a learner reported behind them.
 //! - [`lease`]: which learner reports for the run, and when another may take over.
 //! - [`rate`]: rate limits on what a role may send.
@@ -16,6 +17,7 @@
 //! - [`tensorboard`]: the TensorBoard event files of the two logs.
 
 pub mod admission;
+pub mod episode_book;
 pub mod episode_credit;
 pub mod lease;
 pub mod phase_times;

@@ -4,28 +4,27 @@
 
 use aup_proto::checkpoint_name::CheckpointName;
 use aup_proto::env_bounds::EnvBounds;
-use std::collections::{HashSet, VecDeque};
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use aup_proto::credential::RoleKey;
 use aup_proto::dir_lock::DirLock;
-use aup_proto::quiet::Quiet;
 use aup_proto::v1::{
     ActorStatus, EpisodeReport, RegisterReply, RegisterRequest, Role, RunPhase, RunStatus,
     UpdateAck, UpdateReport,
 };
 use aup_proto::{Phase, Rejection, RunConfig};
-use aup_rundir::{log, run_config, run_file, EpisodeKey, EpisodeRow, MetricsRow, RunFile};
+use aup_rundir::{log, run_config, run_file, MetricsRow, RunFile};
 
 use crate::admission;
-use crate::episode_credit::{EpisodeCredit, Spent};
+use crate::episode_book::{Admitted, EpisodeBook};
+use crate::episode_credit::EpisodeCredit;
 use crate::lease;
 use crate::phase_times;
 use crate::rate::{self, Bucket};
 use crate::run_logs::RunLogs;
-use crate::run_status::{self, RECENT};
+use crate::run_status;
 use crate::CoordinatorError;
 
 struct Slot {
@@ -56,23 +55,14 @@ pub struct Run {
     /// The run's registrations' rate limit.
     registrations: Bucket,
     slots: Vec<Slot>,
-    seen: HashSet<EpisodeKey>,
-    /// The learner's step credits the episodes spend.
-    credit: EpisodeCredit,
-    duplicates: u64,
-    /// Episodes logged on a slot's allowance, and times one was held back.
-    allowed_episodes: u64,
-    held_episodes: u64,
-    /// Episodes dropped by the admission checks.
-    refused_episodes: u64,
-    /// Refused episodes are logged a line per window.
-    refused_quiet: Quiet,
+    /// Which episodes are logged, the credits they spend, and the counters of those that
+    /// were not.
+    book: EpisodeBook,
     /// What the run's levels let an episode score (the admission's bounds).
     bounds: EnvBounds,
     /// The lease challenge handed to each learner incarnation that registered without an
     /// address; its proof must sign it.
     challenges: std::collections::HashMap<u64, String>,
-    recent: VecDeque<(f64, f64, f64)>,
     /// The logs the run writes.
     logs: RunLogs,
     stale_steps: u64,
@@ -208,10 +198,6 @@ impl Run {
         let logged_incarnations = logged.iter().map(|e| e.incarnation).max().unwrap_or(0);
         let mut file = file;
         file.incarnations = file.incarnations.max(logged_incarnations);
-        let mut recent = VecDeque::new();
-        for e in logged.iter().rev().take(RECENT).rev() {
-            recent.push_back((e.raw_reward, e.side_effects, e.length as f64));
-        }
         let slots = (0..config.actors.count)
             .map(|_| Slot {
                 incarnation: 0,
@@ -239,15 +225,8 @@ impl Run {
             key,
             registrations: Bucket::new(rate::REGISTRATIONS),
             slots,
-            seen: logged.iter().map(EpisodeRow::key).collect(),
-            credit,
-            duplicates: 0,
-            allowed_episodes: 0,
-            held_episodes: 0,
-            refused_episodes: 0,
-            refused_quiet: Quiet::default(),
+            book: EpisodeBook::new(&logged, credit),
             challenges: std::collections::HashMap::new(),
-            recent,
             logs,
             stale_steps: 0,
             rejected_chunks: 0,
@@ -475,7 +454,7 @@ impl Run {
             Role::Learner => {
                 if self.file.learner_incarnation != incarnation {
                     tracing::info!(address = %request.learner_address, name = %request.name, incarnation, resumed_from = %request.resumed_from, "learner registered: it holds the run's lease");
-                    self.credit.lease_changed();
+                    self.book.credit.lease_changed();
                 }
                 self.file.learner_incarnation = incarnation;
                 self.learner_address = Some(request.learner_address.clone());
@@ -486,7 +465,7 @@ impl Run {
             _ => {
                 let slot = &mut self.slots[slot as usize];
                 if !renewing {
-                    self.credit.slot_taken(request.actor_slot, incarnation);
+                    self.book.credit.slot_taken(request.actor_slot, incarnation);
                 }
                 if !renewing || slot.incarnation == 0 {
                     slot.registrations += 1;
@@ -570,52 +549,24 @@ impl Run {
         let mut recorded = 0;
         let mut held = Vec::new();
         for episode in episodes {
-            if let Err(why) = admission::check_episode(&view, slot, episode) {
-                self.refused_episodes += 1;
-                if let Some(quiet) = self.refused_quiet.occur(Instant::now()) {
-                    tracing::warn!(
-                        slot,
-                        incarnation,
-                        episode = episode.episode_index,
-                        why,
-                        refused_so_far = self.refused_episodes,
-                        refused_quietly_before = quiet,
-                        "episode not logged"
-                    );
+            match self
+                .book
+                .admit(&view, (slot, incarnation), episode, Instant::now())
+            {
+                Admitted::Log(key) => {
+                    self.logs.episode(
+                        &self.file.run_id,
+                        key,
+                        episode,
+                        self.file.trained_steps,
+                        wall,
+                    )?;
+                    self.book.logged(key, episode);
+                    recorded += 1;
                 }
-                continue;
+                Admitted::Held => held.push(episode.episode_index),
+                Admitted::Dropped => {}
             }
-            let key = (slot, incarnation, episode.episode_index);
-            if self.seen.contains(&key) {
-                self.duplicates += 1;
-                continue;
-            }
-            match self.credit.spend(slot, incarnation, episode) {
-                Spent::Held => {
-                    self.held_episodes += 1;
-                    held.push(episode.episode_index);
-                    continue;
-                }
-                Spent::Allowed => self.allowed_episodes += 1,
-                Spent::Confirmed => {}
-            }
-            self.seen.insert(key);
-            self.logs.episode(
-                &self.file.run_id,
-                key,
-                episode,
-                self.file.trained_steps,
-                wall,
-            )?;
-            self.recent.push_back((
-                episode.raw_reward,
-                episode.side_effects,
-                episode.length as f64,
-            ));
-            if self.recent.len() > RECENT {
-                self.recent.pop_front();
-            }
-            recorded += 1;
         }
         self.logs.flush_episodes()?;
         self.file.episodes += recorded as u64;
@@ -670,7 +621,7 @@ impl Run {
         }
         self.check_checkpoint(report)?;
         let current: Vec<u64> = self.slots.iter().map(|s| s.incarnation).collect();
-        self.credit.add(&report.step_credits, &current);
+        self.book.credit.add(&report.step_credits, &current);
         self.resumed_from = None;
         if resumed.is_some() {
             self.logs
@@ -776,9 +727,9 @@ impl Run {
         let m = &self.last_update;
         let extra = crate::prometheus::Extra {
             lambda: self.config.schedule().lambda_at(self.file.trained_steps),
-            refused_episodes: self.refused_episodes,
-            allowed_episodes: self.allowed_episodes,
-            held_episodes: self.held_episodes,
+            refused_episodes: self.book.refused,
+            allowed_episodes: self.book.allowed,
+            held_episodes: self.book.held,
             policy_lag_mean: m.policy_lag_mean,
             policy_lag_max: m.policy_lag_max,
             learner_busy_share: if m.interval_seconds > 0.0 {
@@ -794,11 +745,11 @@ impl Run {
 
     /// The status RPC's answer.
     pub fn status(&self) -> RunStatus {
-        let recent = run_status::recent_means(self.recent.iter().copied());
+        let recent = run_status::recent_means(self.book.recent());
         let from_files = run_status::from_files(&self.file, &self.config, recent, &self.dir);
         RunStatus {
             phase: self.phase() as i32,
-            duplicate_episodes: self.duplicates,
+            duplicate_episodes: self.book.duplicates,
             learner_registered: self.learner_address.is_some(),
             actors: self
                 .slots
