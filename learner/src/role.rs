@@ -67,6 +67,14 @@ pub enum RoleError {
     /// `--device` or `learner.device` names no device.
     #[error(transparent)]
     Device(#[from] aup_nets::NetsError),
+    /// The checkpoint directory cannot be made.
+    #[error("creating the checkpoint directory {path}: {source}")]
+    CheckpointDir {
+        /// The directory.
+        path: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
     /// Another learner still writes the checkpoints.
     #[error(transparent)]
     CheckpointLock(#[from] LockError),
@@ -203,11 +211,9 @@ const CHECKPOINT_LOCK_WAIT: Duration = Duration::from_secs(60);
 /// Makes this learner the only one writing `checkpoint_dir`.
 async fn take_checkpoint_lock(checkpoint_dir: PathBuf) -> Result<DirLock, RoleError> {
     tokio::task::spawn_blocking(move || -> Result<DirLock, RoleError> {
-        std::fs::create_dir_all(&checkpoint_dir).map_err(|source| {
-            LearnerError::from(crate::checkpoint::CheckpointError::Io {
-                path: checkpoint_dir.clone(),
-                source,
-            })
+        std::fs::create_dir_all(&checkpoint_dir).map_err(|source| RoleError::CheckpointDir {
+            path: checkpoint_dir.clone(),
+            source,
         })?;
         Ok(DirLock::acquire_within(
             &checkpoint_dir.join(aup_rundir::LOCK),

@@ -83,10 +83,7 @@ pub(crate) fn plot(
     runs: &[&RunData],
     paper: bool,
 ) -> Result<(), ReportError> {
-    draw(path, task, curriculum, runs, paper).map_err(|e| ReportError::Plot {
-        path: path.to_path_buf(),
-        why: e.to_string(),
-    })
+    draw(path, task, curriculum, runs, paper).map_err(ReportError::plot(path))
 }
 
 fn draw(

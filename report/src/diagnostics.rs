@@ -162,10 +162,7 @@ pub fn diagnose(dir: &Path, name: &str, out: &Path) -> Result<Option<Findings>, 
             last.steps
         ));
     }
-    plot(out, name, &updates).map_err(|e| ReportError::Plot {
-        path: out.to_path_buf(),
-        why: e.to_string(),
-    })?;
+    plot(out, name, &updates).map_err(ReportError::plot(out))?;
     Ok(Some(findings))
 }
 

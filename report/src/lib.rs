@@ -78,6 +78,16 @@ pub enum ReportError {
     Format(#[from] std::fmt::Error),
 }
 
+impl ReportError {
+    /// A PNG at `path` that could not be drawn, with plotters' complaint.
+    fn plot(path: &Path) -> impl FnOnce(curves::DrawError) -> ReportError + '_ {
+        move |e| ReportError::Plot {
+            path: path.to_path_buf(),
+            why: e.to_string(),
+        }
+    }
+}
+
 /// Writes `text` to `path`, naming the file when it fails.
 fn write_file(path: &Path, text: &str) -> Result<(), ReportError> {
     std::fs::write(path, text).map_err(|source| ReportError::Write {
